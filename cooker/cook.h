@@ -1,0 +1,204 @@
+// cook.h - the cooker's internal interface: settings, the data passed between stages, and one
+// free function per stage (load -> weld/adjacency -> bounds -> max-mip -> write -> report).
+// `cook()` runs them all; main.cpp only turns argv into Settings.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+namespace ppom::cook {
+
+using Json = nlohmann::ordered_json;
+
+// Exit codes by class, like gltfpack's: scripts can tell a bad command line from a bad file.
+enum class Status : int { Ok = 0, Usage = 1, Load = 2, Unsupported = 3, Write = 4 };
+
+// A height map bound to materials: `material` empty means every material; otherwise a material
+// name or a decimal index.
+struct HeightBinding {
+    std::string material;
+    std::string path;
+};
+
+enum class Wrap { Repeat, Clamp, Mirror };
+
+struct Settings {
+    std::string input;   // empty: cook the built-in sample scenes into the folder `output`
+    std::string output;  // .gltf or .glb (a folder for the built-in sample)
+    std::vector<HeightBinding> heights;
+    double heightScale = 1.0;   // glTF units per unit of stored height
+    double heightOffset = 0.0;  // glTF units; -0.5 * scale for a mid-level-0.5 map
+    int heightChannel = 0;
+    Wrap wrapS = Wrap::Repeat;
+    Wrap wrapT = Wrap::Repeat;
+    bool inheritUvTransform = true;  // take texCoord/KHR_texture_transform from baseColorTexture
+    double flatTolerance = -1.0;     // glTF units; < 0: half a step of the source map's bit depth
+    bool skipDegenerate = false;     // degenerate triangles: warning and no prism instead of an error
+    bool embedBuffers = false;       // .gltf output: data URIs instead of a .bin file
+    bool allowExternalUris = false;  // let input URIs leave the input's folder
+    uint64_t memoryBudget = 4ull << 30;  // bytes; inputs declaring more are refused before allocating
+    int threads = 0;                     // 0: hardware concurrency
+    bool verbose = false;
+    std::string reportPath;   // -r: JSON report
+    std::string depfilePath;  // --depfile: Make/Ninja dependency file
+};
+
+// Failure with a message that names the file; thrown inside the cooker, caught by cook().
+struct CookError {
+    Status status;
+    std::string message;
+};
+[[noreturn]] void fail(Status status, std::string message);
+
+// ---- load ---------------------------------------------------------------------------------------
+
+struct Asset {
+    std::string path;      // as given
+    std::string baseDir;   // for relative URIs
+    bool glb = false;
+    uint64_t memoryBudget = 0;
+    Json doc;              // the input JSON, key order kept, edited in place by the writer
+    std::vector<std::vector<uint8_t>> buffers;  // decoded bytes of every input buffer
+    std::vector<std::string> dependencies;      // files read (depfile)
+    std::vector<std::string> warnings;
+};
+
+Asset loadAsset(const std::string& path, const Settings& settings);
+
+// One triangle primitive's geometry, decoded to float (quantized and Draco meshes included).
+struct Geometry {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  // empty when the primitive has none
+    std::vector<glm::vec2> uvs;      // the height map's texCoord set, empty when missing
+    std::vector<uint32_t> indices;   // three per triangle
+};
+
+Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord);
+
+// ---- height maps --------------------------------------------------------------------------------
+
+struct HeightImage {
+    std::string path;
+    int width = 0;
+    int height = 0;
+    int sourceBits = 16;          // bit depth of the decoded file (8, 16, 32 for float)
+    double valueScale = 1.0;      // stored height = valueScale * texel / 65535 + valueOffset
+    double valueOffset = 0.0;     // (float maps are normalised to their range to keep precision)
+    std::vector<uint16_t> texels;  // row-major, row 0 = v 0
+};
+
+HeightImage loadHeightImage(const std::string& path, int channel, const Settings& settings);
+void saveHeightImagePng(const HeightImage& image, const std::string& path);
+
+struct MipLevel {
+    int width = 0;
+    int height = 0;
+    std::vector<uint16_t> texels;
+};
+
+// Max-mip chain down to 1x1. Level 0 is the image. A texel of level k >= 1 is at least every
+// texel of level k-1 it covers and every bilinear sample of level 0 inside its footprint.
+// Texel index i wrapped into [0, n) the way the GPU sampler does for that wrap mode.
+int wrapTexel(int i, int n, Wrap wrap);
+
+std::vector<MipLevel> buildMaxMip(const HeightImage& image, Wrap wrapS, Wrap wrapT, int threads);
+
+// ---- shell --------------------------------------------------------------------------------------
+
+struct UvTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;
+    glm::vec2 scale{1.0f};
+    bool identity() const { return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f); }
+    glm::vec2 apply(glm::vec2 uv) const;
+};
+
+struct HeightBounds {
+    uint16_t lo = 0;
+    uint16_t hi = 0;
+};
+
+// Min and max texel over every bilinear sample of `level0` inside the UV triangle: conservative
+// under bilinear filtering with the given wrap modes, tight to the texel cells it touches.
+HeightBounds triangleHeightBounds(const MipLevel& level0, Wrap wrapS, Wrap wrapT, glm::vec2 uv0, glm::vec2 uv1,
+                                  glm::vec2 uv2);
+
+// Welded extrusion directions: one unit direction per distinct position, the normalised mean of
+// the distinct input normals there (face normals where the input has none), so split vertices
+// (UV seams, hard edges) extrude along one direction and the shell has no cracks.
+struct Weld {
+    std::vector<uint32_t> vertexToPosition;  // per vertex: welded position id
+    std::vector<glm::vec3> directions;       // per vertex: welded direction
+    uint32_t positionCount = 0;
+    uint32_t zeroDirections = 0;  // positions whose normals cancelled and fell back to face normals
+};
+Weld weldDirections(const Geometry& geometry);
+
+// Triangle adjacency over welded positions: per triangle edge k (corner k -> k+1), the
+// neighbouring triangle and its edge packed as format::packNeighbor, or a format sentinel.
+std::vector<uint32_t> triangleAdjacency(const Geometry& geometry, const Weld& weld);
+
+struct Shell {
+    std::vector<uint32_t> prismTriangles;
+    std::vector<HeightBounds> bounds;
+    std::vector<uint32_t> neighbors;  // 3 per prism
+    std::vector<uint8_t> diagonals;
+    std::vector<glm::vec3> extrusion;  // per vertex
+    uint32_t triangleCount = 0;
+    uint32_t flatTriangles = 0;
+    uint32_t degenerateTriangles = 0;
+    uint32_t boundaryEdges = 0;
+    uint32_t nonManifoldEdges = 0;
+    uint32_t zeroDirections = 0;
+};
+
+struct ShellParams {
+    const MipLevel* level0 = nullptr;
+    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+    UvTransform uvTransform;
+    double valueScale = 1.0, valueOffset = 0.0;  // texel -> glTF units: scale * t / 65535 + offset
+    double flatTolerance = 0.0;
+    bool skipDegenerate = false;
+    int threads = 1;
+};
+
+Shell buildShell(const Geometry& geometry, const ShellParams& params, const std::string& where,
+                 std::vector<std::string>& warnings);
+
+// ---- write and report ---------------------------------------------------------------------------
+
+struct CookStats {
+    uint64_t triangles = 0, prisms = 0, flatTriangles = 0, degenerateTriangles = 0;
+    uint64_t boundaryEdges = 0, nonManifoldEdges = 0, zeroDirections = 0;
+    uint64_t primitivesCooked = 0, primitivesPassedThrough = 0;
+    uint64_t bytesPrismStreams = 0, bytesExtrusion = 0, bytesHeightLevels = 0, bytesOutput = 0;
+    std::vector<std::pair<std::string, double>> stageSeconds;
+    std::vector<std::string> heightMaps;  // "path WxH, N levels"
+};
+
+struct CookResult {
+    Status status = Status::Ok;
+    std::string message;
+    std::vector<std::string> warnings;
+    CookStats stats;
+};
+
+// The whole pipeline for one input file. Never throws; a failure leaves no output file.
+CookResult cook(const Settings& settings);
+
+// The built-in sample: the paper's 500-triangle sphere and 7K-triangle cylinder with procedural
+// height maps, cooked into the folder settings.output.
+CookResult cookBuiltinSample(const Settings& settings);
+
+// Utilities shared by stages.
+void parallelFor(size_t count, int threads, const std::function<void(size_t begin, size_t end)>& body);
+int resolveThreads(int requested);
+std::string wrapName(Wrap wrap);
+int wrapGltfEnum(Wrap wrap);
+
+}  // namespace ppom::cook

@@ -1,0 +1,175 @@
+// heightmap.cpp - decoding height maps with OpenImageIO into 16-bit texels, and the max-mip chain.
+#include "cook.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <OpenImageIO/imageio.h>
+
+namespace ppom::cook {
+
+HeightImage loadHeightImage(const std::string& path, int channel, const Settings& settings)
+{
+    auto input = OIIO::ImageInput::open(path);
+    if (!input) {
+        std::string why = OIIO::geterror();
+        fail(Status::Load, path + ": cannot read height map" + (why.empty() ? "" : ": " + why));
+    }
+    const OIIO::ImageSpec& spec = input->spec();
+    if (spec.width <= 0 || spec.height <= 0) fail(Status::Load, path + ": height map has zero size");
+    if (spec.depth > 1) fail(Status::Unsupported, path + ": volume images are not height maps");
+    if (channel < 0 || channel >= spec.nchannels)
+        fail(Status::Usage, path + ": height channel " + std::to_string(channel) + " does not exist (the image has " +
+                                std::to_string(spec.nchannels) + ")");
+    // Refuse before allocating: decoded texels (as float, the widest we read) and the 16-bit copy.
+    uint64_t texels = uint64_t(spec.width) * uint64_t(spec.height);
+    if (texels > (1ull << 31) || texels * 6 > settings.memoryBudget)
+        fail(Status::Load, path + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                               " height map exceeds the memory budget");
+
+    HeightImage image;
+    image.path = path;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.texels.resize(size_t(texels));
+    const OIIO::TypeDesc::BASETYPE base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
+    bool ok = true;
+    if (base == OIIO::TypeDesc::UINT8) {
+        // 8-bit v maps to v * 257 exactly: v / 255 == v * 257 / 65535.
+        std::vector<uint8_t> bytes(static_cast<size_t>(texels));
+        ok = input->read_image(0, 0, channel, channel + 1, OIIO::TypeDesc::UINT8, bytes.data());
+        for (size_t i = 0; i < bytes.size(); ++i) image.texels[i] = uint16_t(bytes[i] * 257u);
+        image.sourceBits = 8;
+    } else if (base == OIIO::TypeDesc::UINT16) {
+        ok = input->read_image(0, 0, channel, channel + 1, OIIO::TypeDesc::UINT16, image.texels.data());
+        image.sourceBits = 16;
+    } else {
+        // Float (and any other) maps: normalise the value range onto 16 bits and keep the range in
+        // valueScale/valueOffset, so no precision is spent outside the heights that occur.
+        std::vector<float> values(static_cast<size_t>(texels));
+        ok = input->read_image(0, 0, channel, channel + 1, OIIO::TypeDesc::FLOAT, values.data());
+        float lo = INFINITY, hi = -INFINITY;
+        for (float v : values) {
+            if (!std::isfinite(v)) fail(Status::Load, path + ": height map holds NaN or infinity");
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        if (!ok) lo = hi = 0.0f;
+        image.valueOffset = lo;
+        image.valueScale = double(hi) - double(lo);
+        for (size_t i = 0; i < values.size(); ++i)
+            image.texels[i] = image.valueScale > 0.0
+                                  ? uint16_t(std::lround((double(values[i]) - lo) / image.valueScale * 65535.0))
+                                  : uint16_t(0);
+        image.sourceBits = 32;
+    }
+    if (!ok) fail(Status::Load, path + ": cannot decode height map: " + input->geterror());
+    return image;
+}
+
+void saveHeightImagePng(const HeightImage& image, const std::string& path)
+{
+    auto output = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(image.width, image.height, 1, OIIO::TypeDesc::UINT16);
+    if (!output || !output->open(path, spec) || !output->write_image(OIIO::TypeDesc::UINT16, image.texels.data()) ||
+        !output->close())
+        fail(Status::Write, path + ": cannot write height map");
+}
+
+namespace {
+
+int wrapIndex(int i, int n, Wrap wrap)
+{
+    switch (wrap) {
+    case Wrap::Repeat: return ((i % n) + n) % n;
+    case Wrap::Clamp: return std::clamp(i, 0, n - 1);
+    case Wrap::Mirror: {
+        int period = 2 * n;
+        int m = ((i % period) + period) % period;
+        return m < n ? m : period - 1 - m;
+    }
+    }
+    return 0;
+}
+
+int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Finer-level texel range [first, last] that coarse texel i of `coarse` texels covers.
+// `dilate`: widen to every texel a bilinear sample inside the footprint reads (level 0 -> 1).
+struct Span {
+    int first, last;
+};
+Span coveredSpan(int i, int fine, int coarse, bool dilate)
+{
+    if (dilate) {
+        // Footprint [i, i+1) * fine/coarse in texel units; a sample at p reads texels
+        // floor(p - 1/2) and floor(p - 1/2) + 1.
+        int first = int(floorDiv(int64_t(2) * i * fine - coarse, int64_t(2) * coarse));
+        int last = int(floorDiv(int64_t(2) * (i + 1) * fine - coarse, int64_t(2) * coarse)) + 1;
+        return {first, last};
+    }
+    int first = int(floorDiv(int64_t(i) * fine, coarse));
+    int last = int(floorDiv(int64_t(i + 1) * fine + coarse - 1, coarse)) - 1;
+    return {first, last};
+}
+
+// One separable max-reduction step: rows first, then columns.
+MipLevel reduceMax(const MipLevel& fine, Wrap wrapS, Wrap wrapT, bool dilate, int threads)
+{
+    MipLevel coarse;
+    coarse.width = std::max(1, fine.width / 2);
+    coarse.height = std::max(1, fine.height / 2);
+    std::vector<Span> columnSpans(size_t(coarse.width)), rowSpans(size_t(coarse.height));
+    for (int x = 0; x < coarse.width; ++x) columnSpans[size_t(x)] = coveredSpan(x, fine.width, coarse.width, dilate);
+    for (int y = 0; y < coarse.height; ++y) rowSpans[size_t(y)] = coveredSpan(y, fine.height, coarse.height, dilate);
+
+    // Horizontal pass over every fine row.
+    std::vector<uint16_t> rowMax(size_t(coarse.width) * size_t(fine.height));
+    parallelFor(size_t(fine.height), threads, [&](size_t begin, size_t end) {
+        for (size_t y = begin; y < end; ++y) {
+            const uint16_t* row = fine.texels.data() + y * size_t(fine.width);
+            uint16_t* out = rowMax.data() + y * size_t(coarse.width);
+            for (int x = 0; x < coarse.width; ++x) {
+                Span s = columnSpans[size_t(x)];
+                uint16_t m = 0;
+                if (s.first >= 0 && s.last < fine.width) {
+                    for (int i = s.first; i <= s.last; ++i) m = std::max(m, row[i]);
+                } else {
+                    for (int i = s.first; i <= s.last; ++i) m = std::max(m, row[wrapIndex(i, fine.width, wrapS)]);
+                }
+                out[x] = m;
+            }
+        }
+    });
+    // Vertical pass.
+    coarse.texels.resize(size_t(coarse.width) * size_t(coarse.height));
+    parallelFor(size_t(coarse.height), threads, [&](size_t begin, size_t end) {
+        for (size_t y = begin; y < end; ++y) {
+            uint16_t* out = coarse.texels.data() + y * size_t(coarse.width);
+            std::fill(out, out + coarse.width, uint16_t(0));
+            Span s = rowSpans[y];
+            for (int j = s.first; j <= s.last; ++j) {
+                const uint16_t* in = rowMax.data() + size_t(wrapIndex(j, fine.height, wrapT)) * size_t(coarse.width);
+                for (int x = 0; x < coarse.width; ++x) out[x] = std::max(out[x], in[x]);
+            }
+        }
+    });
+    return coarse;
+}
+
+}  // namespace
+
+int wrapTexel(int i, int n, Wrap wrap) { return wrapIndex(i, n, wrap); }
+
+std::vector<MipLevel> buildMaxMip(const HeightImage& image, Wrap wrapS, Wrap wrapT, int threads)
+{
+    std::vector<MipLevel> levels(1);
+    levels[0].width = image.width;
+    levels[0].height = image.height;
+    levels[0].texels = image.texels;
+    while (levels.back().width > 1 || levels.back().height > 1)
+        levels.push_back(reduceMax(levels.back(), wrapS, wrapT, levels.size() == 1, threads));
+    return levels;
+}
+
+}  // namespace ppom::cook

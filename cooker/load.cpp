@@ -1,0 +1,163 @@
+// load.cpp - reading the input glTF/GLB: tinygltf validates the structure and decodes buffers
+// (GLB chunk, data URIs, external files); the JSON is kept as ordered_json so the writer can
+// preserve everything it does not touch. Images are not decoded (the writer passes them through).
+#include "cook.h"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <tiny_gltf.h>
+
+namespace ppom::cook {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct FileAccess {
+    fs::path root;  // the input's folder; URIs must stay inside unless allowed
+    bool allowOutside = false;
+    uint64_t budget = 0;
+    std::vector<std::string>* dependencies = nullptr;
+    std::string refusal;  // why the last read was refused
+};
+
+bool fileExists(const std::string& path, void*)
+{
+    std::error_code ec;
+    return fs::is_regular_file(path, ec);
+}
+
+std::string keepPath(const std::string& path, void*) { return path; }  // no shell-style expansion
+
+bool isInside(const fs::path& root, const fs::path& path)
+{
+    std::error_code ec;
+    fs::path canonicalRoot = fs::weakly_canonical(root, ec);
+    fs::path canonicalPath = fs::weakly_canonical(path, ec);
+    auto mismatch = std::mismatch(canonicalRoot.begin(), canonicalRoot.end(), canonicalPath.begin(),
+                                  canonicalPath.end());
+    return mismatch.first == canonicalRoot.end();
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
+{
+    auto* access = static_cast<FileAccess*>(user);
+    if (!access->allowOutside && !isInside(access->root, path)) {
+        access->refusal = "URI '" + path + "' leaves the input's folder (--allow-external-uris allows it)";
+        if (err) *err += access->refusal + "\n";
+        return false;
+    }
+    std::error_code ec;
+    uint64_t size = fs::file_size(path, ec);
+    if (ec) {
+        if (err) *err += "cannot read '" + path + "'\n";
+        return false;
+    }
+    if (size > access->budget) {
+        access->refusal = "'" + path + "' is " + std::to_string(size) + " bytes, over the memory budget";
+        if (err) *err += access->refusal + "\n";
+        return false;
+    }
+    std::ifstream file(path, std::ios::binary);
+    out->resize(size);
+    if (!file.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
+        if (err) *err += "cannot read '" + path + "'\n";
+        return false;
+    }
+    if (access->dependencies) access->dependencies->push_back(path);
+    return true;
+}
+
+bool writeNothing(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
+// Images pass through undecoded; only their signature is checked, so a text file named .png is
+// caught here and not by a viewer later.
+bool checkImageSignature(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                         const unsigned char* bytes, int size, void*)
+{
+    auto starts = [&](const char* magic, size_t n) { return size_t(size) >= n && std::memcmp(bytes, magic, n) == 0; };
+    bool png = starts("\x89PNG\r\n\x1a\n", 8);
+    bool jpeg = starts("\xFF\xD8\xFF", 3);
+    bool webp = size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "WEBP", 4) == 0;
+    bool ktx2 = starts("\xABKTX 20\xBB", 8);
+    if (!(png || jpeg || webp || ktx2)) {
+        if (err) *err += "image " + std::to_string(index) + " is not a PNG, JPEG, WebP or KTX2 file\n";
+        return false;
+    }
+    image->as_is = true;
+    return true;
+}
+
+uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset)
+{
+    uint32_t value;
+    std::memcpy(&value, bytes.data() + offset, 4);
+    return value;
+}
+
+// tinygltf has validated the GLB container by now; this only locates the JSON chunk.
+std::string glbJsonChunk(const std::vector<uint8_t>& bytes)
+{
+    uint32_t length = readU32(bytes, 12);
+    return std::string(reinterpret_cast<const char*>(bytes.data()) + 20, length);
+}
+
+std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) fail(Status::Load, path + ": no such file");
+    uint64_t size = fs::file_size(path, ec);
+    if (size > budget) fail(Status::Load, path + ": " + std::to_string(size) + " bytes, over the memory budget");
+    std::vector<uint8_t> bytes(size);
+    std::ifstream file(path, std::ios::binary);
+    if (!file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
+        fail(Status::Load, path + ": cannot read");
+    return bytes;
+}
+
+}  // namespace
+
+Asset loadAsset(const std::string& path, const Settings& settings)
+{
+    Asset asset;
+    asset.path = path;
+    asset.baseDir = fs::path(path).parent_path().string();
+    asset.memoryBudget = settings.memoryBudget;
+    std::vector<uint8_t> bytes = readInputFile(path, settings.memoryBudget);
+    asset.dependencies.push_back(path);
+    asset.glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+
+    FileAccess access;
+    access.root = asset.baseDir.empty() ? fs::path(".") : fs::path(asset.baseDir);
+    access.allowOutside = settings.allowExternalUris;
+    access.budget = settings.memoryBudget;
+    access.dependencies = &asset.dependencies;
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(checkImageSignature, nullptr);
+    loader.SetFsCallbacks({fileExists, keepPath, readWholeFile, writeNothing, &access});
+    tinygltf::Model model;
+    std::string err, warn;
+    bool ok = asset.glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
+                                                      asset.baseDir)
+                        : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                     unsigned(bytes.size()), asset.baseDir);
+    if (!ok) {
+        while (!err.empty() && err.back() == '\n') err.pop_back();
+        fail(Status::Load, path + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
+    }
+    try {
+        asset.doc = Json::parse(asset.glb ? glbJsonChunk(bytes) : std::string(bytes.begin(), bytes.end()));
+    } catch (const std::exception& e) {
+        fail(Status::Load, path + ": " + e.what());
+    }
+    for (auto& buffer : model.buffers) asset.buffers.push_back(std::move(buffer.data));
+    for (const auto& ext : model.extensionsRequired) {
+        if (ext != "KHR_draco_mesh_compression" && ext != "KHR_mesh_quantization" && ext != "KHR_texture_transform")
+            fail(Status::Unsupported, path + ": requires extension " + ext + ", which the cooker cannot read");
+    }
+    return asset;
+}
+
+}  // namespace ppom::cook

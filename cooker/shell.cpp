@@ -1,0 +1,236 @@
+// shell.cpp - welded extrusion directions, adjacency, and the prism shell of one primitive.
+#include "cook.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+#include <ppom/format.h>
+
+#include "../shaders/core/ppom_core.h"
+
+namespace ppom::cook {
+namespace {
+
+struct PositionKey {
+    uint32_t bits[3];
+    bool operator==(const PositionKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
+};
+struct PositionKeyHash {
+    size_t operator()(const PositionKey& k) const
+    {
+        uint64_t h = 1469598103934665603ull;
+        for (uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
+        return size_t(h);
+    }
+};
+
+PositionKey keyOf(glm::vec3 p)
+{
+    PositionKey key;
+    for (int c = 0; c < 3; ++c) {
+        float v = p[c] == 0.0f ? 0.0f : p[c];  // -0 and +0 are one position
+        std::memcpy(&key.bits[c], &v, 4);
+    }
+    return key;
+}
+
+glm::vec3 normalizedOrZero(glm::vec3 v)
+{
+    float length = glm::length(v);
+    return length > 1e-20f ? v / length : glm::vec3(0.0f);
+}
+
+// Angle-weighted face normals summed per welded position: the fallback where input normals are
+// missing or cancel out.
+std::vector<glm::vec3> faceNormalSums(const Geometry& g, const std::vector<uint32_t>& vertexToPosition, uint32_t count)
+{
+    std::vector<glm::vec3> sums(count, glm::vec3(0.0f));
+    for (size_t t = 0; t + 2 < g.indices.size(); t += 3) {
+        glm::vec3 p[3] = {g.positions[g.indices[t]], g.positions[g.indices[t + 1]], g.positions[g.indices[t + 2]]};
+        glm::vec3 n = normalizedOrZero(glm::cross(p[1] - p[0], p[2] - p[0]));
+        for (int k = 0; k < 3; ++k) {
+            glm::vec3 e1 = normalizedOrZero(p[(k + 1) % 3] - p[k]), e2 = normalizedOrZero(p[(k + 2) % 3] - p[k]);
+            float angle = std::acos(std::clamp(glm::dot(e1, e2), -1.0f, 1.0f));
+            sums[vertexToPosition[g.indices[t + k]]] += angle * n;
+        }
+    }
+    return sums;
+}
+
+}  // namespace
+
+Weld weldDirections(const Geometry& g)
+{
+    Weld weld;
+    const size_t vertexCount = g.positions.size();
+    weld.vertexToPosition.resize(vertexCount);
+    std::unordered_map<PositionKey, uint32_t, PositionKeyHash> ids;
+    ids.reserve(vertexCount);
+    for (size_t v = 0; v < vertexCount; ++v) {
+        auto [it, inserted] = ids.try_emplace(keyOf(g.positions[v]), uint32_t(ids.size()));
+        weld.vertexToPosition[v] = it->second;
+    }
+    weld.positionCount = uint32_t(ids.size());
+
+    // Sum the distinct input normals at each position: a cube corner's three copies of +x, +y, +z
+    // give the diagonal, a UV seam's two equal copies give that normal.
+    std::vector<glm::vec3> sums(weld.positionCount, glm::vec3(0.0f));
+    if (!g.normals.empty()) {
+        std::vector<std::vector<glm::vec3>> distinct(weld.positionCount);
+        for (size_t v = 0; v < vertexCount; ++v) {
+            auto& list = distinct[weld.vertexToPosition[v]];
+            glm::vec3 n = normalizedOrZero(g.normals[v]);
+            if (std::find(list.begin(), list.end(), n) == list.end()) list.push_back(n);
+        }
+        for (uint32_t p = 0; p < weld.positionCount; ++p)
+            for (const glm::vec3& n : distinct[p]) sums[p] += n;
+    }
+    std::vector<glm::vec3> faceSums;
+    std::vector<glm::vec3> directions(weld.positionCount);
+    for (uint32_t p = 0; p < weld.positionCount; ++p) {
+        glm::vec3 d = normalizedOrZero(sums[p]);
+        if (d == glm::vec3(0.0f)) {
+            if (faceSums.empty()) faceSums = faceNormalSums(g, weld.vertexToPosition, weld.positionCount);
+            d = normalizedOrZero(faceSums[p]);
+            if (!g.normals.empty() || d == glm::vec3(0.0f)) ++weld.zeroDirections;
+        }
+        directions[p] = d;
+    }
+    weld.directions.resize(vertexCount);
+    for (size_t v = 0; v < vertexCount; ++v) weld.directions[v] = directions[weld.vertexToPosition[v]];
+    return weld;
+}
+
+std::vector<uint32_t> triangleAdjacency(const Geometry& g, const Weld& weld)
+{
+    struct HalfEdge {
+        uint64_t key;   // (min position id, max position id)
+        uint32_t slot;  // triangle * 3 + edge
+    };
+    const size_t triangleCount = g.indices.size() / 3;
+    std::vector<HalfEdge> edges;
+    edges.reserve(triangleCount * 3);
+    for (uint32_t t = 0; t < triangleCount; ++t)
+        for (uint32_t k = 0; k < 3; ++k) {
+            uint32_t a = weld.vertexToPosition[g.indices[t * 3 + k]];
+            uint32_t b = weld.vertexToPosition[g.indices[t * 3 + (k + 1) % 3]];
+            if (a == b) continue;  // collapsed edge of a degenerate triangle: no neighbour
+            edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), t * 3 + k});
+        }
+    std::sort(edges.begin(), edges.end(),
+              [](const HalfEdge& x, const HalfEdge& y) { return x.key != y.key ? x.key < y.key : x.slot < y.slot; });
+
+    std::vector<uint32_t> adjacency(triangleCount * 3, format::kNeighborBoundary);
+    for (size_t i = 0; i < edges.size();) {
+        size_t j = i;
+        while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+        if (j - i == 2) {
+            uint32_t s0 = edges[i].slot, s1 = edges[i + 1].slot;
+            adjacency[s0] = format::packNeighbor(s1 / 3, s1 % 3);
+            adjacency[s1] = format::packNeighbor(s0 / 3, s0 % 3);
+        } else if (j - i > 2) {
+            for (size_t e = i; e < j; ++e) adjacency[edges[e].slot] = format::kNeighborNonManifold;
+        }
+        i = j;
+    }
+    return adjacency;
+}
+
+namespace {
+
+bool isDegenerate(const Geometry& g, const Weld& weld, size_t t)
+{
+    uint32_t p0 = weld.vertexToPosition[g.indices[t * 3]], p1 = weld.vertexToPosition[g.indices[t * 3 + 1]],
+             p2 = weld.vertexToPosition[g.indices[t * 3 + 2]];
+    if (p0 == p1 || p1 == p2 || p0 == p2) return true;
+    glm::vec3 a = g.positions[g.indices[t * 3]], b = g.positions[g.indices[t * 3 + 1]], c = g.positions[g.indices[t * 3 + 2]];
+    return glm::cross(b - a, c - a) == glm::vec3(0.0f);
+}
+
+uint8_t slabDiagonals(const Geometry& g, const Weld& weld, size_t t)
+{
+    uint8_t bits = 0;
+    for (int k = 0; k < 3; ++k) {
+        uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
+        if (core::slabSplitsBottomStartToTopEnd(g.positions[ia], g.positions[ib], weld.directions[ia], weld.directions[ib]))
+            bits |= uint8_t(1u << k);
+    }
+    return bits;
+}
+
+}  // namespace
+
+Shell buildShell(const Geometry& g, const ShellParams& params, const std::string& where, std::vector<std::string>& warnings)
+{
+    Shell shell;
+    const size_t triangleCount = g.indices.size() / 3;
+    shell.triangleCount = uint32_t(triangleCount);
+    if (g.uvs.empty()) fail(Status::Load, where + ": has a height map but no texture coordinates for it");
+    Weld weld = weldDirections(g);
+    shell.zeroDirections = weld.zeroDirections;
+    if (weld.zeroDirections > 0)
+        warnings.push_back(where + ": " + std::to_string(weld.zeroDirections) +
+                           " positions have normals that cancel out; extruded along face normals or not at all");
+
+    // Bounds of every triangle (the expensive part: parallel, written by index, so deterministic).
+    std::vector<HeightBounds> bounds(triangleCount);
+    std::vector<uint8_t> degenerate(triangleCount);
+    parallelFor(triangleCount, params.threads, [&](size_t begin, size_t end) {
+        for (size_t t = begin; t < end; ++t) {
+            degenerate[t] = isDegenerate(g, weld, t);
+            if (degenerate[t]) continue;
+            glm::vec2 uv[3];
+            for (int k = 0; k < 3; ++k) uv[k] = params.uvTransform.apply(g.uvs[g.indices[t * 3 + size_t(k)]]);
+            bounds[t] = triangleHeightBounds(*params.level0, params.wrapS, params.wrapT, uv[0], uv[1], uv[2]);
+        }
+    });
+
+    // Prisms: every triangle whose displacement is not zero. A collapsed range away from zero is
+    // still a prism (a flat surface lifted off the base), of zero thickness.
+    auto toUnits = [&](uint16_t t) { return params.valueScale * t / double(format::kHeightTexelMax) + params.valueOffset; };
+    std::vector<uint32_t> prismOfTriangle(triangleCount, UINT32_MAX);
+    for (size_t t = 0; t < triangleCount; ++t) {
+        if (degenerate[t]) {
+            ++shell.degenerateTriangles;
+            continue;
+        }
+        bool flat = bounds[t].lo == bounds[t].hi && std::abs(toUnits(bounds[t].lo)) <= params.flatTolerance;
+        if (flat) {
+            ++shell.flatTriangles;
+            continue;
+        }
+        prismOfTriangle[t] = uint32_t(shell.prismTriangles.size());
+        shell.prismTriangles.push_back(uint32_t(t));
+        shell.bounds.push_back(bounds[t]);
+    }
+    if (shell.degenerateTriangles > 0) {
+        std::string message = where + ": " + std::to_string(shell.degenerateTriangles) +
+                              " degenerate triangles (repeated or coincident corners, or zero area)";
+        if (!params.skipDegenerate) fail(Status::Load, message + " (--skip-degenerate gives them no prism instead)");
+        warnings.push_back(message + " get no prism");
+    }
+    if (shell.prismTriangles.size() > format::kMaxPrismCount) fail(Status::Unsupported, where + ": too many prisms");
+
+    std::vector<uint32_t> adjacency = triangleAdjacency(g, weld);
+    shell.neighbors.reserve(shell.prismTriangles.size() * 3);
+    shell.diagonals.reserve(shell.prismTriangles.size());
+    for (uint32_t t : shell.prismTriangles) {
+        for (int k = 0; k < 3; ++k) {
+            uint32_t link = adjacency[t * 3 + size_t(k)];
+            if (format::isNeighborLink(link)) {
+                uint32_t other = prismOfTriangle[format::neighborPrism(link)];
+                link = other == UINT32_MAX ? format::kNeighborFlat : format::packNeighbor(other, format::neighborEdge(link));
+            }
+            shell.boundaryEdges += link == format::kNeighborBoundary;
+            shell.nonManifoldEdges += link == format::kNeighborNonManifold;
+            shell.neighbors.push_back(link);
+        }
+        shell.diagonals.push_back(slabDiagonals(g, weld, t));
+    }
+    shell.extrusion = std::move(weld.directions);
+    return shell;
+}
+
+}  // namespace ppom::cook

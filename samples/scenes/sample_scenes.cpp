@@ -1,0 +1,140 @@
+// sample_scenes.cpp - see sample_scenes.h.
+#include "sample_scenes.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ppom::samples {
+namespace {
+constexpr float kPi = 3.14159265358979f;
+
+void addQuad(Mesh& m, uint32_t a, uint32_t b, uint32_t c, uint32_t d)
+{
+    m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+}
+}  // namespace
+
+Mesh uvSphere(int slices, int stacks, float radius)
+{
+    Mesh m;
+    for (int j = 0; j <= stacks; ++j) {
+        float v = float(j) / float(stacks), theta = v * kPi;
+        for (int i = 0; i <= slices; ++i) {
+            float u = float(i) / float(slices), phi = u * 2.0f * kPi;
+            glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+            if (j == 0 || j == stacks) n = glm::vec3(0.0f, j == 0 ? 1.0f : -1.0f, 0.0f);
+            m.positions.push_back(radius * n);
+            m.normals.push_back(n);
+            m.uvs.push_back({u, v});
+        }
+    }
+    const uint32_t row = uint32_t(slices + 1);
+    for (int j = 0; j < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            uint32_t a = uint32_t(j) * row + uint32_t(i), b = a + row, c = b + 1, d = a + 1;
+            if (j == 0) m.indices.insert(m.indices.end(), {a, b, c});               // north cap
+            else if (j == stacks - 1) m.indices.insert(m.indices.end(), {a, b, d});  // south cap
+            else addQuad(m, a, b, c, d);
+        }
+    return m;
+}
+
+Mesh cylinder(int slices, int rings, float radius, float height)
+{
+    Mesh m;
+    for (int j = 0; j <= rings; ++j) {
+        float v = float(j) / float(rings);
+        for (int i = 0; i <= slices; ++i) {
+            float u = float(i) / float(slices), phi = u * 2.0f * kPi;
+            glm::vec3 n(std::cos(phi), 0.0f, -std::sin(phi));
+            m.positions.push_back(radius * n + glm::vec3(0.0f, height * (0.5f - v), 0.0f));
+            m.normals.push_back(n);
+            m.uvs.push_back({u * 4.0f, v * 2.0f});  // bricks keep their aspect on the side
+        }
+    }
+    const uint32_t row = uint32_t(slices + 1);
+    for (int j = 0; j < rings; ++j)
+        for (int i = 0; i < slices; ++i) {
+            uint32_t a = uint32_t(j) * row + uint32_t(i);
+            addQuad(m, a, a + row, a + row + 1, a + 1);
+        }
+    return m;
+}
+
+Mesh cube(float h)
+{
+    Mesh m;
+    const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const glm::vec3& n : normals) {
+        glm::vec3 t = std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        glm::vec3 s = glm::cross(t, n);  // s x t = n keeps the winding counter-clockwise
+        uint32_t base = uint32_t(m.positions.size());
+        const glm::vec2 corners[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        for (const glm::vec2& c : corners) {
+            m.positions.push_back(h * (n + c.x * s + c.y * t));
+            m.normals.push_back(n);
+            m.uvs.push_back({0.5f + 0.5f * c.x, 0.5f - 0.5f * c.y});
+        }
+        addQuad(m, base, base + 1, base + 2, base + 3);
+    }
+    return m;
+}
+
+Mesh plane(int cells, float h)
+{
+    Mesh m;
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            float u = float(i) / float(cells), v = float(j) / float(cells);
+            m.positions.push_back({h * (2 * u - 1), 0.0f, h * (2 * v - 1)});
+            m.normals.push_back({0, 1, 0});
+            m.uvs.push_back({u, v});
+        }
+    const uint32_t row = uint32_t(cells + 1);
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            uint32_t a = uint32_t(j) * row + uint32_t(i);
+            addQuad(m, a, a + row, a + row + 1, a + 1);
+        }
+    return m;
+}
+
+Height bricks(int width, int height, int across, int down)
+{
+    Height map{width, height, std::vector<uint16_t>(size_t(width) * size_t(height))};
+    const float mortar = 0.06f, bevel = 0.05f;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            float bu = (float(x) + 0.5f) / float(width) * float(across);
+            float bv = (float(y) + 0.5f) / float(height) * float(down);
+            int rowIndex = int(std::floor(bv));
+            if (rowIndex % 2) bu += 0.5f;
+            float fu = bu - std::floor(bu), fv = bv - std::floor(bv);
+            // Distance to the nearest mortar line, in brick-height units (bricks are 2:1).
+            float d = std::min({fu * 2.0f, (1.0f - fu) * 2.0f, fv, 1.0f - fv}) * 0.5f;
+            float h = std::clamp((d - mortar) / bevel, 0.0f, 1.0f);
+            h = h * (0.9f + 0.1f * std::sin(7.0f * bu + 3.0f * float(rowIndex)));  // slight face variation
+            map.texels[size_t(y) * size_t(width) + size_t(x)] = uint16_t(std::lround(h * 65535.0f));
+        }
+    return map;
+}
+
+Height thinFeatures(int width, int height)
+{
+    Height map{width, height, std::vector<uint16_t>(size_t(width) * size_t(height), uint16_t(6553))};
+    auto set = [&](int x, int y, float h) {
+        x = ((x % width) + width) % width;
+        y = ((y % height) + height) % height;
+        uint16_t& t = map.texels[size_t(y) * size_t(width) + size_t(x)];
+        t = std::max(t, uint16_t(std::lround(h * 65535.0f)));
+    };
+    for (int k = 0; k < 8; ++k) {  // one-texel ridges, alternately vertical and diagonal
+        int x0 = (k * width) / 8 + width / 16;
+        for (int y = 0; y < height; ++y) set(k % 2 ? x0 + y / 4 : x0, y, 1.0f);
+    }
+    for (int k = 0; k < 16; ++k)  // single-texel spikes on a grid
+        set((k % 4) * width / 4 + width / 8, (k / 4) * height / 4 + height / 8, 1.0f);
+    return map;
+}
+
+}  // namespace ppom::samples

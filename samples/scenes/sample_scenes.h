@@ -1,0 +1,41 @@
+// sample_scenes.h - the built-in sample geometry and procedural height maps (pure functions, no
+// I/O): the paper's 500-triangle sphere and 7K-triangle cylinder, plus shapes the tests need.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace ppom::samples {
+
+struct Mesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec2> uvs;
+    std::vector<uint32_t> indices;
+};
+
+// Latitude-longitude sphere with a UV seam at u = 0/1 and split pole vertices:
+// 2 * slices * (stacks - 1) triangles (25 x 11 gives the paper's 500).
+Mesh uvSphere(int slices, int stacks, float radius);
+// Open cylinder along +y with a UV seam: 2 * slices * rings triangles (70 x 50 gives 7,000).
+Mesh cylinder(int slices, int rings, float radius, float height);
+// Cube with hard normals: 24 vertices (4 per face), 12 triangles.
+Mesh cube(float halfSize);
+// Square grid in the xz-plane facing +y, UVs 0..1 across.
+Mesh plane(int cells, float halfSize);
+
+struct Height {
+    int width = 0, height = 0;
+    std::vector<uint16_t> texels;  // row-major, row 0 = v 0
+};
+
+// Running-bond bricks with bevelled mortar grooves (mortar at 0, brick faces near the top).
+Height bricks(int width, int height, int bricksAcross, int bricksDown);
+// Thin raised ridges one or two texels wide and isolated spikes on a low base: the case that a
+// fixed-step march steps over and max-mip skipping must not.
+Height thinFeatures(int width, int height);
+
+}  // namespace ppom::samples
