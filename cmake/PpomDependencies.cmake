@@ -5,7 +5,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 if(PPOM_BUILD_TOOLS)
-  find_package(TinyGLTF REQUIRED)
+  # tinygltf is header-only for us: cooker/tinygltf_impl.cpp compiles its implementation.
   find_package(draco REQUIRED)
   find_package(CLI11 REQUIRED)
   find_package(OpenImageIO REQUIRED)

@@ -96,11 +96,32 @@ uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset)
     return value;
 }
 
-// tinygltf has validated the GLB container by now; this only locates the JSON chunk.
-std::string glbJsonChunk(const std::vector<uint8_t>& bytes)
+// The GLB header and JSON chunk (glTF 2.0 section 4.4), checked before anything is parsed.
+std::string glbJsonChunk(const std::vector<uint8_t>& bytes, const std::string& path)
 {
+    if (bytes.size() < 20) fail(Status::Load, path + ": GLB shorter than its header");
+    if (readU32(bytes, 4) != 2) fail(Status::Load, path + ": GLB version is not 2");
+    if (readU32(bytes, 8) != bytes.size()) fail(Status::Load, path + ": GLB length field does not match the file size");
     uint32_t length = readU32(bytes, 12);
+    if (readU32(bytes, 16) != 0x4E4F534A) fail(Status::Load, path + ": first GLB chunk is not JSON");
+    if (length > bytes.size() - 20) fail(Status::Load, path + ": GLB JSON chunk runs past the end of the file");
     return std::string(reinterpret_cast<const char*>(bytes.data()) + 20, length);
+}
+
+// The same GLB with its JSON chunk replaced (the BIN chunk and anything after it kept).
+std::vector<uint8_t> withJsonChunk(const std::vector<uint8_t>& bytes, const std::string& json)
+{
+    size_t oldEnd = 20 + size_t(readU32(bytes, 12));
+    uint32_t length = uint32_t((json.size() + 3) / 4 * 4);
+    std::vector<uint8_t> out(20 + length, ' ');
+    std::memcpy(out.data(), bytes.data(), 12);
+    std::memcpy(out.data() + 12, &length, 4);
+    std::memcpy(out.data() + 16, bytes.data() + 16, 4);
+    std::memcpy(out.data() + 20, json.data(), json.size());
+    out.insert(out.end(), bytes.begin() + std::ptrdiff_t(std::min(oldEnd, bytes.size())), bytes.end());
+    uint32_t total = uint32_t(out.size());
+    std::memcpy(out.data() + 8, &total, 4);
+    return out;
 }
 
 std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
@@ -134,29 +155,44 @@ Asset loadAsset(const std::string& path, const Settings& settings)
     access.budget = settings.memoryBudget;
     access.dependencies = &asset.dependencies;
 
+    try {
+        asset.doc = Json::parse(asset.glb ? glbJsonChunk(bytes, path) : std::string(bytes.begin(), bytes.end()));
+    } catch (const nlohmann::json::exception& e) {
+        fail(Status::Load, path + ": " + e.what());
+    }
+    if (!asset.doc.is_object()) fail(Status::Load, path + ": the JSON is not an object");
+
+    // tinygltf loads the buffers (GLB chunk, data URIs, external files) and checks that images
+    // exist. It sees only the parts that concern it: meshes and accessors are read by
+    // geometry.cpp with its own bounds checks, Draco included, which tinygltf 2.7 decodes
+    // without checking its indices.
+    Json storage = Json::object();
+    for (const char* key : {"asset", "buffers", "bufferViews", "images"})
+        if (asset.doc.contains(key)) storage[key] = asset.doc[key];
+    std::string storageJson = storage.dump();
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(checkImageSignature, nullptr);
     loader.SetFsCallbacks({fileExists, keepPath, readWholeFile, writeNothing, &access});
     tinygltf::Model model;
     std::string err, warn;
-    bool ok = asset.glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
-                                                      asset.baseDir)
-                        : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                                     unsigned(bytes.size()), asset.baseDir);
+    bool ok;
+    if (asset.glb) {
+        std::vector<uint8_t> glb = withJsonChunk(bytes, storageJson);
+        ok = loader.LoadBinaryFromMemory(&model, &err, &warn, glb.data(), unsigned(glb.size()), asset.baseDir);
+    } else {
+        ok = loader.LoadASCIIFromString(&model, &err, &warn, storageJson.data(), unsigned(storageJson.size()),
+                                        asset.baseDir);
+    }
     if (!ok) {
         while (!err.empty() && err.back() == '\n') err.pop_back();
         fail(Status::Load, path + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
     }
-    try {
-        asset.doc = Json::parse(asset.glb ? glbJsonChunk(bytes) : std::string(bytes.begin(), bytes.end()));
-    } catch (const std::exception& e) {
-        fail(Status::Load, path + ": " + e.what());
-    }
     for (auto& buffer : model.buffers) asset.buffers.push_back(std::move(buffer.data));
-    for (const auto& ext : model.extensionsRequired) {
-        if (ext != "KHR_draco_mesh_compression" && ext != "KHR_mesh_quantization" && ext != "KHR_texture_transform")
-            fail(Status::Unsupported, path + ": requires extension " + ext + ", which the cooker cannot read");
-    }
+    if (asset.doc.contains("extensionsRequired"))
+        for (const auto& ext : asset.doc["extensionsRequired"]) {
+            if (ext != "KHR_draco_mesh_compression" && ext != "KHR_mesh_quantization" && ext != "KHR_texture_transform")
+                fail(Status::Unsupported, path + ": requires extension " + ext.dump() + ", which the cooker cannot read");
+        }
     return asset;
 }
 

@@ -3,8 +3,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "../samples/scenes/sample_scenes.h"
-#include "cook.h"
+#include "sample.h"
 #include "report.h"
 #include "write.h"
 
@@ -21,7 +20,8 @@ void append(std::vector<uint8_t>& bytes, const std::vector<T>& values)
     std::memcpy(bytes.data() + at, values.data(), values.size() * sizeof(T));
 }
 
-// A one-mesh glTF document for `mesh` with one material named `materialName`.
+}  // namespace
+
 Asset meshAsset(const samples::Mesh& mesh, const std::string& materialName, glm::vec3 color)
 {
     Asset asset;
@@ -66,6 +66,8 @@ void writeAsset(Asset asset, const std::string& path)
     OutputBuilder out(asset, path);
     writeOutputFiles(out.finish(false));
 }
+
+namespace {
 
 HeightImage toImage(const samples::Height& height, const std::string& path)
 {

@@ -20,7 +20,8 @@ Mesh uvSphere(int slices, int stacks, float radius)
     for (int j = 0; j <= stacks; ++j) {
         float v = float(j) / float(stacks), theta = v * kPi;
         for (int i = 0; i <= slices; ++i) {
-            float u = float(i) / float(slices), phi = u * 2.0f * kPi;
+            // The seam column repeats column 0 exactly, so the welded shell closes there.
+            float u = float(i) / float(slices), phi = i == slices ? 0.0f : u * 2.0f * kPi;
             glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
             if (j == 0 || j == stacks) n = glm::vec3(0.0f, j == 0 ? 1.0f : -1.0f, 0.0f);
             m.positions.push_back(radius * n);
@@ -45,7 +46,7 @@ Mesh cylinder(int slices, int rings, float radius, float height)
     for (int j = 0; j <= rings; ++j) {
         float v = float(j) / float(rings);
         for (int i = 0; i <= slices; ++i) {
-            float u = float(i) / float(slices), phi = u * 2.0f * kPi;
+            float u = float(i) / float(slices), phi = i == slices ? 0.0f : u * 2.0f * kPi;
             glm::vec3 n(std::cos(phi), 0.0f, -std::sin(phi));
             m.positions.push_back(radius * n + glm::vec3(0.0f, height * (0.5f - v), 0.0f));
             m.normals.push_back(n);

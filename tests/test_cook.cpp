@@ -1,0 +1,408 @@
+// End-to-end cooking through the library: the built-in sample, round trip of unrelated content,
+// determinism across thread counts, every GLB prefix rejected, malformed inputs, input features
+// (Draco, KHR_mesh_quantization, KHR_texture_transform, per-material maps, missing normals).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <draco/compression/encode.h>
+#include <draco/mesh/triangle_soup_mesh_builder.h>
+
+#include <ppom/format.h>
+
+#include "sample.h"
+#include "test_util.h"
+
+using namespace ppom;
+namespace fs = std::filesystem;
+using cook::Json;
+
+namespace {
+
+std::vector<uint8_t> readBytes(const std::string& path)
+{
+    std::ifstream f(path, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
+}
+
+void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes)
+{
+    std::ofstream f(path, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+// A sample input plus a height map in `dir`; returns the settings to cook it.
+cook::Settings sampleInput(const test::TempDir& dir, const samples::Mesh& mesh, const std::string& ext = ".glb")
+{
+    cook::writeAsset(cook::meshAsset(mesh, "stone", {0.5f, 0.5f, 0.5f}), dir.file("in" + ext));
+    samples::Height h = samples::bricks(64, 64, 4, 8);
+    cook::HeightImage image;
+    image.width = h.width, image.height = h.height, image.texels = h.texels;
+    cook::saveHeightImagePng(image, dir.file("height.png"));
+    cook::Settings s;
+    s.input = dir.file("in" + ext);
+    s.output = dir.file("out.glb");
+    s.heights = {{"", dir.file("height.png")}};
+    s.heightScale = 0.1;
+    s.heightOffset = -0.05;
+    return s;
+}
+
+cook::CookResult cookOk(const cook::Settings& s)
+{
+    cook::CookResult r = cook::cook(s);
+    EXPECT_EQ(r.status, cook::Status::Ok) << r.message;
+    return r;
+}
+
+void expectFailsCleanly(const cook::Settings& s, cook::Status status, const std::string& mentions)
+{
+    cook::CookResult r = cook::cook(s);
+    EXPECT_EQ(r.status, status) << r.message;
+    EXPECT_NE(r.message.find(mentions), std::string::npos) << r.message;
+    EXPECT_FALSE(fs::exists(s.output)) << "partial output left behind";
+    for (const auto& e : fs::directory_iterator(fs::path(s.output).parent_path()))
+        EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "temporary left behind: " << e.path();
+}
+
+const Json& primitiveExt(const cook::Asset& a, size_t mesh = 0, size_t prim = 0)
+{
+    return a.doc["meshes"][mesh]["primitives"][prim]["extensions"][format::kExtensionName];
+}
+
+TEST(BuiltinSample, CooksBothPaperScenes)
+{
+    test::TempDir dir;
+    cook::Settings s;
+    s.output = dir.path().string();
+    cook::CookResult r = cook::cookBuiltinSample(s);
+    ASSERT_EQ(r.status, cook::Status::Ok) << r.message;
+    for (const char* name : {"sphere", "cylinder"}) {
+        cook::Asset a = cook::loadAsset(dir.file(std::string(name) + ".glb"), s);
+        cook::Geometry g = cook::loadGeometry(a, 0, 0, 0);
+        EXPECT_EQ(g.indices.size() / 3, std::string(name) == "sphere" ? 500u : 7000u);
+        const Json& ext = primitiveExt(a);
+        ASSERT_TRUE(ext.is_object());
+        EXPECT_EQ(a.doc["accessors"][ext["extrusion"].get<size_t>()]["count"], g.positions.size());
+        EXPECT_TRUE(a.doc["extensions"][format::kExtensionName]["heightMaps"][0]["levels"].size() == 10u);
+        EXPECT_EQ(a.doc["extensionsUsed"][0], format::kExtensionName);
+        EXPECT_FALSE(a.doc.contains("extensionsRequired"));
+    }
+}
+
+TEST(RoundTrip, EverythingUnrelatedIsKept)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::uvSphere(25, 11, 1.0f));
+    cookOk(s);
+    cook::Asset in = cook::loadAsset(s.input, s), out = cook::loadAsset(s.output, s);
+    for (const char* key : {"asset", "scene", "scenes", "nodes"}) EXPECT_EQ(in.doc[key], out.doc[key]) << key;
+    Json material = out.doc["materials"][0];
+    ASSERT_TRUE(material["extensions"].contains(format::kExtensionName));
+    material.erase("extensions");
+    EXPECT_EQ(material, in.doc["materials"][0]);
+    Json primitive = out.doc["meshes"][0]["primitives"][0];
+    primitive.erase("extensions");
+    EXPECT_EQ(primitive, in.doc["meshes"][0]["primitives"][0]);
+    cook::Geometry a = cook::loadGeometry(in, 0, 0, 0), b = cook::loadGeometry(out, 0, 0, 0);
+    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_EQ(a.normals, b.normals);
+    EXPECT_EQ(a.uvs, b.uvs);
+    EXPECT_EQ(a.indices, b.indices);
+    // The input's accessors keep their indices; the extension's come after them.
+    for (size_t i = 0; i < in.doc["accessors"].size(); ++i) EXPECT_EQ(in.doc["accessors"][i], out.doc["accessors"][i]);
+}
+
+TEST(RoundTrip, GltfWithBinAndEmbedded)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::cube(1.0f), ".gltf");
+    s.output = dir.file("out.gltf");
+    cookOk(s);
+    EXPECT_TRUE(fs::exists(dir.file("out.bin")));
+    cook::Asset a = cook::loadAsset(s.output, s);
+    EXPECT_TRUE(primitiveExt(a).is_object());
+    s.output = dir.file("embedded.gltf");
+    s.embedBuffers = true;
+    cookOk(s);
+    EXPECT_FALSE(fs::exists(dir.file("embedded.bin")));
+    cook::Asset e = cook::loadAsset(s.output, s);
+    EXPECT_EQ(cook::loadGeometry(e, 0, 0, 0).positions, cook::loadGeometry(a, 0, 0, 0).positions);
+}
+
+TEST(Determinism, ByteIdenticalForOneAndManyThreads)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::cylinder(70, 50, 0.5f, 2.0f));
+    s.threads = 1;
+    s.output = dir.file("one.glb");
+    cookOk(s);
+    s.threads = 8;
+    s.output = dir.file("many.glb");
+    cookOk(s);
+    EXPECT_EQ(readBytes(dir.file("one.glb")), readBytes(dir.file("many.glb")));
+}
+
+TEST(Malformed, EveryPrefixOfAGlbIsRejectedCleanly)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::uvSphere(12, 6, 1.0f));
+    std::vector<uint8_t> whole = readBytes(s.input);
+    s.input = dir.file("prefix.glb");
+    size_t rejected = 0;
+    for (size_t n = 0; n < whole.size(); ++n) {
+        writeBytes(s.input, std::vector<uint8_t>(whole.begin(), whole.begin() + std::ptrdiff_t(n)));
+        cook::CookResult r = cook::cook(s);
+        ASSERT_NE(r.status, cook::Status::Ok) << "prefix of " << n << " bytes accepted";
+        ASSERT_NE(r.message.find("prefix.glb"), std::string::npos) << r.message;
+        ASSERT_FALSE(fs::exists(s.output));
+        ++rejected;
+    }
+    EXPECT_EQ(rejected, whole.size());
+}
+
+// Edits the input's JSON (kept as a .gltf with an external .bin) and expects a clean failure.
+void expectEditFails(const std::function<void(Json&)>& edit, const std::string& mentions)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    edit(doc);
+    std::ofstream(s.input) << doc.dump();
+    expectFailsCleanly(s, cook::Status::Load, mentions);
+}
+
+TEST(Malformed, BrokenJson)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f), ".gltf");
+    std::ofstream(s.input) << "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [";
+    expectFailsCleanly(s, cook::Status::Load, "in.gltf");
+}
+
+TEST(Malformed, AccessorOutOfRange)
+{
+    expectEditFails([](Json& d) { d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99; }, "in.gltf");
+}
+
+TEST(Malformed, AccessorPastItsBufferView)
+{
+    expectEditFails([](Json& d) { d["accessors"][0]["count"] = 100000; }, "in.gltf");
+}
+
+TEST(Malformed, IndexOutOfRange)
+{
+    expectEditFails([](Json& d) { d["accessors"][3]["componentType"] = 5121; d["accessors"][3]["count"] = 3; d["accessors"][3]["byteOffset"] = 1; }, "");
+}
+
+TEST(Malformed, MissingUvs)
+{
+    expectEditFails([](Json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0"); }, "texture coordinates");
+}
+
+TEST(Malformed, NaNPosition)
+{
+    test::TempDir dir;
+    samples::Mesh m = samples::plane(2, 1.0f);
+    m.positions[4].y = NAN;
+    cook::Settings s = sampleInput(dir, m);
+    expectFailsCleanly(s, cook::Status::Load, "NaN");
+}
+
+TEST(Malformed, DegenerateTriangle)
+{
+    test::TempDir dir;
+    samples::Mesh m = samples::plane(2, 1.0f);
+    m.indices.insert(m.indices.end(), {1, 1, 2});
+    cook::Settings s = sampleInput(dir, m);
+    expectFailsCleanly(s, cook::Status::Load, "degenerate");
+    s.skipDegenerate = true;
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.degenerateTriangles, 1u);
+}
+
+TEST(Malformed, MissingAndUnreadableHeightMaps)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f));
+    s.heights = {{"", dir.file("nope.png")}};
+    expectFailsCleanly(s, cook::Status::Load, "nope.png");
+    std::ofstream(dir.file("text.png")) << "this is not an image";
+    s.heights = {{"", dir.file("text.png")}};
+    expectFailsCleanly(s, cook::Status::Load, "text.png");
+}
+
+TEST(Malformed, MissingInputAndUnknownMaterial)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f));
+    s.heights = {{"granite", dir.file("height.png")}};
+    expectFailsCleanly(s, cook::Status::Usage, "granite");
+    s.input = dir.file("missing.glb");
+    expectFailsCleanly(s, cook::Status::Load, "missing.glb");
+}
+
+TEST(Inputs, MissingNormalsAreComputedWithAWarning)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::uvSphere(25, 11, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    doc["meshes"][0]["primitives"][0]["attributes"].erase("NORMAL");
+    std::ofstream(s.input) << doc.dump();
+    cook::CookResult r = cookOk(s);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings[0].find("no normals"), std::string::npos);
+    EXPECT_EQ(r.stats.prisms, 500u);
+}
+
+TEST(Inputs, PerMaterialHeightMapsByNameAndIndex)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f));
+    s.heights = {{"stone", dir.file("height.png")}};
+    EXPECT_EQ(cookOk(s).stats.primitivesCooked, 1u);
+    s.heights = {{"0", dir.file("height.png")}};
+    EXPECT_EQ(cookOk(s).stats.primitivesCooked, 1u);
+}
+
+TEST(Inputs, TextureTransformOfTheBaseColourIsHonoured)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {
+        {"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.0}}, {"scale", {2.0, 2.0}}}}}}};
+    doc["textures"] = {{{"source", 0}}};
+    doc["images"] = {{{"uri", "height.png"}}};
+    doc["extensionsUsed"] = {"KHR_texture_transform"};
+    std::ofstream(s.input) << doc.dump();
+    cookOk(s);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    const Json& ext = a.doc["materials"][0]["extensions"][format::kExtensionName];
+    EXPECT_EQ(ext["uvTransform"]["scale"][0], 2.0);
+    EXPECT_EQ(ext["uvTransform"]["offset"][0], 0.5);
+    // The GLB carries the external image inside its BIN chunk now.
+    EXPECT_TRUE(a.doc["images"][0].contains("bufferView"));
+}
+
+TEST(Inputs, QuantizedMeshes)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f), ".gltf");
+    // Rewrite positions as non-normalized SHORT and UVs as normalized USHORT (KHR_mesh_quantization).
+    samples::Mesh m = samples::plane(4, 1.0f);
+    Json doc = Json::parse(std::ifstream(s.input));
+    std::vector<int16_t> pos;
+    std::vector<uint16_t> uv;
+    for (auto& p : m.positions) pos.insert(pos.end(), {int16_t(p.x * 100), int16_t(p.y * 100), int16_t(p.z * 100), 0});
+    for (auto& t : m.uvs) uv.insert(uv.end(), {uint16_t(t.x * 65535), uint16_t(t.y * 65535)});
+    std::vector<uint8_t> bin = readBytes(dir.file("in.bin"));
+    size_t posAt = bin.size();
+    bin.insert(bin.end(), reinterpret_cast<uint8_t*>(pos.data()), reinterpret_cast<uint8_t*>(pos.data() + pos.size()));
+    size_t uvAt = bin.size();
+    bin.insert(bin.end(), reinterpret_cast<uint8_t*>(uv.data()), reinterpret_cast<uint8_t*>(uv.data() + uv.size()));
+    writeBytes(dir.file("in.bin"), bin);
+    doc["buffers"][0]["byteLength"] = bin.size();
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", posAt}, {"byteLength", pos.size() * 2}, {"byteStride", 8}});
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", uvAt}, {"byteLength", uv.size() * 2}});
+    doc["accessors"][0] = {{"bufferView", 4}, {"componentType", 5122}, {"count", m.positions.size()}, {"type", "VEC3"},
+                           {"min", {-100, 0, -100}}, {"max", {100, 0, 100}}};
+    doc["accessors"][2] = {{"bufferView", 5}, {"componentType", 5123}, {"normalized", true}, {"count", m.uvs.size()}, {"type", "VEC2"}};
+    doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    std::ofstream(s.input) << doc.dump();
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.prisms, 32u);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    cook::Geometry g = cook::loadGeometry(a, 0, 0, 0);
+    EXPECT_EQ(g.positions[0], glm::vec3(-100, 0, -100));
+    EXPECT_NEAR(g.uvs.back().x, 1.0f, 1e-4f);
+    EXPECT_EQ(a.doc["extensionsRequired"][0], "KHR_mesh_quantization");
+}
+
+// Encodes the sample as a KHR_draco_mesh_compression primitive.
+void writeDracoInput(const samples::Mesh& m, const std::string& path)
+{
+    draco::TriangleSoupMeshBuilder builder;
+    const int faces = int(m.indices.size() / 3);
+    builder.Start(faces);
+    int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
+    int nrm = builder.AddAttribute(draco::GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32);
+    int tex = builder.AddAttribute(draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32);
+    for (int f = 0; f < faces; ++f) {
+        uint32_t i0 = m.indices[size_t(f) * 3], i1 = m.indices[size_t(f) * 3 + 1], i2 = m.indices[size_t(f) * 3 + 2];
+        draco::FaceIndex fi(f);
+        builder.SetAttributeValuesForFace(pos, fi, &m.positions[i0], &m.positions[i1], &m.positions[i2]);
+        builder.SetAttributeValuesForFace(nrm, fi, &m.normals[i0], &m.normals[i1], &m.normals[i2]);
+        builder.SetAttributeValuesForFace(tex, fi, &m.uvs[i0], &m.uvs[i1], &m.uvs[i2]);
+    }
+    std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
+    draco::Encoder encoder;
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 14);
+    draco::EncoderBuffer buffer;
+    ASSERT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &buffer).ok());
+    cook::Asset asset;
+    asset.buffers.push_back(std::vector<uint8_t>(buffer.data(), buffer.data() + buffer.size()));
+    size_t points = mesh->num_points();
+    auto attrId = [&](int a) { return mesh->attribute(a)->unique_id(); };
+    asset.doc = {{"asset", {{"version", "2.0"}}},
+                 {"scenes", {{{"nodes", {0}}}}},
+                 {"nodes", {{{"mesh", 0}}}},
+                 {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3},
+                                               {"extensions", {{"KHR_draco_mesh_compression", {{"bufferView", 0},
+                                                 {"attributes", {{"POSITION", attrId(pos)}, {"NORMAL", attrId(nrm)}, {"TEXCOORD_0", attrId(tex)}}}}}}}}}}}}},
+                 {"accessors", {{{"componentType", 5126}, {"count", points}, {"type", "VEC3"}, {"min", {-1, -1, -1}}, {"max", {1, 1, 1}}},
+                                {{"componentType", 5126}, {"count", points}, {"type", "VEC3"}},
+                                {{"componentType", 5126}, {"count", points}, {"type", "VEC2"}},
+                                {{"componentType", 5125}, {"count", faces * 3}, {"type", "SCALAR"}}}},
+                 {"bufferViews", {{{"buffer", 0}, {"byteLength", buffer.size()}}}},
+                 {"extensionsUsed", {"KHR_draco_mesh_compression"}},
+                 {"extensionsRequired", {"KHR_draco_mesh_compression"}}};
+    cook::writeAsset(asset, path);
+}
+
+TEST(Inputs, DracoCompressedMeshes)
+{
+    test::TempDir dir;
+    samples::Mesh m = samples::uvSphere(25, 11, 1.0f);
+    cook::Settings s = sampleInput(dir, m);
+    writeDracoInput(m, dir.file("draco.glb"));
+    s.input = dir.file("draco.glb");
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.prisms, 500u);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    EXPECT_TRUE(a.doc["meshes"][0]["primitives"][0]["extensions"].contains("KHR_draco_mesh_compression"));
+    cook::Geometry g = cook::loadGeometry(a, 0, 0, 0);
+    EXPECT_EQ(g.indices.size(), 1500u);
+    const Json& ext = primitiveExt(a);
+    EXPECT_EQ(a.doc["accessors"][ext["extrusion"].get<size_t>()]["count"], g.positions.size());
+}
+
+TEST(Outputs, DepfileAndReport)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f));
+    s.depfilePath = dir.file("out.d");
+    s.reportPath = dir.file("report.json");
+    cookOk(s);
+    std::string dep((std::istreambuf_iterator<char>(std::ifstream(s.depfilePath).rdbuf())), {});
+    EXPECT_EQ(dep.rfind(s.output + ":", 0), 0u) << dep;
+    EXPECT_NE(dep.find("height.png"), std::string::npos);
+    EXPECT_NE(dep.find("in.glb"), std::string::npos);
+    Json report = Json::parse(std::ifstream(s.reportPath));
+    EXPECT_EQ(report["prisms"], 32);
+    EXPECT_EQ(report["bytesPrismStreams"], 32 * format::kBytesPerPrism);
+    EXPECT_TRUE(report["secondsPerStage"].contains("shell"));
+}
+
+TEST(Outputs, RefusesToCookTwice)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f));
+    cookOk(s);
+    s.input = s.output;
+    s.output = dir.file("again.glb");
+    expectFailsCleanly(s, cook::Status::Unsupported, "already cooked");
+}
+
+}  // namespace

@@ -1,0 +1,296 @@
+// The prism shell: welded directions, symmetric neighbour links, closed shells on a cube with
+// hard normals and a sphere with a UV seam (also checked with OpenMesh), flat triangles, and the
+// slab diagonal's outside property with both sides of every edge agreeing.
+#include <gtest/gtest.h>
+
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+
+#include <ppom/format.h>
+
+#include "../shaders/core/ppom_core.h"
+#include "sample.h"
+#include "test_util.h"
+
+using namespace ppom;
+namespace fmt = ppom::format;
+
+namespace {
+
+cook::Geometry geometryOf(const samples::Mesh& m)
+{
+    return {m.positions, m.normals, m.uvs, m.indices};
+}
+
+struct Shape {
+    const char* name;
+    samples::Mesh mesh;
+    bool closed;
+};
+
+std::vector<Shape> shapes()
+{
+    return {{"sphere", samples::uvSphere(25, 11, 1.0f), true},
+            {"cube", samples::cube(1.0f), true},
+            {"cylinder", samples::cylinder(70, 50, 0.5f, 2.0f), false},
+            {"plane", samples::plane(8, 1.0f), false}};
+}
+
+cook::Shell shellOf(const cook::Geometry& g, const cook::MipLevel& level, double scale = 0.1, double offset = 0.0)
+{
+    cook::ShellParams params;
+    params.level0 = &level;
+    params.valueScale = scale;
+    params.valueOffset = offset;
+    params.flatTolerance = 0.0;
+    params.threads = 2;
+    std::vector<std::string> warnings;
+    return cook::buildShell(g, params, "test", warnings);
+}
+
+TEST(Weld, SplitVerticesShareOneUnitDirection)
+{
+    for (const Shape& s : shapes()) {
+        cook::Geometry g = geometryOf(s.mesh);
+        cook::Weld weld = cook::weldDirections(g);
+        for (size_t a = 0; a < g.positions.size(); ++a) {
+            EXPECT_NEAR(glm::length(weld.directions[a]), 1.0f, 1e-5f) << s.name;
+            for (size_t b = a + 1; b < g.positions.size(); ++b)
+                if (g.positions[a] == g.positions[b]) {
+                    ASSERT_EQ(weld.directions[a], weld.directions[b]) << s.name;
+                }
+        }
+        EXPECT_EQ(weld.zeroDirections, 0u);
+    }
+}
+
+TEST(Weld, CubeCornersExtrudeAlongTheDiagonal)
+{
+    cook::Geometry g = geometryOf(samples::cube(1.0f));
+    cook::Weld weld = cook::weldDirections(g);
+    for (size_t v = 0; v < g.positions.size(); ++v)
+        EXPECT_LT(glm::length(weld.directions[v] - glm::normalize(g.positions[v])), 1e-6f);
+}
+
+TEST(Weld, MissingNormalsAreComputedFromFaces)
+{
+    cook::Geometry g = geometryOf(samples::uvSphere(25, 11, 1.0f));
+    g.normals.clear();
+    cook::Weld weld = cook::weldDirections(g);
+    for (size_t v = 0; v < g.positions.size(); ++v) EXPECT_GT(glm::dot(weld.directions[v], g.positions[v]), 0.97f);
+}
+
+TEST(Neighbors, LinksAreSymmetricAndClosedShellsHaveNoBoundary)
+{
+    cook::MipLevel level = test::randomLevel(32, 32, 7);
+    for (const Shape& s : shapes()) {
+        cook::Shell shell = shellOf(geometryOf(s.mesh), level);
+        ASSERT_EQ(shell.prismTriangles.size(), s.mesh.indices.size() / 3) << s.name;
+        size_t boundary = 0;
+        for (size_t p = 0; p < shell.prismTriangles.size(); ++p)
+            for (uint32_t k = 0; k < 3; ++k) {
+                uint32_t link = shell.neighbors[p * 3 + k];
+                if (!fmt::isNeighborLink(link)) {
+                    ++boundary;
+                    EXPECT_NE(link, fmt::kNeighborNonManifold) << s.name;
+                    continue;
+                }
+                uint32_t back = shell.neighbors[fmt::neighborPrism(link) * 3 + fmt::neighborEdge(link)];
+                ASSERT_EQ(back, fmt::packNeighbor(uint32_t(p), k)) << s.name << " prism " << p << " edge " << k;
+            }
+        if (s.closed) {
+            EXPECT_EQ(boundary, 0u) << s.name << " shell is not closed";
+        } else {
+            EXPECT_GT(boundary, 0u) << s.name;
+        }
+    }
+}
+
+// Independent check of closure: OpenMesh built over the welded positions has no boundary.
+TEST(Neighbors, OpenMeshAgreesTheWeldedShellIsClosed)
+{
+    using Mesh = OpenMesh::PolyMesh_ArrayKernelT<>;
+    for (const Shape& s : shapes()) {
+        if (!s.closed) continue;
+        cook::Geometry g = geometryOf(s.mesh);
+        cook::Weld weld = cook::weldDirections(g);
+        Mesh mesh;
+        std::vector<Mesh::VertexHandle> handles(weld.positionCount);
+        std::vector<bool> made(weld.positionCount, false);
+        for (size_t v = 0; v < g.positions.size(); ++v) {
+            uint32_t id = weld.vertexToPosition[v];
+            if (!made[id]) handles[id] = mesh.add_vertex(Mesh::Point(g.positions[v].x, g.positions[v].y, g.positions[v].z));
+            made[id] = true;
+        }
+        for (size_t t = 0; t < g.indices.size(); t += 3) {
+            auto f = mesh.add_face(handles[weld.vertexToPosition[g.indices[t]]], handles[weld.vertexToPosition[g.indices[t + 1]]],
+                                   handles[weld.vertexToPosition[g.indices[t + 2]]]);
+            ASSERT_TRUE(f.is_valid()) << s.name << ": face " << t / 3 << " is non-manifold or flipped";
+        }
+        size_t boundaryEdges = 0;
+        for (auto e : mesh.edges()) boundaryEdges += mesh.is_boundary(e);
+        EXPECT_EQ(boundaryEdges, 0u) << s.name;
+    }
+}
+
+TEST(Neighbors, NonManifoldEdgesAreMarked)
+{
+    // Three triangles on one edge (a fin).
+    cook::Geometry g;
+    g.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+    g.normals.assign(5, glm::vec3(0, 0, 1));
+    g.uvs.assign(5, glm::vec2(0.5f));
+    g.uvs[1] = {0.6f, 0.5f};
+    g.indices = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+    cook::Weld weld = cook::weldDirections(g);
+    auto adjacency = cook::triangleAdjacency(g, weld);
+    EXPECT_EQ(adjacency[0], fmt::kNeighborNonManifold);
+    EXPECT_EQ(adjacency[3], fmt::kNeighborNonManifold);
+    EXPECT_EQ(adjacency[6], fmt::kNeighborNonManifold);
+}
+
+TEST(Flat, UndisplacedTrianglesGetNoPrismAndLinksToThemAreMarked)
+{
+    // Left half of the map at zero, right half displaced: the plane's left triangles are flat.
+    cook::MipLevel level{64, 64, std::vector<uint16_t>(64 * 64, 0)};
+    for (int y = 0; y < 64; ++y)
+        for (int x = 40; x < 64; ++x) level.texels[size_t(y * 64 + x)] = 30000;
+    samples::Mesh plane = samples::plane(8, 1.0f);
+    cook::ShellParams params;
+    params.level0 = &level;
+    params.wrapS = params.wrapT = cook::Wrap::Clamp;
+    params.valueScale = 0.1;
+    params.threads = 1;
+    std::vector<std::string> warnings;
+    cook::Shell shell = cook::buildShell(geometryOf(plane), params, "test", warnings);
+    EXPECT_GT(shell.flatTriangles, 0u);
+    EXPECT_EQ(shell.flatTriangles + shell.prismTriangles.size(), plane.indices.size() / 3);
+    size_t flatLinks = 0;
+    for (uint32_t link : shell.neighbors) flatLinks += link == fmt::kNeighborFlat;
+    EXPECT_GT(flatLinks, 0u);
+    // Every prism reaches the displaced half.
+    for (const auto& b : shell.bounds) EXPECT_GT(b.hi, 0);
+}
+
+TEST(Flat, AConstantNonZeroHeightIsStillAPrism)
+{
+    cook::MipLevel level{4, 4, std::vector<uint16_t>(16, 20000)};
+    cook::Shell shell = shellOf(geometryOf(samples::plane(2, 1.0f)), level, 0.1, 0.0);
+    EXPECT_EQ(shell.flatTriangles, 0u);
+    EXPECT_EQ(shell.prismTriangles.size(), 8u);
+}
+
+TEST(Degenerate, RejectedUnlessSkipped)
+{
+    cook::Geometry g = geometryOf(samples::plane(2, 1.0f));
+    g.indices.insert(g.indices.end(), {0, 0, 1});
+    cook::MipLevel level = test::randomLevel(8, 8, 1);
+    EXPECT_THROW(shellOf(g, level), cook::CookError);
+    cook::ShellParams params;
+    params.level0 = &level;
+    params.valueScale = 1.0;
+    params.skipDegenerate = true;
+    std::vector<std::string> warnings;
+    cook::Shell shell = cook::buildShell(g, params, "test", warnings);
+    EXPECT_EQ(shell.degenerateTriangles, 1u);
+    EXPECT_EQ(shell.prismTriangles.size(), 8u);
+    EXPECT_FALSE(warnings.empty());
+}
+
+// ---- slab diagonals ---------------------------------------------------------------------------
+
+struct Slab {
+    glm::dvec3 a0, b0, a1, b1;  // bottom/top corners over base edge a -> b
+};
+
+// Largest distance by which the bilinear patch pokes out through the two hull triangles of the
+// chosen split (positive = the patch is outside the hull, i.e. the hull does not contain it).
+double worstProtrusion(const Slab& s, bool splitA0B1)
+{
+    glm::dvec3 tri[2][3];
+    if (splitA0B1) {
+        tri[0][0] = s.a0, tri[0][1] = s.b0, tri[0][2] = s.b1;
+        tri[1][0] = s.a0, tri[1][1] = s.b1, tri[1][2] = s.a1;
+    } else {
+        tri[0][0] = s.a0, tri[0][1] = s.b0, tri[0][2] = s.a1;
+        tri[1][0] = s.b0, tri[1][1] = s.b1, tri[1][2] = s.a1;
+    }
+    // Triangles wound like the quad a0 -> b0 -> b1 -> a1, whose normal points out of a prism with
+    // a counter-clockwise base: the hull's own orientation decides what "outside" is.
+    double worst = -INFINITY;
+    for (auto& t : tri) {
+        glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+        if (glm::length(n) < 1e-14) continue;
+        n = glm::normalize(n);
+        for (int i = 0; i <= 8; ++i)
+            for (int j = 0; j <= 8; ++j) {
+                double u = i / 8.0, v = j / 8.0;
+                glm::dvec3 p = (1 - v) * ((1 - u) * s.a0 + u * s.b0) + v * ((1 - u) * s.a1 + u * s.b1);
+                worst = std::max(worst, glm::dot(p - t[0], n));
+            }
+    }
+    return worst;
+}
+
+TEST(Diagonals, HullTrianglesBoundEverySlabFromOutsideAndBothSidesAgree)
+{
+    // Twisted directions on a bumpy mesh: a sphere whose normals are perturbed.
+    samples::Mesh m = samples::uvSphere(25, 11, 1.0f);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> jitter(-0.4f, 0.4f);
+    for (auto& n : m.normals) n = glm::normalize(n + glm::vec3(jitter(rng), jitter(rng), jitter(rng)));
+    cook::Geometry g = geometryOf(m);
+    cook::MipLevel level = test::randomLevel(32, 32, 9);
+    cook::Shell shell = shellOf(g, level, 0.3, -0.1);
+    size_t twisted = 0, wrongWouldPoke = 0;
+    for (size_t p = 0; p < shell.prismTriangles.size(); ++p) {
+        uint32_t t = shell.prismTriangles[p];
+        double lo = 0.3 * shell.bounds[p].lo / 65535.0 - 0.1, hi = 0.3 * shell.bounds[p].hi / 65535.0 - 0.1;
+        for (int k = 0; k < 3; ++k) {
+            uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
+            glm::dvec3 a(g.positions[ia]), b(g.positions[ib]);
+            glm::dvec3 na(shell.extrusion[ia]), nb(shell.extrusion[ib]);
+            Slab s{a + lo * na, b + lo * nb, a + hi * na, b + hi * nb};
+            bool split = (shell.diagonals[p] >> k) & 1;
+            double scale = glm::length(b - a);
+            EXPECT_LE(worstProtrusion(s, split), 1e-6 * scale) << "prism " << p << " slab " << k;
+            if (worstProtrusion(s, !split) > 1e-4 * scale) ++wrongWouldPoke;
+            float twist = core::slabTwist(g.positions[ia], g.positions[ib], shell.extrusion[ia], shell.extrusion[ib]);
+            twisted += twist != 0.0f;
+            // The neighbour evaluates the same twist bit for bit.
+            uint32_t link = shell.neighbors[p * 3 + size_t(k)];
+            if (fmt::isNeighborLink(link)) {
+                uint32_t q = fmt::neighborPrism(link), kq = fmt::neighborEdge(link);
+                uint32_t tq = shell.prismTriangles[q];
+                uint32_t qa = g.indices[tq * 3 + kq], qb = g.indices[tq * 3 + (kq + 1) % 3];
+                float other = core::slabTwist(g.positions[qa], g.positions[qb], shell.extrusion[qa], shell.extrusion[qb]);
+                ASSERT_EQ(std::memcmp(&twist, &other, 4), 0) << "prism " << p << " edge " << k;
+                // Each side takes the split that is outward for itself: opposite diagonals.
+                bool otherSplit = (shell.diagonals[q] >> kq) & 1;
+                if (twist != 0.0f) {
+                    EXPECT_EQ(split, otherSplit) << "same bit = opposite diagonal in space";
+                }
+            }
+        }
+    }
+    EXPECT_GT(twisted, 100u);
+    EXPECT_GT(wrongWouldPoke, 100u) << "the test must be able to tell the two splits apart";
+}
+
+TEST(Diagonals, PlanarSlabsOfASphereWithRadialNormals)
+{
+    // Radial directions make every slab planar: the twist is zero up to rounding and either split
+    // lies in the plane, so nothing may poke out.
+    samples::Mesh m = samples::uvSphere(25, 11, 1.0f);
+    cook::Geometry g = geometryOf(m);
+    cook::MipLevel level = test::randomLevel(16, 16, 2);
+    cook::Shell shell = shellOf(g, level, 0.2, -0.1);
+    for (size_t p = 0; p < shell.prismTriangles.size(); ++p)
+        for (int k = 0; k < 3; ++k) {
+            uint32_t t = shell.prismTriangles[p];
+            uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
+            float twist = core::slabTwist(g.positions[ia], g.positions[ib], shell.extrusion[ia], shell.extrusion[ib]);
+            EXPECT_LT(std::abs(twist), 1e-5f);
+        }
+}
+
+}  // namespace
