@@ -152,6 +152,7 @@ class Checker:
         self.errors = []
         self.objects = 0
         self.buffers = {}
+        self.root_present = False
 
     def error(self, where, message):
         self.errors.append((where, message))
@@ -220,6 +221,7 @@ class Checker:
     def check_root(self):
         root_ext = self.doc.get("extensions", {}).get(EXT) if isinstance(self.doc.get("extensions"), dict) else None
         where = pointer("extensions", EXT)
+        self.root_present = root_ext is not None
         if root_ext is None:
             return None
         if not self.validate(root_ext, ROOT_SCHEMA, where):
@@ -302,9 +304,7 @@ class Checker:
             where = pointer("materials", i, "extensions", EXT)
             if not self.validate(ext, MATERIAL_SCHEMA, where):
                 continue
-            if root_ext is None:
-                self.error(where, "material uses the extension but the root has no extensions/" + EXT)
-            elif ext["heightMap"] >= len(root_ext["heightMaps"]):
+            if root_ext is not None and ext["heightMap"] >= len(root_ext["heightMaps"]):
                 self.error(where + "/heightMap", f"height map {ext['heightMap']} out of range ({len(root_ext['heightMaps'])} height maps)")
         return extended
 
@@ -318,7 +318,7 @@ class Checker:
         return accessors[index]
 
     def check_stream(self, name, index, where):
-        """Checks one extension accessor's declaration; returns its count or None."""
+        """Checks one extension accessor's declaration; returns (count, readable with --data) or None."""
         accessor = self.accessor_for(index, where, name)
         if accessor is None:
             return None
@@ -341,7 +341,7 @@ class Checker:
         view_index = accessor.get("bufferView")
         if not is_index(view_index) or view_index >= len(views) or not isinstance(views[view_index], dict):
             self.error(where, f"accessor {index}: bufferView {view_index} missing or out of range ({len(views)} bufferViews)")
-            return count
+            return count, False
         view = views[view_index]
         if ok:
             element = TYPE_COMPONENTS[want_type] * COMPONENT_SIZE[want_component]
@@ -351,7 +351,7 @@ class Checker:
             need = accessor.get("byteOffset", 0) + count * element
             if need > view.get("byteLength", 0):
                 self.error(where, f"accessor {index} needs {need} bytes, bufferView {view_index} has {view.get('byteLength')}")
-            elif self.check_data:
+            else:
                 return count, True
         return count, False
 
@@ -368,8 +368,6 @@ class Checker:
                 where = base + pointer("extensions", EXT)
                 if not self.validate(ext, PRIMITIVE_SCHEMA, where):
                     continue
-                if root_ext is None:
-                    self.error(where, "primitive uses the extension but the root has no extensions/" + EXT)
                 if primitive.get("mode", 4) != 4:
                     self.error(base + "/mode", f"mode {primitive.get('mode')}; a prism shell needs TRIANGLES (4)")
                 material_ext = None
@@ -399,20 +397,16 @@ class Checker:
                 if len(set(prism_counts.values())) > 1:
                     self.error(where, "per-prism streams differ in count: " +
                                ", ".join(f"{n} {c}" for n, c in prism_counts.items()))
-                triangles = self.triangle_count(primitive, positions)
+                triangles = self.triangle_count(primitive, positions, base)
                 prisms = prism_counts.get("prismTriangles")
                 if triangles is not None and prisms is not None and prisms > triangles:
                     self.error(where + "/prismTriangles", f"{prisms} prisms but the primitive has {triangles} triangles")
                 if self.check_data and len(prism_counts) == 4 and len(set(prism_counts.values())) == 1 and all(readable.values()):
                     self.check_streams(ext, where, prisms, triangles)
 
-    def triangle_count(self, primitive, positions):
-        draco = primitive.get("extensions", {}).get("KHR_draco_mesh_compression")
-        if "indices" in primitive and draco is None:
-            accessor = self.accessor_for(primitive["indices"], pointer("indices"), "indices")
-            return accessor.get("count", 0) // 3 if accessor else None
-        if draco is not None and "indices" in primitive:
-            accessor = self.accessor_for(primitive["indices"], pointer("indices"), "indices")
+    def triangle_count(self, primitive, positions, base):
+        if "indices" in primitive:
+            accessor = self.accessor_for(primitive["indices"], base + "/indices", "indices")
             return accessor.get("count", 0) // 3 if accessor else None
         return positions.get("count", 0) // 3 if positions else None
 
@@ -478,7 +472,7 @@ class Checker:
                                               "so it belongs in extensionsUsed only")
         if self.objects == 0:
             self.error("/", f"no {EXT} objects in the asset")
-        elif root_ext is None and not any(w == pointer("extensions", EXT) for w, _ in self.errors):
+        elif not self.root_present:
             self.error(pointer("extensions", EXT), "missing: materials or primitives use the extension without the root object")
 
 

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Cooks the built-in sample and a .gltf variant, then runs the Khronos glTF-Validator (0 errors,
+# 0 warnings required) and the extension's JSON Schema check on every output.
+# Usage: validate_outputs.sh PPOM_COOK SOURCE_DIR
+set -eu
+cook=$1 src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$cook" -o "$work"
+"$cook" -i "$work/sphere.source.glb" -o "$work/sphere.gltf" --height "$work/bricks.png" --height-scale 0.1 --height-offset -0.05
+"$cook" -i "$work/cylinder.source.glb" -o "$work/cylinder-embedded.gltf" --embed --height "$work/thin.png" --height-scale 0.05
+files=("$work/sphere.glb" "$work/cylinder.glb" "$work/sphere.gltf" "$work/cylinder-embedded.gltf")
+node "$src/scripts/validate-gltf.mjs" "${files[@]}"
+if [ -f "$src/scripts/check-extension-schema.py" ]; then
+  python3 "$src/scripts/check-extension-schema.py" "${files[@]}"
+fi
