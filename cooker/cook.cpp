@@ -166,7 +166,9 @@ void cookInto(const Settings& settings, CookResult& result)
         asset.dependencies.push_back(heightPaths[i]);
     }
     timer.lap("height decode");
-    for (auto& map : maps) map.levels = buildMaxMip(map.image, settings.wrapS, settings.wrapT, threads);
+    for (auto& map : maps)
+        map.levels = buildMaxMip({map.image.width, map.image.height, std::move(map.image.texels)}, settings.wrapS,
+                                 settings.wrapT, threads);
     timer.lap("max-mip");
 
     // Shell stage: every primitive with a height map, before the writer takes the buffers.

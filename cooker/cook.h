@@ -101,12 +101,12 @@ struct MipLevel {
     std::vector<uint16_t> texels;
 };
 
-// Max-mip chain down to 1x1. Level 0 is the image. A texel of level k >= 1 is at least every
+// Max-mip chain down to 1x1. Level 0 is the image (moved in: no copy of the largest level). A texel of level k >= 1 is at least every
 // texel of level k-1 it covers and every bilinear sample of level 0 inside its footprint.
 // Texel index i wrapped into [0, n) the way the GPU sampler does for that wrap mode.
 int wrapTexel(int i, int n, Wrap wrap);
 
-std::vector<MipLevel> buildMaxMip(const HeightImage& image, Wrap wrapS, Wrap wrapT, int threads);
+std::vector<MipLevel> buildMaxMip(MipLevel level0, Wrap wrapS, Wrap wrapT, int threads);
 
 // ---- shell --------------------------------------------------------------------------------------
 

@@ -113,7 +113,7 @@ Span coveredSpan(int i, int fine, int coarse, bool dilate)
     return {first, last};
 }
 
-// One separable max-reduction step: rows first, then columns.
+// One max-reduction step from `fine` to the next level.
 MipLevel reduceMax(const MipLevel& fine, Wrap wrapS, Wrap wrapT, bool dilate, int threads)
 {
     MipLevel coarse;
@@ -123,34 +123,44 @@ MipLevel reduceMax(const MipLevel& fine, Wrap wrapS, Wrap wrapT, bool dilate, in
     for (int x = 0; x < coarse.width; ++x) columnSpans[size_t(x)] = coveredSpan(x, fine.width, coarse.width, dilate);
     for (int y = 0; y < coarse.height; ++y) rowSpans[size_t(y)] = coveredSpan(y, fine.height, coarse.height, dilate);
 
-    // Horizontal pass over every fine row.
-    std::vector<uint16_t> rowMax(size_t(coarse.width) * size_t(fine.height));
-    parallelFor(size_t(fine.height), threads, [&](size_t begin, size_t end) {
+    // Per coarse row: the max of the fine rows it covers (vertical, vectorised over x), then the
+    // max across the columns each coarse texel covers. No full-size intermediate: memory traffic
+    // is one read of the fine level and one write of the coarse one. Even widths away from the
+    // borders use a pairwise max the compiler vectorises; borders and odd sizes take the general
+    // path through the wrap mode.
+    coarse.texels.resize(size_t(coarse.width) * size_t(coarse.height));
+    const bool evenWidth = fine.width == 2 * coarse.width;
+    parallelFor(size_t(coarse.height), threads, [&](size_t begin, size_t end) {
+        std::vector<uint16_t> column(size_t(fine.width)), pairMax(size_t(fine.width));
         for (size_t y = begin; y < end; ++y) {
-            const uint16_t* row = fine.texels.data() + y * size_t(fine.width);
-            uint16_t* out = rowMax.data() + y * size_t(coarse.width);
+            Span rows = rowSpans[y];
+            const uint16_t* first = fine.texels.data() + size_t(wrapIndex(rows.first, fine.height, wrapT)) * size_t(fine.width);
+            std::copy(first, first + fine.width, column.begin());
+            for (int j = rows.first + 1; j <= rows.last; ++j) {
+                const uint16_t* in = fine.texels.data() + size_t(wrapIndex(j, fine.height, wrapT)) * size_t(fine.width);
+                for (int x = 0; x < fine.width; ++x) column[size_t(x)] = std::max(column[size_t(x)], in[x]);
+            }
+            uint16_t* out = coarse.texels.data() + y * size_t(coarse.width);
+            int interiorBegin = coarse.width, interiorEnd = coarse.width;
+            if (evenWidth) {
+                // pairMax[x] = max(column[x], column[x+1]); coarse x covers [2x, 2x+1], dilated [2x-1, 2x+2].
+                for (int x = 0; x + 1 < fine.width; ++x) pairMax[size_t(x)] = std::max(column[size_t(x)], column[size_t(x) + 1]);
+                interiorBegin = dilate ? 1 : 0;
+                interiorEnd = dilate ? coarse.width - 1 : coarse.width;
+                if (dilate) {
+                    for (int x = interiorBegin; x < interiorEnd; ++x)
+                        out[x] = std::max(pairMax[size_t(2 * x - 1)], pairMax[size_t(2 * x + 1)]);
+                } else {
+                    for (int x = 0; x < coarse.width; ++x) out[x] = pairMax[size_t(2 * x)];
+                }
+            }
             for (int x = 0; x < coarse.width; ++x) {
+                if (x == interiorBegin) x = interiorEnd;
+                if (x >= coarse.width) break;
                 Span s = columnSpans[size_t(x)];
                 uint16_t m = 0;
-                if (s.first >= 0 && s.last < fine.width) {
-                    for (int i = s.first; i <= s.last; ++i) m = std::max(m, row[i]);
-                } else {
-                    for (int i = s.first; i <= s.last; ++i) m = std::max(m, row[wrapIndex(i, fine.width, wrapS)]);
-                }
+                for (int i = s.first; i <= s.last; ++i) m = std::max(m, column[size_t(wrapIndex(i, fine.width, wrapS))]);
                 out[x] = m;
-            }
-        }
-    });
-    // Vertical pass.
-    coarse.texels.resize(size_t(coarse.width) * size_t(coarse.height));
-    parallelFor(size_t(coarse.height), threads, [&](size_t begin, size_t end) {
-        for (size_t y = begin; y < end; ++y) {
-            uint16_t* out = coarse.texels.data() + y * size_t(coarse.width);
-            std::fill(out, out + coarse.width, uint16_t(0));
-            Span s = rowSpans[y];
-            for (int j = s.first; j <= s.last; ++j) {
-                const uint16_t* in = rowMax.data() + size_t(wrapIndex(j, fine.height, wrapT)) * size_t(coarse.width);
-                for (int x = 0; x < coarse.width; ++x) out[x] = std::max(out[x], in[x]);
             }
         }
     });
@@ -161,12 +171,10 @@ MipLevel reduceMax(const MipLevel& fine, Wrap wrapS, Wrap wrapT, bool dilate, in
 
 int wrapTexel(int i, int n, Wrap wrap) { return wrapIndex(i, n, wrap); }
 
-std::vector<MipLevel> buildMaxMip(const HeightImage& image, Wrap wrapS, Wrap wrapT, int threads)
+std::vector<MipLevel> buildMaxMip(MipLevel level0, Wrap wrapS, Wrap wrapT, int threads)
 {
-    std::vector<MipLevel> levels(1);
-    levels[0].width = image.width;
-    levels[0].height = image.height;
-    levels[0].texels = image.texels;
+    std::vector<MipLevel> levels;
+    levels.push_back(std::move(level0));
     while (levels.back().width > 1 || levels.back().height > 1)
         levels.push_back(reduceMax(levels.back(), wrapS, wrapT, levels.size() == 1, threads));
     return levels;

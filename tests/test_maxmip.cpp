@@ -18,7 +18,7 @@ class MaxMip : public ::testing::TestWithParam<Case> {};
 TEST_P(MaxMip, ChainHalvesDownToOneTexel)
 {
     Case c = GetParam();
-    auto levels = cook::buildMaxMip(test::imageOf(test::randomLevel(c.width, c.height, 1)), c.wrapS, c.wrapT, 2);
+    auto levels = cook::buildMaxMip(test::randomLevel(c.width, c.height, 1), c.wrapS, c.wrapT, 2);
     for (size_t k = 1; k < levels.size(); ++k) {
         EXPECT_EQ(levels[k].width, std::max(1, levels[k - 1].width / 2));
         EXPECT_EQ(levels[k].height, std::max(1, levels[k - 1].height / 2));
@@ -33,7 +33,7 @@ TEST_P(MaxMip, ChainHalvesDownToOneTexel)
 TEST_P(MaxMip, EveryTexelBoundsTheFinerTexelsItCovers)
 {
     Case c = GetParam();
-    auto levels = cook::buildMaxMip(test::imageOf(test::randomLevel(c.width, c.height, 2)), c.wrapS, c.wrapT, 2);
+    auto levels = cook::buildMaxMip(test::randomLevel(c.width, c.height, 2), c.wrapS, c.wrapT, 2);
     for (size_t k = 1; k < levels.size(); ++k) {
         const auto& fine = levels[k - 1];
         const auto& coarse = levels[k];
@@ -53,7 +53,7 @@ TEST_P(MaxMip, EveryTexelBoundsTheFinerTexelsItCovers)
 TEST_P(MaxMip, EveryTexelBoundsBilinearSamplesOfLevelZeroInItsFootprint)
 {
     Case c = GetParam();
-    auto levels = cook::buildMaxMip(test::imageOf(test::randomLevel(c.width, c.height, 3)), c.wrapS, c.wrapT, 2);
+    auto levels = cook::buildMaxMip(test::randomLevel(c.width, c.height, 3), c.wrapS, c.wrapT, 2);
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     size_t samples = 0;
@@ -76,7 +76,7 @@ TEST_P(MaxMip, EveryTexelBoundsBilinearSamplesOfLevelZeroInItsFootprint)
 
 TEST(MaxMipDeterminism, SameOutputForAnyThreadCount)
 {
-    auto image = test::imageOf(test::randomLevel(301, 517, 5));
+    auto image = test::randomLevel(302, 518, 5);  // even sizes take the vectorised path
     auto one = cook::buildMaxMip(image, Wrap::Repeat, Wrap::Mirror, 1);
     auto many = cook::buildMaxMip(image, Wrap::Repeat, Wrap::Mirror, 7);
     ASSERT_EQ(one.size(), many.size());
