@@ -1,6 +1,6 @@
 # The cooker as a library of stages (tests link it) plus a thin CLI.
 add_library(ppom_cooker STATIC
-  tinygltf_impl.cpp load.cpp geometry.cpp heightmap.cpp bounds.cpp shell.cpp write.cpp cook.cpp report.cpp util.cpp sample.cpp)
+  tinygltf_impl.cpp load.cpp geometry.cpp heightmap.cpp bounds.cpp shell.cpp write.cpp draco_out.cpp cook.cpp report.cpp util.cpp sample.cpp)
 add_library(ppom::cooker ALIAS ppom_cooker)
 target_include_directories(ppom_cooker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppom_cooker

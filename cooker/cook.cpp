@@ -7,6 +7,7 @@
 
 #include <ppom/format.h>
 
+#include "draco_out.h"
 #include "progress.h"
 #include "report.h"
 #include "write.h"
@@ -228,8 +229,15 @@ void cookInto(const Settings& settings, CookResult& result)
     timer.lap("shell");
     if (stats.primitivesCooked == 0) result.warnings.push_back(settings.input + ": no primitive got a prism shell");
 
+    std::vector<DracoPrimitive> draco;
+    if (settings.dracoOutput) {
+        draco = encodeDraco(asset, result.warnings);
+        timer.lap("draco");
+    }
+
     // Write stage: the extension objects and streams, appended to the input's content.
     OutputBuilder out(asset, settings.output);
+    applyDraco(out, draco);
     Json rootExt = {{format::key::kVersion, format::kFormatVersion}, {format::key::kHeightMaps, Json::array()}};
     std::map<size_t, Json> materialExts;  // material index -> its extension object
     int defaultMaterial = -1;             // created for primitives without a material

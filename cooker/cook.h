@@ -40,6 +40,7 @@ struct Settings {
     double flatTolerance = -1.0;     // glTF units; < 0: half a step of the source map's bit depth
     bool skipDegenerate = false;     // degenerate triangles: warning and no prism instead of an error
     bool embedBuffers = false;       // .gltf output: data URIs instead of a .bin file
+    bool dracoOutput = false;        // compress the base meshes with KHR_draco_mesh_compression
     bool allowExternalUris = false;  // let input URIs leave the input's folder
     uint64_t memoryBudget = 4ull << 30;  // bytes; inputs declaring more are refused before allocating
     int threads = 0;                     // 0: hardware concurrency
@@ -79,6 +80,10 @@ struct Geometry {
 };
 
 Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord);
+
+// Any accessor as doubles (normalized integers decoded, sparse applied), bounds-checked.
+int accessorComponents(const Asset& asset, int64_t accessor);
+std::vector<double> readAccessorValues(const Asset& asset, int64_t accessor, int components);
 
 // ---- height maps --------------------------------------------------------------------------------
 

@@ -211,6 +211,19 @@ Geometry decodeDraco(const Asset& asset, const Json& draco, const std::string& u
 
 }  // namespace
 
+int accessorComponents(const Asset& asset, int64_t index)
+{
+    Where where{asset.path, "accessor " + std::to_string(index)};
+    const Json& accessor = arrayEntry(asset.doc, "accessors", index, where);
+    return accessor.contains("type") && accessor["type"].is_string() ? componentCount(accessor["type"].get<std::string>()) : 0;
+}
+
+std::vector<double> readAccessorValues(const Asset& asset, int64_t index, int components)
+{
+    Where where{asset.path, "accessor " + std::to_string(index)};
+    return readAccessor(asset, index, components, asset.memoryBudget, where);
+}
+
 Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int texCoord)
 {
     Where where{asset.path, "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(primitiveIndex)};

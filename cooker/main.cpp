@@ -73,6 +73,8 @@ int main(int argc, char** argv)
                    "(default: half a step of the height map's bit depth)");
     app.add_flag("--skip-degenerate", settings.skipDegenerate, "give degenerate triangles no prism (with a warning) instead of failing");
     app.add_flag("--embed", settings.embedBuffers, ".gltf output: embed the buffer as a data URI instead of writing a .bin");
+    app.add_flag("--draco", settings.dracoOutput,
+                 "compress the base meshes with KHR_draco_mesh_compression (lossless: no quantization, so the shell stays exact)");
     app.add_flag("--allow-external-uris", settings.allowExternalUris, "allow input URIs that point outside the input's folder");
     app.add_option("--memory-budget", budgetMiB, "MiB; inputs that declare more are refused before allocating (default 4096)");
     app.add_option("-j,--threads", settings.threads, "worker threads (default: all cores; the output does not depend on it)");

@@ -175,6 +175,59 @@ void OutputBuilder::declareExtension(const char* name)
     used.push_back(name);
 }
 
+void OutputBuilder::requireExtension(const char* name)
+{
+    Json& required = asset_.doc["extensionsRequired"];
+    if (!required.is_array()) required = Json::array();
+    for (const auto& e : required)
+        if (e == name) return;
+    required.push_back(name);
+}
+
+namespace {
+void forEachBufferViewReference(Json& node, const std::function<void(Json&)>& visit)
+{
+    if (node.is_object()) {
+        for (auto& [key, value] : node.items()) {
+            if (key == "bufferView" && value.is_number_integer()) visit(value);
+            else forEachBufferViewReference(value, visit);
+        }
+    } else if (node.is_array()) {
+        for (Json& element : node) forEachBufferViewReference(element, visit);
+    }
+}
+}  // namespace
+
+void OutputBuilder::dropUnreferencedBufferViews()
+{
+    Json& doc = asset_.doc;
+    if (!doc.contains("bufferViews")) return;
+    Json& views = doc["bufferViews"];
+    std::vector<int64_t> remap(views.size(), -1);
+    forEachBufferViewReference(doc, [&](Json& v) {
+        int64_t i = v.get<int64_t>();
+        if (i >= 0 && i < int64_t(remap.size())) remap[size_t(i)] = 0;
+    });
+    Json kept = Json::array();
+    std::vector<uint8_t> bin;
+    for (size_t i = 0; i < views.size(); ++i) {
+        if (remap[i] < 0) continue;
+        Json view = views[i];
+        size_t offset = view.value("byteOffset", size_t(0)), length = view.value("byteLength", size_t(0));
+        bin.resize(alignUp(bin.size(), 16));
+        view["byteOffset"] = bin.size();
+        bin.insert(bin.end(), bin_.begin() + std::ptrdiff_t(offset), bin_.begin() + std::ptrdiff_t(offset + length));
+        remap[i] = int64_t(kept.size());
+        kept.push_back(view);
+    }
+    views = kept;
+    bin_ = std::move(bin);
+    forEachBufferViewReference(doc, [&](Json& v) {
+        int64_t i = v.get<int64_t>();
+        if (i >= 0 && i < int64_t(remap.size())) v = remap[size_t(i)];
+    });
+}
+
 std::vector<OutputFile> OutputBuilder::finish(bool embedBuffers)
 {
     Json& doc = asset_.doc;

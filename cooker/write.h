@@ -22,6 +22,11 @@ public:
     int addAccessor(const void* data, size_t count, int componentType, const char* type, size_t elementSize);
     // Lists an extension in extensionsUsed (never in extensionsRequired: the base mesh is the fallback).
     void declareExtension(const char* name);
+    // Lists an extension in extensionsRequired too (Draco output: there is no fallback data).
+    void requireExtension(const char* name);
+    // Drops bufferViews nothing refers to any more (any "bufferView" key anywhere in the JSON
+    // counts as a reference), renumbers the rest and repacks the buffer.
+    void dropUnreferencedBufferViews();
     Json& doc() { return asset_.doc; }
 
     // The files to write: the .glb, or the .gltf plus its .bin unless embedded.

@@ -8,7 +8,8 @@ PPOM_prism_shell object against schemas/PPOM_prism_shell/schema/*.schema.json (J
 2020-12), then checks what a schema cannot see: indices in range, accessor types and counts, the
 height map level chain and its bufferView sizes, the extension's place in extensionsUsed.
 --data also reads the binary streams and checks their contents (sorted prism triangles, reciprocal
-neighbour links, diagonal bits, height bounds order, unit extrusion directions, max-mip property).
+neighbour links, diagonal bits, height bounds order, unit extrusion directions, max-mip property;
+pure Python, so it takes seconds per megatexel of height map).
 
 Prints "FILE: ok (N objects)" or "FILE: K errors" followed by one "  POINTER: message" line per
 error. Exits 0 when every file is ok, 1 when any has an error, 2 on a usage error.
@@ -153,6 +154,7 @@ class Checker:
         self.objects = 0
         self.buffers = {}
         self.root_present = False
+        self.height_map_count = None  # known when the root's heightMaps is an array, valid or not
 
     def error(self, where, message):
         self.errors.append((where, message))
@@ -224,6 +226,8 @@ class Checker:
         self.root_present = root_ext is not None
         if root_ext is None:
             return None
+        if isinstance(root_ext, dict) and isinstance(root_ext.get("heightMaps"), list):
+            self.height_map_count = len(root_ext["heightMaps"])
         if not self.validate(root_ext, ROOT_SCHEMA, where):
             return None
         views = self.array("bufferViews")
@@ -294,7 +298,7 @@ class Checker:
 
     # -- materials --
 
-    def check_materials(self, root_ext):
+    def check_materials(self):
         extended = set()
         for i, material in enumerate(self.array("materials")):
             ext = material.get("extensions", {}).get(EXT) if isinstance(material, dict) and isinstance(material.get("extensions"), dict) else None
@@ -304,8 +308,8 @@ class Checker:
             where = pointer("materials", i, "extensions", EXT)
             if not self.validate(ext, MATERIAL_SCHEMA, where):
                 continue
-            if root_ext is not None and ext["heightMap"] >= len(root_ext["heightMaps"]):
-                self.error(where + "/heightMap", f"height map {ext['heightMap']} out of range ({len(root_ext['heightMaps'])} height maps)")
+            if self.height_map_count is not None and ext["heightMap"] >= self.height_map_count:
+                self.error(where + "/heightMap", f"height map {ext['heightMap']} out of range ({self.height_map_count} height maps)")
         return extended
 
     # -- primitives --
@@ -355,7 +359,7 @@ class Checker:
                 return count, True
         return count, False
 
-    def check_primitives(self, root_ext, extended_materials):
+    def check_primitives(self, extended_materials):
         materials = self.array("materials")
         for m, mesh in enumerate(self.array("meshes")):
             primitives = mesh.get("primitives", []) if isinstance(mesh, dict) else []
@@ -401,7 +405,8 @@ class Checker:
                 prisms = prism_counts.get("prismTriangles")
                 if triangles is not None and prisms is not None and prisms > triangles:
                     self.error(where + "/prismTriangles", f"{prisms} prisms but the primitive has {triangles} triangles")
-                if self.check_data and len(prism_counts) == 4 and len(set(prism_counts.values())) == 1 and all(readable.values()):
+                if self.check_data and len(prism_counts) == 4 and len(set(prism_counts.values())) == 1 and len(readable) == len(STREAMS) \
+                        and all(readable.values()):
                     self.check_streams(ext, where, prisms, triangles)
 
     def triangle_count(self, primitive, positions, base):
@@ -460,9 +465,9 @@ class Checker:
             self.error(where + "/neighbors", f"{reported} bad neighbour entries in all")
 
     def run(self):
-        root_ext = self.check_root()
-        extended = self.check_materials(root_ext)
-        self.check_primitives(root_ext, extended)
+        self.check_root()
+        extended = self.check_materials()
+        self.check_primitives(extended)
         used = self.doc.get("extensionsUsed", [])
         required = self.doc.get("extensionsRequired", [])
         if self.objects and (not isinstance(used, list) or EXT not in used):
@@ -515,7 +520,10 @@ def main():
             failed = True
             continue
         checker = Checker(path, doc, binary, validators, args.data)
-        checker.run()
+        try:
+            checker.run()
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
+            checker.error("/", f"malformed glTF, checking stopped: {type(e).__name__}: {e}")
         if checker.errors:
             failed = True
             print(f"{name}: {len(checker.errors)} error{'s' if len(checker.errors) != 1 else ''}")

@@ -19,6 +19,8 @@ struct Case {
     cook::UvTransform transform;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 glm::dvec2 barycentricPoint(const glm::dvec2 p[3], double a, double b)
 {
     if (a + b > 1) a = 1 - a, b = 1 - b;

@@ -406,3 +406,45 @@ TEST(Outputs, RefusesToCookTwice)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Outputs, DracoOutputRoundTripsLosslessly)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::cylinder(70, 50, 0.5f, 2.0f));
+    cookOk(s);
+    cook::Settings d = s;
+    d.output = dir.file("draco.glb");
+    d.dracoOutput = true;
+    cookOk(d);
+    EXPECT_LT(fs::file_size(d.output), fs::file_size(s.output));
+    cook::Asset plain = cook::loadAsset(s.output, s), compressed = cook::loadAsset(d.output, d);
+    EXPECT_TRUE(compressed.doc["meshes"][0]["primitives"][0]["extensions"].contains("KHR_draco_mesh_compression"));
+    EXPECT_EQ(compressed.doc["extensionsRequired"][0], "KHR_draco_mesh_compression");
+    cook::Geometry a = cook::loadGeometry(plain, 0, 0, 0), b = cook::loadGeometry(compressed, 0, 0, 0);
+    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_EQ(a.normals, b.normals);
+    EXPECT_EQ(a.uvs, b.uvs);
+    EXPECT_EQ(a.indices, b.indices);
+    // The shell streams are the same bytes: read both extrusion accessors.
+    auto extrusionOf = [](const cook::Asset& asset) {
+        int64_t i = asset.doc["meshes"][0]["primitives"][0]["extensions"][format::kExtensionName]["extrusion"];
+        return cook::readAccessorValues(asset, i, 3);
+    };
+    EXPECT_EQ(extrusionOf(plain), extrusionOf(compressed));
+    // And the Draco file itself cooks again from its decoded mesh to the same shell (input side).
+    cook::Settings again = s;
+    again.input = dir.file("in-draco.glb");
+    cook::Settings encodeOnly = s;
+    encodeOnly.dracoOutput = true;
+    encodeOnly.heights.clear();
+    encodeOnly.output = again.input;
+    cook::CookResult r = cook::cook(encodeOnly);
+    ASSERT_EQ(r.status, cook::Status::Ok) << r.message;
+    again.output = dir.file("again.glb");
+    cookOk(again);
+    EXPECT_EQ(extrusionOf(cook::loadAsset(again.output, again)), extrusionOf(plain));
+}
+
+}  // namespace

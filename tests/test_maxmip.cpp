@@ -13,6 +13,8 @@ struct Case {
     Wrap wrapS, wrapT;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.width << "x" << c.height; }
+
 class MaxMip : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MaxMip, ChainHalvesDownToOneTexel)

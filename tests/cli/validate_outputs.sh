@@ -9,7 +9,8 @@ trap 'rm -rf "$work"' EXIT
 "$cook" -o "$work"
 "$cook" -i "$work/sphere.source.glb" -o "$work/sphere.gltf" --height "$work/bricks.png" --height-scale 0.1 --height-offset -0.05
 "$cook" -i "$work/cylinder.source.glb" -o "$work/cylinder-embedded.gltf" --embed --height "$work/thin.png" --height-scale 0.05
-files=("$work/sphere.glb" "$work/cylinder.glb" "$work/sphere.gltf" "$work/cylinder-embedded.gltf")
+"$cook" -i "$work/cylinder.source.glb" -o "$work/cylinder-draco.glb" --draco --height "$work/thin.png" --height-scale 0.05
+files=("$work/sphere.glb" "$work/cylinder.glb" "$work/sphere.gltf" "$work/cylinder-embedded.gltf" "$work/cylinder-draco.glb")
 node "$src/scripts/validate-gltf.mjs" "${files[@]}"
 if [ -f "$src/scripts/check-extension-schema.py" ]; then
   python3 "$src/scripts/check-extension-schema.py" "${files[@]}"
