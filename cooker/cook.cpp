@@ -100,7 +100,9 @@ struct CookedHeightMap {
 // of an 8-bit map (128/255, not exactly 0.5) still counts as undisplaced.
 double defaultFlatTolerance(const HeightImage& image, double combinedScale)
 {
-    return 0.5 * std::abs(combinedScale) / (image.sourceBits == 8 ? 255.0 : 65535.0);
+    // The margin keeps the decision off the knife edge: an 8-bit mid-grey with offset -scale/2
+    // lies exactly half a step from zero, and rounding must not decide which side it falls on.
+    return 0.5 * std::abs(combinedScale) / (image.sourceBits == 8 ? 255.0 : 65535.0) * (1.0 + 1e-6);
 }
 
 Json heightMapJson(OutputBuilder& out, const CookedHeightMap& map, const Settings& settings, CookStats& stats)
@@ -189,8 +191,13 @@ void cookInto(const Settings& settings, CookResult& result)
         for (size_t p = 0; p < primitives.size(); ++p) {
             const Json& primitive = primitives[p];
             std::string where = settings.input + ": mesh " + std::to_string(m) + " primitive " + std::to_string(p);
-            size_t material = primitive.contains("material") ? primitive["material"].get<size_t>() : materialCount;
-            if (material > materialCount) fail(Status::Load, where + ": material index out of range");
+            size_t material = materialCount;  // the slot for "no material"
+            if (primitive.contains("material")) {
+                const Json& index = primitive["material"];
+                if (!index.is_number_unsigned() || index.get<size_t>() >= materialCount)
+                    fail(Status::Load, where + ": material index out of range");
+                material = index.get<size_t>();
+            }
             int pathIndex = pathOfMaterial[material];
             if (pathIndex < 0) {
                 ++stats.primitivesPassedThrough;
@@ -221,6 +228,12 @@ void cookInto(const Settings& settings, CookResult& result)
             params.threads = threads;
             Shell shell = buildShell(geometry, params, where, result.warnings);
             addShellStats(stats, shell);
+            if (shell.prismTriangles.empty()) {
+                // Nothing displaced: the base mesh is the whole answer (and glTF forbids the
+                // empty accessors an extension object would need).
+                ++stats.primitivesPassedThrough;
+                continue;
+            }
             ++stats.primitivesCooked;
             cooked.push_back({m, p, material, size_t(pathIndex), uv, params.valueScale, params.valueOffset, std::move(shell)});
         }

@@ -168,6 +168,8 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
     const size_t triangleCount = g.indices.size() / 3;
     shell.triangleCount = uint32_t(triangleCount);
     if (g.uvs.empty()) fail(Status::Load, where + ": has a height map but no texture coordinates for it");
+    // Neighbour links pack a triangle or prism index with a 2-bit edge into 32 bits.
+    if (triangleCount > format::kMaxPrismCount) fail(Status::Unsupported, where + ": more than 2^30 - 1 triangles");
     Weld weld = weldDirections(g);
     shell.zeroDirections = weld.zeroDirections;
     if (weld.zeroDirections > 0)
@@ -211,7 +213,6 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
         if (!params.skipDegenerate) fail(Status::Load, message + " (--skip-degenerate gives them no prism instead)");
         warnings.push_back(message + " get no prism");
     }
-    if (shell.prismTriangles.size() > format::kMaxPrismCount) fail(Status::Unsupported, where + ": too many prisms");
 
     std::vector<uint32_t> adjacency = triangleAdjacency(g, weld);
     shell.neighbors.reserve(shell.prismTriangles.size() * 3);

@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include <OpenImageIO/imageio.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/triangle_soup_mesh_builder.h>
 
@@ -445,6 +446,49 @@ TEST(Outputs, DracoOutputRoundTripsLosslessly)
     again.output = dir.file("again.glb");
     cookOk(again);
     EXPECT_EQ(extrusionOf(cook::loadAsset(again.output, again)), extrusionOf(plain));
+}
+
+}  // namespace
+
+namespace {
+
+// Regression: a primitive whose triangles are all flat once got an extension object with
+// zero-count accessors (invalid glTF). It must pass through untouched.
+TEST(Regression, AllFlatPrimitivePassesThrough)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f));
+    cook::HeightImage zero;
+    zero.width = zero.height = 8;
+    zero.texels.assign(64, 0);
+    cook::saveHeightImagePng(zero, dir.file("zero.png"));
+    s.heights = {{"", dir.file("zero.png")}};
+    s.heightOffset = 0.0;
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.prisms, 0u);
+    EXPECT_EQ(r.stats.flatTriangles, 32u);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    EXPECT_FALSE(a.doc["meshes"][0]["primitives"][0].contains("extensions"));
+    EXPECT_FALSE(a.doc.contains("extensionsUsed"));
+}
+
+// Regression: an 8-bit mid-grey map with offset -scale/2 sits exactly half a step from zero;
+// whether it counted as flat depended on rounding of the scale.
+TEST(Regression, EightBitMidGreyIsFlatForAnyScale)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f));
+    std::vector<uint8_t> grey(64, 128);
+    auto out = OIIO::ImageOutput::create(dir.file("grey.png"));
+    ASSERT_TRUE(out && out->open(dir.file("grey.png"), OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, grey.data()) && out->close());
+    s.heights = {{"", dir.file("grey.png")}};
+    for (double scale : {0.05, 0.08, 0.1, 0.3, 1.0}) {
+        s.heightScale = scale;
+        s.heightOffset = -scale / 2;
+        cook::CookResult r = cookOk(s);
+        EXPECT_EQ(r.stats.flatTriangles, 32u) << "scale " << scale;
+    }
 }
 
 }  // namespace

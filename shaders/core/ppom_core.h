@@ -34,7 +34,7 @@ PPOM_INLINE bool slabSplitsBottomStartToTopEnd(vec3 a, vec3 b, vec3 na, vec3 nb)
 }
 
 // Point of the prism over base triangle (v0, v1, v2) with directions (n0, n1, n2) at barycentrics
-// (b0, b1, b2) and height w: P(b, w) = sum_k b_k (v_k + w n_k) (DESIGN.md section 1).
+// (b0, b1, b2) and height w: P(b, w) = sum_k b_k (v_k + w n_k) (schemas/PPOM_prism_shell/README.md, "The prism").
 PPOM_INLINE vec3 prismPoint(vec3 v0, vec3 v1, vec3 v2, vec3 n0, vec3 n1, vec3 n2, vec3 bary, float w)
 {
     return bary.x * (v0 + w * n0) + bary.y * (v1 + w * n1) + bary.z * (v2 + w * n2);
