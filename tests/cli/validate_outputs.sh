@@ -12,6 +12,5 @@ trap 'rm -rf "$work"' EXIT
 "$cook" -i "$work/cylinder.source.glb" -o "$work/cylinder-draco.glb" --draco --height "$work/thin.png" --height-scale 0.05
 files=("$work/sphere.glb" "$work/cylinder.glb" "$work/sphere.gltf" "$work/cylinder-embedded.gltf" "$work/cylinder-draco.glb")
 node "$src/scripts/validate-gltf.mjs" "${files[@]}"
-if [ -f "$src/scripts/check-extension-schema.py" ]; then
-  python3 "$src/scripts/check-extension-schema.py" "${files[@]}"
-fi
+# Debian's python3-jsonschema (scripts/install-deps.sh) belongs to /usr/bin/python3, whatever python3 is first on PATH.
+/usr/bin/python3 "$src/scripts/check-extension-schema.py" --data "${files[@]}"
