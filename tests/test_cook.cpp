@@ -492,3 +492,50 @@ TEST(Regression, EightBitMidGreyIsFlatForAnyScale)
 }
 
 }  // namespace
+
+namespace {
+
+// Several scenes, nodes, meshes, primitives and materials; one primitive without a material and
+// one that is not a triangle list.
+TEST(Inputs, SeveralMeshesMaterialsAndPrimitives)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    Json primitive = doc["meshes"][0]["primitives"][0];
+    doc["materials"].push_back({{"name", "moss"}});
+    Json second = primitive, bare = primitive, points = primitive;
+    second["material"] = 1;
+    bare.erase("material");
+    points["mode"] = 0;
+    doc["meshes"].push_back({{"primitives", {second, bare, points}}});
+    doc["nodes"].push_back({{"mesh", 1}, {"extras", {{"keep", "me"}}}});
+    doc["scenes"].push_back({{"nodes", {1}}});
+    std::ofstream(s.input) << doc.dump();
+
+    s.heights = {{"moss", dir.file("height.png")}};
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.primitivesCooked, 1u);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    EXPECT_FALSE(a.doc["meshes"][0]["primitives"][0].contains("extensions"));
+    EXPECT_TRUE(primitiveExt(a, 1, 0).is_object());
+    EXPECT_FALSE(a.doc["meshes"][1]["primitives"][1].contains("extensions"));
+    EXPECT_EQ(a.doc["nodes"][1]["extras"]["keep"], "me");
+    EXPECT_EQ(a.doc["scenes"].size(), 2u);
+    EXPECT_TRUE(a.doc["materials"][1]["extensions"].contains(format::kExtensionName));
+    EXPECT_FALSE(a.doc["materials"][0].contains("extensions"));
+
+    // A catch-all binding reaches the primitive without a material through an explicit default
+    // material, and warns about the point primitive.
+    s.heights = {{"", dir.file("height.png")}};
+    r = cookOk(s);
+    EXPECT_EQ(r.stats.primitivesCooked, 3u);
+    bool warned = false;
+    for (const auto& w : r.warnings) warned |= w.find("not a triangle list") != std::string::npos;
+    EXPECT_TRUE(warned);
+    a = cook::loadAsset(s.output, s);
+    EXPECT_EQ(a.doc["meshes"][1]["primitives"][1]["material"], 2);
+    EXPECT_EQ(a.doc["materials"][2].size(), 1u);  // only the extension: the glTF default material
+}
+
+}  // namespace
