@@ -250,6 +250,13 @@ void cookInto(const Settings& settings, CookResult& result)
 
     // Write stage: the extension objects and streams, appended to the input's content.
     OutputBuilder out(asset, settings.output);
+    size_t streamBytes = 0, views = 0;
+    for (const CookedHeightMap& map : maps)
+        for (const MipLevel& level : map.levels) streamBytes += level.texels.size() * 2, ++views;
+    for (const CookedPrimitive& c : cooked)
+        streamBytes += c.shell.extrusion.size() * 12 + c.shell.prismTriangles.size() * format::kBytesPerPrism, views += 5;
+    for (const DracoPrimitive& d : draco) streamBytes += d.bytes.size(), ++views;
+    out.reserve(streamBytes + views * 16);
     applyDraco(out, draco);
     Json rootExt = {{format::key::kVersion, format::kFormatVersion}, {format::key::kHeightMaps, Json::array()}};
     std::map<size_t, Json> materialExts;  // material index -> its extension object
@@ -262,6 +269,7 @@ void cookInto(const Settings& settings, CookResult& result)
             stats.heightMaps.push_back(map.image.path + " " + std::to_string(map.image.width) + "x" +
                                        std::to_string(map.image.height) + ", " + std::to_string(map.levels.size()) +
                                        " levels");
+            map.levels = {};  // the writer holds its own copy now; keeps peak memory down
         }
         Json& primitive = doc["meshes"][c.mesh]["primitives"][c.primitive];
         if (c.material == materialCount) {
@@ -291,7 +299,7 @@ void cookInto(const Settings& settings, CookResult& result)
         out.declareExtension(format::kExtensionName);
     }
     std::vector<OutputFile> files = out.finish(settings.embedBuffers);
-    for (const auto& f : files) stats.bytesOutput += f.bytes.size();
+    for (const auto& f : files) stats.bytesOutput += f.size();
     writeOutputFiles(files);
     timer.lap("write");
     if (!settings.depfilePath.empty()) writeDepfile(settings.depfilePath, settings.output, asset.dependencies);

@@ -237,13 +237,24 @@ std::vector<OutputFile> OutputBuilder::finish(bool embedBuffers)
     if (glb_) {
         doc["buffers"] = Json::array({buffer});
         std::string json = doc.dump();
-        std::vector<uint8_t> out(12);
-        appendGlbChunk(out, 0x4E4F534A, reinterpret_cast<const uint8_t*>(json.data()), json.size(), ' ');
-        if (!bin_.empty()) appendGlbChunk(out, 0x004E4942, bin_.data(), bin_.size(), 0);
-        if (out.size() > UINT32_MAX) fail(Status::Write, outputPath_ + ": GLB would exceed 4 GiB");
-        uint32_t header[3] = {0x46546C67, 2, uint32_t(out.size())};
-        std::memcpy(out.data(), header, 12);
-        files.push_back({outputPath_, std::move(out)});
+        std::vector<uint8_t> head(12);
+        appendGlbChunk(head, 0x4E4F534A, reinterpret_cast<const uint8_t*>(json.data()), json.size(), ' ');
+        std::vector<uint8_t> padding;
+        if (!bin_.empty()) {
+            // BIN chunk header here; its payload is bin_ itself, then zero padding to 4 bytes.
+            uint32_t chunk[2] = {uint32_t(alignUp(bin_.size(), 4)), 0x004E4942};
+            head.insert(head.end(), reinterpret_cast<uint8_t*>(chunk), reinterpret_cast<uint8_t*>(chunk) + 8);
+            padding.assign(alignUp(bin_.size(), 4) - bin_.size(), 0);
+        }
+        uint64_t total = uint64_t(head.size()) + bin_.size() + padding.size();
+        if (total > UINT32_MAX) fail(Status::Write, outputPath_ + ": GLB would exceed 4 GiB");
+        uint32_t header[3] = {0x46546C67, 2, uint32_t(total)};
+        std::memcpy(head.data(), header, 12);
+        std::vector<std::vector<uint8_t>> pieces;
+        pieces.push_back(std::move(head));
+        pieces.push_back(std::move(bin_));
+        pieces.push_back(std::move(padding));
+        files.emplace_back(outputPath_, std::move(pieces));
         return files;
     }
     if (!bin_.empty()) {
@@ -275,7 +286,8 @@ void writeOutputFiles(const std::vector<OutputFile>& files)
         std::string temporary = file.path + ".tmp" + std::to_string(getpid());
         temporaries.push_back(temporary);
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(file.bytes.data()), std::streamsize(file.bytes.size()));
+        for (const auto& piece : file.pieces)
+            out.write(reinterpret_cast<const char*>(piece.data()), std::streamsize(piece.size()));
         out.close();
         if (!out) {
             cleanup();

@@ -5,9 +5,19 @@
 
 namespace ppom::cook {
 
+// A file to write, as pieces written back to back (so a GLB's BIN chunk is written from the
+// buffer it was built in, not from a copy).
 struct OutputFile {
     std::string path;
-    std::vector<uint8_t> bytes;
+    std::vector<std::vector<uint8_t>> pieces;
+    OutputFile(std::string p, std::vector<uint8_t> bytes) : path(std::move(p)) { pieces.push_back(std::move(bytes)); }
+    OutputFile(std::string p, std::vector<std::vector<uint8_t>> parts) : path(std::move(p)), pieces(std::move(parts)) {}
+    size_t size() const
+    {
+        size_t n = 0;
+        for (const auto& piece : pieces) n += piece.size();
+        return n;
+    }
 };
 
 // Takes the loaded asset's JSON and buffers and turns them into the output: one merged buffer,
@@ -16,6 +26,9 @@ class OutputBuilder {
 public:
     OutputBuilder(Asset& asset, const std::string& outputPath);
 
+    // Reserves room for `bytes` more bytes of streams, so appending never reallocates (and
+    // briefly doubles) a buffer of hundreds of megabytes.
+    void reserve(size_t bytes) { bin_.reserve(bin_.size() + bytes); }
     // Appends bytes as a new bufferView (4-byte aligned); returns its index.
     int addBufferView(const void* data, size_t size, int target);
     // Appends a tightly packed accessor; returns its index.
