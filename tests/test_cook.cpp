@@ -539,3 +539,29 @@ TEST(Inputs, SeveralMeshesMaterialsAndPrimitives)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Malformed, UrisLeavingTheInputFolderAreRefusedUnlessAllowed)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f), ".gltf");
+    fs::create_directories(dir.file("sub"));
+    Json doc = Json::parse(std::ifstream(s.input));
+    doc["buffers"][0]["uri"] = "../in.bin";
+    std::ofstream(dir.file("sub/in.gltf")) << doc.dump();
+    s.input = dir.file("sub/in.gltf");
+    expectFailsCleanly(s, cook::Status::Load, "leaves the input's folder");
+    s.allowExternalUris = true;
+    cookOk(s);
+}
+
+TEST(Malformed, DeclaredSizesOverTheMemoryBudgetAreRefused)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(8, 1.0f));
+    s.memoryBudget = 4096;  // bytes: smaller than the input file
+    expectFailsCleanly(s, cook::Status::Load, "memory budget");
+}
+
+}  // namespace
