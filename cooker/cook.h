@@ -203,7 +203,6 @@ CookResult cookBuiltinSample(const Settings& settings);
 // Utilities shared by stages.
 void parallelFor(size_t count, int threads, const std::function<void(size_t begin, size_t end)>& body);
 int resolveThreads(int requested);
-std::string wrapName(Wrap wrap);
 int wrapGltfEnum(Wrap wrap);
 
 }  // namespace ppom::cook

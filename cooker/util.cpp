@@ -32,16 +32,6 @@ void parallelFor(size_t count, int threads, const std::function<void(size_t, siz
     for (auto& t : pool) t.join();
 }
 
-std::string wrapName(Wrap wrap)
-{
-    switch (wrap) {
-    case Wrap::Repeat: return "repeat";
-    case Wrap::Clamp: return "clamp";
-    case Wrap::Mirror: return "mirror";
-    }
-    return "repeat";
-}
-
 int wrapGltfEnum(Wrap wrap)
 {
     switch (wrap) {

@@ -290,6 +290,10 @@ TEST(Diagonals, PlanarSlabsOfASphereWithRadialNormals)
             uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
             float twist = core::slabTwist(g.positions[ia], g.positions[ib], shell.extrusion[ia], shell.extrusion[ib]);
             EXPECT_LT(std::abs(twist), 1e-5f);
+            double lo = 0.2 * shell.bounds[p].lo / 65535.0 - 0.1, hi = 0.2 * shell.bounds[p].hi / 65535.0 - 0.1;
+            glm::dvec3 a(g.positions[ia]), b(g.positions[ib]), na(shell.extrusion[ia]), nb(shell.extrusion[ib]);
+            Slab s{a + lo * na, b + lo * nb, a + hi * na, b + hi * nb};
+            EXPECT_LE(worstProtrusion(s, (shell.diagonals[p] >> k) & 1), 1e-6 * glm::length(b - a)) << "prism " << p;
         }
 }
 

@@ -39,15 +39,6 @@ inline cook::MipLevel randomLevel(int width, int height, uint32_t seed)
     return level;
 }
 
-inline cook::HeightImage imageOf(const cook::MipLevel& level)
-{
-    cook::HeightImage image;
-    image.width = level.width;
-    image.height = level.height;
-    image.texels = level.texels;
-    return image;
-}
-
 // Reference bilinear filter (GL conventions) in double, at UV.
 inline double bilinear(const cook::MipLevel& level, cook::Wrap wrapS, cook::Wrap wrapT, double u, double v)
 {
