@@ -26,6 +26,7 @@ endif()
 include(PpomDependencies)
 
 add_subdirectory(shaders)
+add_subdirectory(gltf)
 add_subdirectory(runtime)
 add_subdirectory(samples)
 if(PPOM_BUILD_TOOLS)

@@ -4,9 +4,9 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+find_package(draco REQUIRED)
 if(PPOM_BUILD_TOOLS)
-  # tinygltf is header-only for us: cooker/tinygltf_impl.cpp compiles its implementation.
-  find_package(draco REQUIRED)
+  # tinygltf is header-only for us: gltf/tinygltf_impl.cpp compiles its implementation.
   find_package(CLI11 REQUIRED)
   find_package(OpenImageIO REQUIRED)
   # Debian's OpenImageIO config lists /usr/include/opencv4, which does not exist.

@@ -17,6 +17,10 @@ namespace fs = std::filesystem;
 
 void fail(Status status, std::string message) { throw CookError{status, std::move(message)}; }
 
+gltf::LoadOptions loadOptions(const Settings& settings) { return {settings.memoryBudget, settings.allowExternalUris}; }
+
+Asset loadAsset(const std::string& path, const Settings& settings) { return gltf::loadAsset(path, loadOptions(settings)); }
+
 namespace {
 
 class StageTimer {
@@ -315,6 +319,9 @@ CookResult cook(const Settings& settings)
         cookInto(settings, result);
     } catch (const CookError& e) {
         result.status = e.status;
+        result.message = e.message;
+    } catch (const gltf::Error& e) {
+        result.status = e.kind == gltf::ErrorKind::Unsupported ? Status::Unsupported : Status::Load;
         result.message = e.message;
     } catch (const std::bad_alloc&) {
         result.status = Status::Load;

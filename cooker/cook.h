@@ -11,9 +11,11 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gltf_asset.h"
+
 namespace ppom::cook {
 
-using Json = nlohmann::ordered_json;
+using Json = gltf::Json;
 
 // Exit codes by class, like gltfpack's: scripts can tell a bad command line from a bad file.
 enum class Status : int { Ok = 0, Usage = 1, Load = 2, Unsupported = 3, Write = 4 };
@@ -56,34 +58,15 @@ struct CookError {
 };
 [[noreturn]] void fail(Status status, std::string message);
 
-// ---- load ---------------------------------------------------------------------------------------
+// ---- load (gltf/gltf_asset.h) ------------------------------------------------------------------
 
-struct Asset {
-    std::string path;      // as given
-    std::string baseDir;   // for relative URIs
-    bool glb = false;
-    uint64_t memoryBudget = 0;
-    Json doc;              // the input JSON, key order kept, edited in place by the writer
-    std::vector<std::vector<uint8_t>> buffers;  // decoded bytes of every input buffer
-    std::vector<std::string> dependencies;      // files read (depfile)
-    std::vector<std::string> warnings;
-};
-
+using gltf::Asset;
+using gltf::Geometry;
+using gltf::loadGeometry;
+using gltf::accessorComponents;
+using gltf::readAccessorValues;
+gltf::LoadOptions loadOptions(const Settings& settings);
 Asset loadAsset(const std::string& path, const Settings& settings);
-
-// One triangle primitive's geometry, decoded to float (quantized and Draco meshes included).
-struct Geometry {
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;  // empty when the primitive has none
-    std::vector<glm::vec2> uvs;      // the height map's texCoord set, empty when missing
-    std::vector<uint32_t> indices;   // three per triangle
-};
-
-Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord);
-
-// Any accessor as doubles (normalized integers decoded, sparse applied), bounds-checked.
-int accessorComponents(const Asset& asset, int64_t accessor);
-std::vector<double> readAccessorValues(const Asset& asset, int64_t accessor, int components);
 
 // ---- height maps --------------------------------------------------------------------------------
 

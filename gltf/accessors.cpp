@@ -1,8 +1,8 @@
-// geometry.cpp - decoding one triangle primitive to float positions, normals, UVs and indices.
+// accessors.cpp - decoding accessors and one triangle primitive to float positions, normals, UVs and indices.
 // Every accessor read is bounds-checked against its bufferView and buffer (input files come from
 // anywhere); integer components follow the glTF / KHR_mesh_quantization rules; Draco-compressed
 // primitives are decoded with the Draco library in the point order the glTF spec defines.
-#include "cook.h"
+#include "gltf_asset.h"
 
 #include <cmath>
 #include <cstring>
@@ -10,13 +10,13 @@
 
 #include <draco/compression/decode.h>
 
-namespace ppom::cook {
+namespace ppom::gltf {
 namespace {
 
 struct Where {
     const std::string& file;
     std::string what;
-    [[noreturn]] void error(const std::string& problem) const { fail(Status::Load, file + ": " + what + ": " + problem); }
+    [[noreturn]] void error(const std::string& problem) const { fail(ErrorKind::Load, file + ": " + what + ": " + problem); }
 };
 
 int componentCount(const std::string& type)
@@ -121,7 +121,7 @@ std::vector<double> readAccessor(const Asset& asset, int64_t index, int componen
     if (componentSize(componentType) == 0) where.error("accessor " + std::to_string(index) + " has an invalid componentType");
     uint64_t count = uint64_t(intField(accessor, "count", 0, where));
     if (count * uint64_t(components) * sizeof(double) > budget)
-        fail(Status::Load, where.file + ": " + where.what + ": accessor " + std::to_string(index) + " declares " +
+        fail(ErrorKind::Load, where.file + ": " + where.what + ": accessor " + std::to_string(index) + " declares " +
                                std::to_string(count) + " elements, over the memory budget");
     bool normalized = accessor.value("normalized", false);
     std::vector<double> values;
@@ -272,4 +272,4 @@ Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int
     return geometry;
 }
 
-}  // namespace ppom::cook
+}  // namespace ppom::gltf

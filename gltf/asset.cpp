@@ -1,7 +1,7 @@
-// load.cpp - reading the input glTF/GLB: tinygltf validates the structure and decodes buffers
+// asset.cpp - reading a glTF/GLB file: tinygltf validates the structure and decodes buffers
 // (GLB chunk, data URIs, external files); the JSON is kept as ordered_json so the writer can
 // preserve everything it does not touch. Images are not decoded (the writer passes them through).
-#include "cook.h"
+#include "gltf_asset.h"
 
 #include <cstring>
 #include <filesystem>
@@ -9,8 +9,10 @@
 
 #include <tiny_gltf.h>
 
-namespace ppom::cook {
+namespace ppom::gltf {
 namespace fs = std::filesystem;
+
+void fail(ErrorKind kind, std::string message) { throw Error{kind, std::move(message)}; }
 
 namespace {
 
@@ -44,7 +46,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
 {
     auto* access = static_cast<FileAccess*>(user);
     if (!access->allowOutside && !isInside(access->root, path)) {
-        access->refusal = "URI '" + path + "' leaves the input's folder (--allow-external-uris allows it)";
+        access->refusal = "URI '" + path + "' leaves the input's folder (allowed only with --allow-external-uris)";
         if (err) *err += access->refusal + "\n";
         return false;
     }
@@ -99,12 +101,12 @@ uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset)
 // The GLB header and JSON chunk (glTF 2.0 section 4.4), checked before anything is parsed.
 std::string glbJsonChunk(const std::vector<uint8_t>& bytes, const std::string& path)
 {
-    if (bytes.size() < 20) fail(Status::Load, path + ": GLB shorter than its header");
-    if (readU32(bytes, 4) != 2) fail(Status::Load, path + ": GLB version is not 2");
-    if (readU32(bytes, 8) != bytes.size()) fail(Status::Load, path + ": GLB length field does not match the file size");
+    if (bytes.size() < 20) fail(ErrorKind::Load, path + ": GLB shorter than its header");
+    if (readU32(bytes, 4) != 2) fail(ErrorKind::Load, path + ": GLB version is not 2");
+    if (readU32(bytes, 8) != bytes.size()) fail(ErrorKind::Load, path + ": GLB length field does not match the file size");
     uint32_t length = readU32(bytes, 12);
-    if (readU32(bytes, 16) != 0x4E4F534A) fail(Status::Load, path + ": first GLB chunk is not JSON");
-    if (length > bytes.size() - 20) fail(Status::Load, path + ": GLB JSON chunk runs past the end of the file");
+    if (readU32(bytes, 16) != 0x4E4F534A) fail(ErrorKind::Load, path + ": first GLB chunk is not JSON");
+    if (length > bytes.size() - 20) fail(ErrorKind::Load, path + ": GLB JSON chunk runs past the end of the file");
     return std::string(reinterpret_cast<const char*>(bytes.data()) + 20, length);
 }
 
@@ -127,40 +129,40 @@ std::vector<uint8_t> withJsonChunk(const std::vector<uint8_t>& bytes, const std:
 std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
 {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) fail(Status::Load, path + ": no such file");
+    if (!fs::is_regular_file(path, ec)) fail(ErrorKind::Load, path + ": no such file");
     uint64_t size = fs::file_size(path, ec);
-    if (size > budget) fail(Status::Load, path + ": " + std::to_string(size) + " bytes, over the memory budget");
+    if (size > budget) fail(ErrorKind::Load, path + ": " + std::to_string(size) + " bytes, over the memory budget");
     std::vector<uint8_t> bytes(size);
     std::ifstream file(path, std::ios::binary);
     if (!file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
-        fail(Status::Load, path + ": cannot read");
+        fail(ErrorKind::Load, path + ": cannot read");
     return bytes;
 }
 
 }  // namespace
 
-Asset loadAsset(const std::string& path, const Settings& settings)
+Asset loadAsset(const std::string& path, const LoadOptions& options)
 {
     Asset asset;
     asset.path = path;
     asset.baseDir = fs::path(path).parent_path().string();
-    asset.memoryBudget = settings.memoryBudget;
-    std::vector<uint8_t> bytes = readInputFile(path, settings.memoryBudget);
+    asset.memoryBudget = options.memoryBudget;
+    std::vector<uint8_t> bytes = readInputFile(path, options.memoryBudget);
     asset.dependencies.push_back(path);
     asset.glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
 
     FileAccess access;
     access.root = asset.baseDir.empty() ? fs::path(".") : fs::path(asset.baseDir);
-    access.allowOutside = settings.allowExternalUris;
-    access.budget = settings.memoryBudget;
+    access.allowOutside = options.allowExternalUris;
+    access.budget = options.memoryBudget;
     access.dependencies = &asset.dependencies;
 
     try {
         asset.doc = Json::parse(asset.glb ? glbJsonChunk(bytes, path) : std::string(bytes.begin(), bytes.end()));
     } catch (const nlohmann::json::exception& e) {
-        fail(Status::Load, path + ": " + e.what());
+        fail(ErrorKind::Load, path + ": " + e.what());
     }
-    if (!asset.doc.is_object()) fail(Status::Load, path + ": the JSON is not an object");
+    if (!asset.doc.is_object()) fail(ErrorKind::Load, path + ": the JSON is not an object");
 
     // tinygltf loads the buffers (GLB chunk, data URIs, external files) and checks that images
     // exist. It sees only the parts that concern it: meshes and accessors are read by
@@ -185,15 +187,15 @@ Asset loadAsset(const std::string& path, const Settings& settings)
     }
     if (!ok) {
         while (!err.empty() && err.back() == '\n') err.pop_back();
-        fail(Status::Load, path + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
+        fail(ErrorKind::Load, path + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
     }
     for (auto& buffer : model.buffers) asset.buffers.push_back(std::move(buffer.data));
     if (asset.doc.contains("extensionsRequired"))
         for (const auto& ext : asset.doc["extensionsRequired"]) {
             if (ext != "KHR_draco_mesh_compression" && ext != "KHR_mesh_quantization" && ext != "KHR_texture_transform")
-                fail(Status::Unsupported, path + ": requires extension " + ext.dump() + ", which the cooker cannot read");
+                fail(ErrorKind::Unsupported, path + ": requires extension " + ext.dump() + ", which the cooker cannot read");
         }
     return asset;
 }
 
-}  // namespace ppom::cook
+}  // namespace ppom::gltf

@@ -1,0 +1,58 @@
+// gltf_asset.h - reading glTF 2.0 files for the cooker and the runtime: the JSON kept as
+// ordered_json (so a writer can preserve what it does not touch), every buffer decoded, and
+// bounds-checked accessor reads (normalized integers, KHR_mesh_quantization, sparse, Draco).
+// Internal to ppom: engines bring their own glTF loader and use the runtime's public API.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+namespace ppom::gltf {
+
+using Json = nlohmann::ordered_json;
+
+// What went wrong, by class: the cooker maps these to its exit codes.
+enum class ErrorKind { Load, Unsupported };
+struct Error {
+    ErrorKind kind;
+    std::string message;  // names the file
+};
+[[noreturn]] void fail(ErrorKind kind, std::string message);
+
+struct LoadOptions {
+    uint64_t memoryBudget = 4ull << 30;  // bytes; larger declared sizes are refused before allocating
+    bool allowExternalUris = false;      // let URIs leave the file's folder
+};
+
+struct Asset {
+    std::string path;      // as given
+    std::string baseDir;   // for relative URIs
+    bool glb = false;
+    uint64_t memoryBudget = 0;
+    Json doc;              // the JSON, key order kept
+    std::vector<std::vector<uint8_t>> buffers;  // decoded bytes of every buffer
+    std::vector<std::string> dependencies;      // files read (depfiles)
+};
+
+// Throws Error on anything malformed.
+Asset loadAsset(const std::string& path, const LoadOptions& options);
+
+// One triangle primitive's geometry, decoded to float (quantized and Draco meshes included).
+struct Geometry {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  // empty when the primitive has none
+    std::vector<glm::vec2> uvs;      // the requested texCoord set, empty when missing
+    std::vector<uint32_t> indices;   // three per triangle
+};
+
+Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord);
+
+// Any accessor as doubles (normalized integers decoded, sparse applied), bounds-checked.
+int accessorComponents(const Asset& asset, int64_t accessor);
+std::vector<double> readAccessorValues(const Asset& asset, int64_t accessor, int components);
+
+}  // namespace ppom::gltf
