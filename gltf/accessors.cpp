@@ -211,6 +211,13 @@ Geometry decodeDraco(const Asset& asset, const Json& draco, const std::string& u
 
 }  // namespace
 
+BufferViewBytes bufferViewBytes(const Asset& asset, int64_t index)
+{
+    Where where{asset.path, "bufferView " + std::to_string(index)};
+    ViewBytes view = viewBytes(asset, index, where);
+    return {view.data, view.length};
+}
+
 int accessorComponents(const Asset& asset, int64_t index)
 {
     Where where{asset.path, "accessor " + std::to_string(index)};

@@ -51,6 +51,13 @@ struct Geometry {
 
 Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord);
 
+// A bufferView's bytes, checked to lie inside its buffer.
+struct BufferViewBytes {
+    const uint8_t* data = nullptr;
+    size_t length = 0;
+};
+BufferViewBytes bufferViewBytes(const Asset& asset, int64_t bufferView);
+
 // Any accessor as doubles (normalized integers decoded, sparse applied), bounds-checked.
 int accessorComponents(const Asset& asset, int64_t accessor);
 std::vector<double> readAccessorValues(const Asset& asset, int64_t accessor, int components);

@@ -1,6 +1,75 @@
-# The extension's format definitions (header-only for now; the loader library comes with the runtime).
+include(GNUInstallDirs)
+
+# The extension's format definitions (header-only).
 add_library(ppom_format INTERFACE)
 add_library(ppom::format ALIAS ppom_format)
 target_include_directories(ppom_format INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# API-agnostic loader: cooked glTF -> CookedScene.
+add_library(ppom_runtime STATIC src/load.cpp)
+add_library(ppom::runtime ALIAS ppom_runtime)
+target_include_directories(ppom_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ppom_runtime PUBLIC ppom_format PRIVATE ppom_gltf glm::glm $<BUILD_INTERFACE:ppom_warnings>)
+
+# OpenGL 4.5 backend with the shader pack embedded.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET GLOBAL epoxy)
+# HLSL entry points -> SPIR-V (glslang) -> GLSL 450 (SPIRV-Cross), one file per variant.
+set(PPOM_HLSL_GLSL "")
+find_program(PPOM_GLSLANG glslangValidator)
+find_program(PPOM_SPIRV_CROSS spirv-cross)
+if(EXISTS ${PPOM_SHADER_DIR}/hlsl/prism.frag.hlsl AND EXISTS ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh
+   AND PPOM_GLSLANG AND PPOM_SPIRV_CROSS)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/hlsl-glsl)
+  file(MAKE_DIRECTORY ${dir})
+  # entry, stage, output, extra definitions
+  foreach(spec "prism.vert;vert;prism.vert.glsl;" "prism.frag;frag;prism.frag.glsl;" "base.vert;vert;base.vert.glsl;"
+               "base.frag;frag;base.frag.glsl;" "base.frag;frag;base_pom.frag.glsl;-DUSE_POM")
+    list(GET spec 0 entry)
+    list(GET spec 1 stage)
+    list(GET spec 2 out)
+    list(LENGTH spec n)
+    set(defs "")
+    if(n GREATER 3)
+      list(GET spec 3 defs)
+    endif()
+    add_custom_command(
+      OUTPUT ${dir}/${out}
+      COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh ${PPOM_SHADER_DIR}/hlsl/${entry}.hlsl ${stage} ${dir}/${out} ${defs}
+      DEPENDS ${PPOM_HLSL_SOURCES} ${PPOM_SHADER_DIR}/core/ppom_core.h ${PPOM_SHADER_DIR}/core/ppom_lang.h
+              ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh
+      COMMENT "HLSL -> SPIR-V -> GLSL: ${entry} ${defs}"
+      VERBATIM)
+    list(APPEND PPOM_HLSL_GLSL ${dir}/${out})
+  endforeach()
+endif()
+set(embed ${CMAKE_CURRENT_BINARY_DIR}/shader_embed.cpp)
+set(PPOM_EMBEDDED_SHADERS ${PPOM_SHADER_SOURCES} ${PPOM_HLSL_GLSL})
+add_custom_command(
+  OUTPUT ${embed}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embed} -DROOT=${PROJECT_SOURCE_DIR}/shaders "-DFILES=${PPOM_EMBEDDED_SHADERS}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${PPOM_EMBEDDED_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding the shader pack"
+  VERBATIM)
+add_library(ppom_gl STATIC src/gl_renderer.cpp src/shader_sources.cpp ${embed})
+add_library(ppom::gl ALIAS ppom_gl)
+target_include_directories(ppom_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ppom_gl PUBLIC ppom_runtime PRIVATE PkgConfig::EPOXY glm::glm $<BUILD_INTERFACE:ppom_warnings>)
+
+install(TARGETS ppom_format ppom_runtime ppom_gl ppom_gltf EXPORT ppomTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ppom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ppomTargets NAMESPACE ppom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ppomConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ppomConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ppomConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/PpomCook.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/core ${PROJECT_SOURCE_DIR}/shaders/glsl ${PROJECT_SOURCE_DIR}/shaders/hlsl
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/ppom/shaders OPTIONAL)

@@ -1,11 +1,27 @@
-// ppom_core.h - the prism geometry shared by the cooker, the runtime's CPU tests and the shaders.
-// Pure functions only; compiles as C++, GLSL 450 and HLSL through ppom_lang.h.
+// ppom_core.h - all of prism POM's math, written once: the cooker (slab diagonals), the runtime's
+// CPU tests and the GLSL and HLSL entry points compile this same file through ppom_lang.h.
+//
+// References
+//  [1] Dachsbacher, Tatarchuk 2007, Prism Parallax Occlusion Mapping with Accurate Silhouette
+//      Generation (the method: prisms, constant texture-space gradient, horizon shadows and AO).
+//  [2] Ramsey, Potter, Hansen 2004, Ray Bilinear Patch Intersections (the slabs).
+//  [3] Tatarchuk 2006, Dynamic Parallax Occlusion Mapping (the march and its refinement).
+//
+// The entry point defines, before including this file (C++: anywhere in namespace ppom::core):
+//   float ppomSampleHeight(vec2 uv);          bilinear sample of level 0, 0..1
+//   float ppomFetchMaxHeight(vec2 uv, int k); max-mip level k texel containing uv, 0..1
 #ifndef PPOM_CORE_H
 #define PPOM_CORE_H
 
 #include "ppom_lang.h"
 
 PPOM_CORE_BEGIN
+
+// Provided by the entry point (declared here so the core compiles before their definitions).
+float ppomSampleHeight(vec2 uv);
+float ppomFetchMaxHeight(vec2 uv, int level);
+
+// ---- slab diagonals (used by the cooker) ----------------------------------------------------
 
 // Twist of the slab over base edge a -> b with extrusion directions na, nb, seen from the prism
 // whose base triangle winds a -> b counter-clockwise.
@@ -16,7 +32,7 @@ PPOM_CORE_BEGIN
 // (hi - lo) * (nb - na) / 4 from the patch centre. The value returned is that offset's component
 // along the slab's outward direction (b - a) x (na + nb): positive means the crease of the
 // bottom(a) -> top(b) split points out of the prism, so that split bounds the patch from outside
-// (Ramsey et al. 2004; the paper's "pointing outwards").
+// ([2]; the paper's "pointing outwards").
 //
 // Symmetry the shell relies on: the neighbour across the edge evaluates slabTwist(b, a, nb, na)
 // and gets the bit-identical value (each factor flips sign exactly), so both sides agree on the
@@ -30,14 +46,369 @@ PPOM_INLINE float slabTwist(vec3 a, vec3 b, vec3 na, vec3 nb)
 // zero) takes bottom(b) -> top(a); both splits lie on the plane then.
 PPOM_INLINE bool slabSplitsBottomStartToTopEnd(vec3 a, vec3 b, vec3 na, vec3 nb)
 {
-    return slabTwist(a, b, na, nb) > 0.0;
+    return slabTwist(a, b, na, nb) > 0.0f;
 }
 
-// Point of the prism over base triangle (v0, v1, v2) with directions (n0, n1, n2) at barycentrics
-// (b0, b1, b2) and height w: P(b, w) = sum_k b_k (v_k + w n_k) (schemas/PPOM_prism_shell/README.md, "The prism").
+// ---- the prism ----------------------------------------------------------------------------
+
+// One prism in object space: base corners, welded extrusion directions, height-map UVs (with
+// the material's uvTransform applied) and the height range [wlo, whi] in object units.
+struct PpomPrism {
+    vec3 v[3];
+    vec3 n[3];
+    vec2 t[3];
+    float wlo;
+    float whi;
+};
+
+// A point of the prism: ray parameter, barycentrics on the base triangle and height.
+struct PpomPoint {
+    float t;
+    vec3 bary;
+    float w;
+};
+
+// P(b, w) = sum_k b_k (v_k + w n_k)  (schemas/PPOM_prism_shell/README.md, "The prism").
 PPOM_INLINE vec3 prismPoint(vec3 v0, vec3 v1, vec3 v2, vec3 n0, vec3 n1, vec3 n2, vec3 bary, float w)
 {
     return bary.x * (v0 + w * n0) + bary.y * (v1 + w * n1) + bary.z * (v2 + w * n2);
+}
+
+PPOM_INLINE vec3 ppomPrismPoint(PpomPrism p, vec3 bary, float w)
+{
+    return prismPoint(p.v[0], p.v[1], p.v[2], p.n[0], p.n[1], p.n[2], bary, w);
+}
+
+PPOM_INLINE vec2 ppomPrismUv(PpomPrism p, vec3 bary)
+{
+    return bary.x * p.t[0] + bary.y * p.t[1] + bary.z * p.t[2];
+}
+
+PPOM_INLINE vec3 ppomCornerBary(int k)
+{
+    return vec3(k == 0 ? 1.0f : 0.0f, k == 1 ? 1.0f : 0.0f, k == 2 ? 1.0f : 0.0f);
+}
+
+// ---- ray / triangle and ray / bilinear patch ----------------------------------------------------
+
+// Double-sided ray/triangle test (Moller-Trumbore). hit = (t, b1, b2) with b0 = 1 - b1 - b2.
+PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit)
+{
+    hit = PPOM_VEC3(0.0f);
+    vec3 e1 = p1 - p0;
+    vec3 e2 = p2 - p0;
+    vec3 pv = cross(d, e2);
+    float det = dot(e1, pv);
+    if (det == 0.0f) return false;  // the ray lies in the triangle's plane
+    float inv = 1.0f / det;
+    vec3 tv = o - p0;
+    float b1 = dot(tv, pv) * inv;
+    vec3 qv = cross(tv, e1);
+    float b2 = dot(d, qv) * inv;
+    if (b1 < 0.0f || b2 < 0.0f || b1 + b2 > 1.0f) return false;
+    hit = vec3(dot(e2, qv) * inv, b1, b2);
+    return true;
+}
+
+// Where the ray meets the ruling of the patch at parameter u, if it does within the patch:
+// hit = (t, u, v). The ruling runs from bottom(u) to top(u); closest points of two lines.
+PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float u, PPOM_OUT(vec3) hit)
+{
+    hit = PPOM_VEC3(0.0f);
+    if (!(u >= -1e-6f && u <= 1.0f + 1e-6f)) return false;
+    u = clamp(u, 0.0f, 1.0f);
+    vec3 base = mix(p00, p10, u);
+    vec3 ruling = mix(p01, p11, u) - base;
+    vec3 w0 = o - base;
+    float a = dot(d, d);
+    float b = dot(d, ruling);
+    float c = dot(ruling, ruling);
+    float e = dot(ruling, w0);
+    float f = dot(d, w0);
+    float denom = a * c - b * b;
+    if (!(denom > 1e-12f * a * c)) return false;  // ray parallel to the ruling
+    float t = (b * e - c * f) / denom;
+    float v = (a * e - b * f) / denom;
+    if (!(v >= -1e-6f && v <= 1.0f + 1e-6f)) return false;
+    hit = vec3(t, u, clamp(v, 0.0f, 1.0f));
+    return true;
+}
+
+// Ray / bilinear patch P(u, v) = mix(mix(p00, p10, u), mix(p01, p11, u), v) [2]: the ray meets the
+// ruling at u when bottom(u) - o, the ruling and d are coplanar, a quadratic A u^2 + B u + C = 0.
+// Solved in the cancellation-free form, so the planar patches of spheres and cylinders (where A
+// or even B vanish) lose no precision: with A = 0 the second root is -C / B, the linear solution.
+// Returns the number of hits (0, 1 or 2), nearest first.
+PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, PPOM_OUT(vec3) h0,
+                                 PPOM_OUT(vec3) h1)
+{
+    h0 = PPOM_VEC3(0.0f);
+    h1 = PPOM_VEC3(0.0f);
+    vec3 q0 = p00 - o;
+    vec3 q1 = p10 - p00;
+    vec3 r0 = p01 - p00;
+    vec3 r1 = (p11 - p01) - q1;
+    float A = dot(cross(q1, r1), d);
+    float B = dot(cross(q0, r1) + cross(q1, r0), d);
+    float C = dot(cross(q0, r0), d);
+    float disc = B * B - 4.0f * A * C;
+    // A tangent ray (double root) may come out slightly negative after rounding.
+    if (disc < 0.0f && disc > -1e-6f * (B * B + abs(4.0f * A * C))) disc = 0.0f;
+    if (disc < 0.0f) return 0;
+    float q = -0.5f * (B + (B < 0.0f ? -sqrt(disc) : sqrt(disc)));
+    int count = 0;
+    vec3 hit;
+    if (q != 0.0f && rayRuling(o, d, p00, p10, p01, p11, C / q, hit)) {
+        h0 = hit;
+        count = 1;
+    }
+    if (A != 0.0f && rayRuling(o, d, p00, p10, p01, p11, q / A, hit)) {
+        if (count == 0) {
+            h0 = hit;
+            count = 1;
+        } else if (abs(hit.x - h0.x) > 1e-7f * (abs(hit.x) + abs(h0.x))) {
+            if (hit.x < h0.x) {
+                h1 = h0;
+                h0 = hit;
+            } else {
+                h1 = hit;
+            }
+            count = 2;
+        }
+    }
+    return count;
+}
+
+// ---- the ray's segment inside the prism ---------------------------------------------------------
+
+PPOM_INLINE void ppomTakeHit(float t, vec3 bary, float w, PPOM_INOUT(PpomPoint) entry, PPOM_INOUT(PpomPoint) exit)
+{
+    if (!(t > 0.0f)) return;  // only what lies ahead of the origin
+    if (t < entry.t) {
+        entry.t = t;
+        entry.bary = bary;
+        entry.w = w;
+    }
+    if (t > exit.t) {
+        exit.t = t;
+        exit.bary = bary;
+        exit.w = w;
+    }
+}
+
+// Entry and exit of the ray o + t d (t > 0) through the true prism: top and bottom triangles and
+// the three bilinear slabs. Returns false when the ray misses it. A ray that leaves and re-enters
+// a twisted prism is taken from its first entry to its last exit.
+PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
+{
+    entry.t = 3.0e38f;
+    entry.bary = PPOM_VEC3(0.0f);
+    entry.w = 0.0f;
+    exit.t = -3.0e38f;
+    exit.bary = PPOM_VEC3(0.0f);
+    exit.w = 0.0f;
+    vec3 hit;
+    vec3 hit2;
+    for (int cap = 0; cap < 2; ++cap) {
+        float w = cap == 0 ? p.wlo : p.whi;
+        if (rayTriangle(o, d, p.v[0] + w * p.n[0], p.v[1] + w * p.n[1], p.v[2] + w * p.n[2], hit))
+            ppomTakeHit(hit.x, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, entry, exit);
+    }
+    for (int k = 0; k < 3; ++k) {
+        int k1 = k == 2 ? 0 : k + 1;
+        vec3 a0 = p.v[k] + p.wlo * p.n[k];
+        vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
+        vec3 a1 = p.v[k] + p.whi * p.n[k];
+        vec3 b1 = p.v[k1] + p.whi * p.n[k1];
+        int hits = rayBilinearPatch(o, d, a0, b0, a1, b1, hit, hit2);
+        vec3 ba = ppomCornerBary(k);
+        vec3 bb = ppomCornerBary(k1);
+        if (hits > 0) ppomTakeHit(hit.x, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), entry, exit);
+        if (hits > 1) ppomTakeHit(hit2.x, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), entry, exit);
+    }
+    return entry.t < exit.t;
+}
+
+// ---- marching the height field ------------------------------------------------------------------
+
+struct PpomMarchParams {
+    float heightScale;   // object units per unit of stored height
+    float heightOffset;  // object units
+    vec2 texSize;        // level-0 size in texels
+    float minSteps;
+    float maxSteps;
+    float stepsPerTexel;  // samples per texel of the segment's footprint
+    int refineSteps;      // secant refinement steps after the linear search
+    int maxMipSkip;       // 1: skip empty space with the max-mip chain
+    int mipLevels;
+};
+
+PPOM_INLINE float ppomHeightAt(vec2 uv, PpomMarchParams m)
+{
+    return m.heightScale * ppomSampleHeight(uv) + m.heightOffset;
+}
+
+// Upper bound of the height over the level-k texel containing uv, in object units (heightScale
+// >= 0; with a negative scale the max-mip chain bounds the depth, and skipping is off).
+PPOM_INLINE float ppomMaxHeightAt(vec2 uv, int level, PpomMarchParams m)
+{
+    return m.heightScale * ppomFetchMaxHeight(uv, level) + m.heightOffset;
+}
+
+// First crossing of the segment (uv0, w0) -> (uv1, w1) with the surface w = H(uv), the segment
+// taken linear in texture space and height (the paper's constant texture-space gradient).
+// Returns the crossing's parameter s in [0, 1], or -1 for none. `steps` counts height samples.
+PPOM_INLINE float ppomMarch(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m, PPOM_INOUT(int) steps)
+{
+    vec2 footprint = (uv1 - uv0) * m.texSize;
+    float texels = max(abs(footprint.x), abs(footprint.y));
+    float n = clamp(ceil(texels * m.stepsPerTexel), m.minSteps, m.maxSteps);
+    float ds = 1.0f / n;
+    float prevF = w0 - ppomHeightAt(uv0, m);
+    steps += 1;
+    if (prevF <= 0.0f) return 0.0f;  // entered below the surface
+    float s = 0.0f;
+    int i = 0;
+    int limit = int(n) + 64;  // skipping may take extra iterations near the surface
+    while (s < 1.0f && i < limit) {
+        i += 1;
+        float next = min(s + ds, 1.0f);
+        if (m.maxMipSkip != 0 && m.heightScale > 0.0f) {
+            // Climb the max-mip chain while the whole span to the next level-k texel border stays
+            // above that texel's maximum, then jump over it (quadtree displacement mapping).
+            for (int k = m.mipLevels - 1; k >= 1; --k) {
+                vec2 uv = mix(uv0, uv1, s);
+                float cell = exp2(float(k)) / max(m.texSize.x, m.texSize.y);
+                float span = min(1.0f - s, cell / max(length(uv1 - uv0), 1e-20f));
+                float wEnd = mix(w0, w1, s + span);
+                float wNow = mix(w0, w1, s);
+                // Conservative: the span's uv range may straddle two level-k texels; test both ends.
+                float bound = max(ppomMaxHeightAt(uv, k, m), ppomMaxHeightAt(mix(uv0, uv1, s + span), k, m));
+                steps += 2;
+                if (min(wNow, wEnd) > bound) {
+                    next = max(next, s + span);
+                    break;
+                }
+            }
+        }
+        vec2 uv = mix(uv0, uv1, next);
+        float f = mix(w0, w1, next) - ppomHeightAt(uv, m);
+        steps += 1;
+        if (f <= 0.0f) {
+            // Secant refinement between the last sample above and the first below [3].
+            float sa = s;
+            float fa = prevF;
+            float sb = next;
+            float fb = f;
+            for (int r = 0; r < m.refineSteps; ++r) {
+                float sm = sa + (sb - sa) * fa / (fa - fb);
+                float fm = mix(w0, w1, sm) - ppomHeightAt(mix(uv0, uv1, sm), m);
+                steps += 1;
+                if (fm > 0.0f) {
+                    sa = sm;
+                    fa = fm;
+                } else {
+                    sb = sm;
+                    fb = fm;
+                }
+            }
+            return (fa - fb) != 0.0f ? clamp(sa + (sb - sa) * fa / (fa - fb), sa, sb) : sb;
+        }
+        prevF = f;
+        s = next;
+    }
+    return -1.0f;
+}
+
+// ---- shading ------------------------------------------------------------------------------------
+
+// Surface gradients of u and v on the base triangle (gu . dP = du): they turn texture-space
+// distances into object units per triangle, and give the tangent frame for normals.
+PPOM_INLINE void ppomUvGradients(PpomPrism p, PPOM_OUT(vec3) gu, PPOM_OUT(vec3) gv)
+{
+    vec3 e1 = p.v[1] - p.v[0];
+    vec3 e2 = p.v[2] - p.v[0];
+    vec2 d1 = p.t[1] - p.t[0];
+    vec2 d2 = p.t[2] - p.t[0];
+    float g11 = dot(e1, e1);
+    float g12 = dot(e1, e2);
+    float g22 = dot(e2, e2);
+    float det = g11 * g22 - g12 * g12;
+    gu = PPOM_VEC3(0.0f);
+    gv = PPOM_VEC3(0.0f);
+    if (!(abs(det) > 0.0f)) return;
+    // gu = a e1 + b e2 with gu.e1 = du1, gu.e2 = du2 (a 2x2 Gram system); likewise gv.
+    float inv = 1.0f / det;
+    gu = ((g22 * d1.x - g12 * d2.x) * e1 + (g11 * d2.x - g12 * d1.x) * e2) * inv;
+    gv = ((g22 * d1.y - g12 * d2.y) * e1 + (g11 * d2.y - g12 * d1.y) * e2) * inv;
+}
+
+// Normal of the displaced surface at uv: the base frame bent by the height gradient (central
+// differences one texel apart). n is the interpolated extrusion direction.
+PPOM_INLINE vec3 ppomDisplacedNormal(vec3 n, vec3 gu, vec3 gv, vec2 uv, PpomMarchParams m)
+{
+    vec2 du = vec2(1.0f / m.texSize.x, 0.0f);
+    vec2 dv = vec2(0.0f, 1.0f / m.texSize.y);
+    float hu = (ppomHeightAt(uv + du, m) - ppomHeightAt(uv - du, m)) / (2.0f * du.x);
+    float hv = (ppomHeightAt(uv + dv, m) - ppomHeightAt(uv - dv, m)) / (2.0f * dv.y);
+    // Surface gradient of the height, removed from the normal (bump mapping's first-order form).
+    vec3 bent = n - (hu * gu + hv * gv);
+    float len = length(bent);
+    return len > 0.0f ? bent / len : n;
+}
+
+// Largest horizon slope (rise over run, object units) seen from (uv, h0) along the tangent
+// direction dir (object space, unit, in the base plane): sample k at 2^k texels, from max-mip
+// level k, so distant small features drop out ([1] section 2).
+PPOM_INLINE float ppomHorizonSlope(vec2 uv, float h0, vec3 dir, vec3 gu, vec3 gv, int samples, PpomMarchParams m)
+{
+    vec2 uvPerUnit = vec2(dot(dir, gu), dot(dir, gv));
+    float texelsPerUnit = length(uvPerUnit * m.texSize);
+    if (!(texelsPerUnit > 0.0f)) return -1.0e30f;
+    float unitsPerTexel = 1.0f / texelsPerUnit;
+    float slope = -1.0e30f;
+    for (int k = 0; k < samples; ++k) {
+        float texels = exp2(float(k));
+        vec2 at = uv + uvPerUnit * (texels * unitsPerTexel);
+        int level = min(k, m.mipLevels - 1);
+        float rise = ppomMaxHeightAt(at, level, m) - h0;
+        slope = max(slope, rise / (texels * unitsPerTexel));
+    }
+    return slope;
+}
+
+// Soft horizon shadow toward light direction l (object space, unit): 1 lit, 0 shadowed, with a
+// penumbra of `softness` radians around the horizon angle.
+PPOM_INLINE float ppomHorizonShadow(vec2 uv, float h0, vec3 n, vec3 l, vec3 gu, vec3 gv, int samples, float softness,
+                                    PpomMarchParams m)
+{
+    float ln = dot(l, n);
+    vec3 tangent = l - ln * n;
+    float lt = length(tangent);
+    if (lt < 1e-6f) return ln > 0.0f ? 1.0f : 0.0f;
+    float horizon = atan(ppomHorizonSlope(uv, h0, tangent / lt, gu, gv, samples, m));
+    float elevation = atan(ln / lt);
+    return clamp((elevation - horizon) / max(softness, 1e-4f) + 0.5f, 0.0f, 1.0f);
+}
+
+// Ambient occlusion from horizons in `directions` directions splitting the hemisphere into equal
+// sectors, rotated by `rotation` (radians, per pixel) to hide the pattern ([1] section 2).
+PPOM_INLINE float ppomHorizonOcclusion(vec2 uv, float h0, vec3 n, vec3 gu, vec3 gv, int directions, float rotation,
+                                       int samples, PpomMarchParams m)
+{
+    vec3 t = gu - dot(gu, n) * n;
+    float tl = length(t);
+    if (!(tl > 0.0f)) return 1.0f;
+    t = t / tl;
+    vec3 b = cross(n, t);
+    float open = 0.0f;
+    for (int i = 0; i < directions; ++i) {
+        float angle = rotation + 6.2831853f * float(i) / float(directions);
+        vec3 dir = cos(angle) * t + sin(angle) * b;
+        float slope = max(ppomHorizonSlope(uv, h0, dir, gu, gv, samples, m), 0.0f);
+        open += 1.0f - slope * inversesqrt(1.0f + slope * slope);  // 1 - sin(horizon angle)
+    }
+    return open / float(max(directions, 1));
 }
 
 PPOM_CORE_END

@@ -1,0 +1,93 @@
+// ppom/runtime.h - loading a cooked glTF's PPOM_prism_shell data into GPU-ready arrays.
+//
+// API-agnostic: the arrays map one to one onto GPU buffers (see gl_renderer.h for the OpenGL 4.5
+// backend and shaders/ for the shaders that read them). Nothing here throws: failures come back
+// as a LoadResult with a message that names the file and the problem.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ppom {
+
+enum class Wrap : int { Repeat = 0, Clamp = 1, Mirror = 2 };
+
+// One level of a height map's max-mip chain: 16-bit unorm texels, row-major, row 0 = v 0.
+struct HeightLevel {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint16_t> texels;  // width * height
+};
+
+// Level 0 is the height map (sampled bilinearly); each texel of level k >= 1 bounds the
+// bilinearly filtered level 0 over its footprint (read unfiltered). Levels halve down to 1x1.
+struct HeightMap {
+    Wrap wrapS = Wrap::Repeat;
+    Wrap wrapT = Wrap::Repeat;
+    std::vector<HeightLevel> levels;
+};
+
+struct UvTransform {
+    float offset[2] = {0.0f, 0.0f};
+    float rotation = 0.0f;
+    float scale[2] = {1.0f, 1.0f};
+};
+
+struct Material {
+    float baseColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // pbrMetallicRoughness.baseColorFactor
+    int heightMap = -1;                              // index into CookedScene::heightMaps; -1: none
+    float heightScale = 0.0f;                        // object units = scale * texel / 65535 + offset
+    float heightOffset = 0.0f;
+    int texCoord = 0;
+    UvTransform uvTransform;
+};
+
+// One triangle primitive, with its prism shell when it has one (prism arrays empty otherwise).
+// Invariants checked by the loader: every index < vertexCount(); every prism triangle < the
+// triangle count and ascending; bounds lo <= hi; neighbour links in range and symmetric;
+// diagonal bytes < 8; extrusion.size() == positions.size().
+struct Primitive {
+    int mesh = 0;
+    int primitive = 0;
+    int material = -1;             // index into CookedScene::materials; -1: glTF default material
+    float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // column-major object -> world
+    std::vector<float> positions;  // 3 per vertex
+    std::vector<float> normals;    // 3 per vertex (computed from faces when the file has none)
+    std::vector<float> uvs;        // 2 per vertex: the material's height texCoord set (zeros if none)
+    std::vector<uint32_t> indices; // 3 per triangle
+
+    std::vector<float> extrusion;        // 3 per vertex: welded extrusion directions
+    std::vector<uint32_t> prismTriangles;  // per prism: its triangle
+    std::vector<uint32_t> bounds;          // per prism: lo | hi << 16 (height texels)
+    std::vector<uint32_t> neighbors;       // 3 per prism: format::packNeighbor or a sentinel
+    std::vector<uint32_t> diagonals;       // per prism: slab split bits (widened to 32 bits for GPUs)
+
+    size_t vertexCount() const { return positions.size() / 3; }
+    size_t triangleCount() const { return indices.size() / 3; }
+    size_t prismCount() const { return prismTriangles.size(); }
+};
+
+struct CookedScene {
+    std::vector<HeightMap> heightMaps;
+    std::vector<Material> materials;
+    std::vector<Primitive> primitives;  // one per (node instance of a) mesh primitive
+    float boundsMin[3] = {0, 0, 0};     // world-space box of all primitives, displacement included
+    float boundsMax[3] = {0, 0, 0};
+};
+
+struct LoadResult {
+    bool ok = false;
+    std::string error;  // "<file>: <problem>" when !ok
+    CookedScene scene;
+};
+
+// Loads a cooked .gltf/.glb (any glTF loads; primitives without the extension come without
+// prisms). Every reference, count and range in the extension is checked before use.
+LoadResult loadCookedScene(const std::string& path);
+
+// The same checks on a scene built or edited in memory: empty string when consistent, else the
+// first problem found.
+std::string validateScene(const CookedScene& scene);
+
+}  // namespace ppom

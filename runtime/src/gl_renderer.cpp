@@ -1,0 +1,362 @@
+// gl_renderer.cpp - the OpenGL 4.5 backend: storage buffers for vertex pulling, the height map as
+// one R16 texture whose mip levels are the max-mip chain, one program per method and shader source.
+#include <ppom/gl_renderer.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shader_sources.h"
+
+namespace ppom {
+namespace {
+
+// Binding points shared with shaders/glsl/ppom_frame.glsl and shaders/hlsl/ppom_frame.hlsli.
+enum Binding : GLuint {
+    kFrame = 0,
+    kPositions = 1,
+    kExtrusion = 2,
+    kUvs = 3,
+    kIndices = 4,
+    kPrisms = 5,
+    kBounds = 6,
+    kDiagonals = 7,
+    kCounters = 8,
+    kTriangleList = 9,
+};
+
+// std140 image of PpomFrame: only mat4 and 16-byte vectors, so the C++ layout matches.
+struct FrameBlock {
+    glm::mat4 model;
+    glm::mat4 viewProj;
+    glm::vec4 cameraObj;
+    glm::vec4 lightObj;
+    glm::vec4 baseColor;
+    glm::vec4 height;      // scale, offset, width, height
+    glm::vec4 uvOffsetRot;
+    glm::vec4 uvScale;
+    glm::ivec4 steps;      // min, max, refine, levels
+    glm::ivec4 switches;   // shadows, ao, ao directions, max-mip skipping
+    glm::vec4 tuning;      // steps per texel, fade distance, softness, horizon samples
+    glm::ivec4 wrap;
+};
+
+GLuint makeBuffer(const void* data, size_t bytes)
+{
+    GLuint buffer = 0;
+    glCreateBuffers(1, &buffer);
+    // Zero-sized storage is not allowed; a 16-byte placeholder keeps every binding valid.
+    static const uint32_t zeros[4] = {0, 0, 0, 0};
+    glNamedBufferStorage(buffer, GLsizeiptr(bytes ? bytes : sizeof zeros), bytes ? data : zeros,
+                         GL_DYNAMIC_STORAGE_BIT);
+    return buffer;
+}
+
+template <typename T>
+GLuint makeBuffer(const std::vector<T>& v)
+{
+    return makeBuffer(v.data(), v.size() * sizeof(T));
+}
+
+struct GpuPrimitive {
+    GLuint positions = 0, extrusion = 0, uvs = 0, indices = 0, prisms = 0, bounds = 0, diagonals = 0;
+    GLuint allTriangles = 0, flatTriangles = 0;
+    GLsizei prismCount = 0, triangleCount = 0, flatCount = 0;
+    int material = -1;
+    glm::mat4 model{1.0f};
+};
+
+struct GpuHeightMap {
+    GLuint texture = 0;
+    int width = 0, height = 0, levels = 0;
+    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+};
+
+GLenum glWrap(Wrap w)
+{
+    return w == Wrap::Clamp ? GL_CLAMP_TO_EDGE : w == Wrap::Mirror ? GL_MIRRORED_REPEAT : GL_REPEAT;
+}
+
+GpuHeightMap uploadHeightMap(const HeightMap& map)
+{
+    GpuHeightMap gpu;
+    gpu.width = int(map.levels[0].width);
+    gpu.height = int(map.levels[0].height);
+    gpu.levels = int(map.levels.size());
+    gpu.wrapS = map.wrapS;
+    gpu.wrapT = map.wrapT;
+    glCreateTextures(GL_TEXTURE_2D, 1, &gpu.texture);
+    glTextureStorage2D(gpu.texture, gpu.levels, GL_R16, gpu.width, gpu.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    for (int k = 0; k < gpu.levels; ++k)
+        glTextureSubImage2D(gpu.texture, k, 0, 0, GLsizei(map.levels[size_t(k)].width), GLsizei(map.levels[size_t(k)].height),
+                            GL_RED, GL_UNSIGNED_SHORT, map.levels[size_t(k)].texels.data());
+    // Level 0 is sampled bilinearly (textureLod 0 takes the magnification filter); levels >= 1
+    // are read with texelFetch, which ignores filtering.
+    glTextureParameteri(gpu.texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glTextureParameteri(gpu.texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_S, GLint(glWrap(map.wrapS)));
+    glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_T, GLint(glWrap(map.wrapT)));
+    glTextureParameteri(gpu.texture, GL_TEXTURE_MAX_LEVEL, gpu.levels - 1);
+    return gpu;
+}
+
+GLuint compileStage(GLenum stage, const std::string& source, std::string& error)
+{
+    GLuint shader = glCreateShader(stage);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        error = std::string("shader compile failed: ") + log;
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+GLuint linkProgram(const std::string& vertex, const std::string& fragment, std::string& error)
+{
+    GLuint vs = compileStage(GL_VERTEX_SHADER, vertex, error);
+    if (!vs) return 0;
+    GLuint fs = compileStage(GL_FRAGMENT_SHADER, fragment, error);
+    if (!fs) {
+        glDeleteShader(vs);
+        return 0;
+    }
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        error = std::string("program link failed: ") + log;
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+class GlRendererImpl final : public GlRenderer {
+public:
+    bool init(const CookedScene& scene, std::string& error)
+    {
+        if (!epoxy_has_gl_extension("GL_ARB_shader_storage_buffer_object") && epoxy_gl_version() < 45) {
+            error = "OpenGL 4.5 is required";
+            return false;
+        }
+        materials_ = scene.materials;
+        for (const HeightMap& map : scene.heightMaps) maps_.push_back(uploadHeightMap(map));
+        static const uint16_t zero = 0;
+        glCreateTextures(GL_TEXTURE_2D, 1, &flatTexture_);
+        glTextureStorage2D(flatTexture_, 1, GL_R16, 1, 1);
+        glTextureSubImage2D(flatTexture_, 0, 0, 0, 1, 1, GL_RED, GL_UNSIGNED_SHORT, &zero);
+        for (const Primitive& p : scene.primitives) primitives_.push_back(upload(p));
+        glCreateBuffers(1, &frame_);
+        glNamedBufferStorage(frame_, sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
+        const uint32_t zeros[4] = {0, 0, 0, 0};
+        counters_ = makeBuffer(zeros, sizeof zeros);
+        glCreateVertexArrays(1, &vao_);
+        glCreateQueries(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, 1, &fragmentQuery_);
+        glCreateQueries(GL_TIME_ELAPSED, 1, &timeQuery_);
+        return true;
+    }
+
+    ~GlRendererImpl() override
+    {
+        for (auto& [key, program] : programs_) glDeleteProgram(program);
+        for (GpuPrimitive& p : primitives_) {
+            GLuint buffers[] = {p.positions, p.extrusion, p.uvs, p.indices, p.prisms, p.bounds, p.diagonals, p.allTriangles, p.flatTriangles};
+            glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
+        }
+        for (GpuHeightMap& m : maps_) glDeleteTextures(1, &m.texture);
+        glDeleteTextures(1, &flatTexture_);
+        glDeleteBuffers(1, &frame_);
+        glDeleteBuffers(1, &counters_);
+        glDeleteVertexArrays(1, &vao_);
+        glDeleteQueries(1, &fragmentQuery_);
+        glDeleteQueries(1, &timeQuery_);
+    }
+
+    bool render(const Camera& camera, const DirectionalLight& light, const RenderSettings& settings, int width, int height,
+                FrameStats* stats, std::string& error) override
+    {
+        GLuint prismProgram = 0, baseProgram = 0;
+        if (settings.method == Method::Ppom && !(prismProgram = program("prism", "", settings.shaders, error))) return false;
+        if (!(baseProgram = program("base", settings.method == Method::Pom ? "USE_POM" : "", settings.shaders, error))) return false;
+
+        glViewport(0, 0, width, height);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+        glBindVertexArray(vao_);
+        const uint32_t zeros[4] = {0, 0, 0, 0};
+        glNamedBufferSubData(counters_, 0, sizeof zeros, zeros);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounters, counters_);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kFrame, frame_);
+
+        glm::mat4 view = glm::lookAt(glm::make_vec3(camera.eye), glm::make_vec3(camera.target), glm::make_vec3(camera.up));
+        glm::mat4 proj = glm::perspective(glm::radians(camera.fovYDegrees), float(width) / float(height), camera.nearPlane,
+                                          camera.farPlane);
+        FrameStats frame;
+        glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
+        glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
+        for (const GpuPrimitive& p : primitives_) {
+            setFrame(p, proj * view, camera, light, settings);
+            bindPrimitive(p);
+            bool prismPass = settings.method == Method::Ppom && p.prismCount > 0;
+            if (prismPass) {
+                glUseProgram(prismProgram);
+                glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
+                frame.prismsDrawn += uint64_t(p.prismCount);
+                frame.trianglesDrawn += uint64_t(p.prismCount) * 8;
+            }
+            // Base pass: every triangle, or for the prism method those without a prism.
+            GLuint list = prismPass ? p.flatTriangles : p.allTriangles;
+            GLsizei count = prismPass ? p.flatCount : p.triangleCount;
+            if (count > 0) {
+                glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTriangleList, list);
+                glUseProgram(baseProgram);
+                glDrawArrays(GL_TRIANGLES, 0, count * 3);
+                frame.trianglesDrawn += uint64_t(count);
+            }
+        }
+        glEndQuery(GL_TIME_ELAPSED);
+        glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+        GLuint64 invocations = 0, nanoseconds = 0;
+        glGetQueryObjectui64v(fragmentQuery_, GL_QUERY_RESULT, &invocations);
+        glGetQueryObjectui64v(timeQuery_, GL_QUERY_RESULT, &nanoseconds);
+        uint32_t counters[4] = {};
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        glGetNamedBufferSubData(counters_, 0, sizeof counters, counters);
+        frame.fragmentInvocations = invocations;
+        frame.gpuMilliseconds = double(nanoseconds) * 1e-6;
+        frame.marchSteps = counters[0];
+        frame.shadedFragments = counters[1];
+        if (stats) *stats = frame;
+        glUseProgram(0);
+        glBindVertexArray(0);
+        return true;
+    }
+
+private:
+    GpuPrimitive upload(const Primitive& p)
+    {
+        GpuPrimitive g;
+        g.positions = makeBuffer(p.positions);
+        // Primitives without a shell extrude along their normals (used by classic POM's frame).
+        g.extrusion = makeBuffer(p.extrusion.empty() ? p.normals : p.extrusion);
+        g.uvs = makeBuffer(p.uvs);
+        g.indices = makeBuffer(p.indices);
+        g.prisms = makeBuffer(p.prismTriangles);
+        g.bounds = makeBuffer(p.bounds);
+        g.diagonals = makeBuffer(p.diagonals);
+        std::vector<uint32_t> all(p.triangleCount()), flat;
+        std::vector<bool> hasPrism(p.triangleCount(), false);
+        for (uint32_t t : p.prismTriangles) hasPrism[t] = true;
+        for (uint32_t t = 0; t < all.size(); ++t) {
+            all[t] = t;
+            if (!hasPrism[t]) flat.push_back(t);
+        }
+        g.allTriangles = makeBuffer(all);
+        g.flatTriangles = makeBuffer(flat);
+        g.prismCount = GLsizei(p.prismCount());
+        g.triangleCount = GLsizei(all.size());
+        g.flatCount = GLsizei(flat.size());
+        g.material = p.material;
+        g.model = glm::make_mat4(p.model);
+        return g;
+    }
+
+    void bindPrimitive(const GpuPrimitive& p)
+    {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPositions, p.positions);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kExtrusion, p.extrusion);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kUvs, p.uvs);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndices, p.indices);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPrisms, p.prisms);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBounds, p.bounds);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDiagonals, p.diagonals);
+    }
+
+    void setFrame(const GpuPrimitive& p, const glm::mat4& viewProj, const Camera& camera, const DirectionalLight& light,
+                  const RenderSettings& s)
+    {
+        FrameBlock f{};
+        f.model = p.model;
+        f.viewProj = viewProj;
+        glm::mat4 inverse = glm::inverse(p.model);
+        f.cameraObj = inverse * glm::vec4(glm::make_vec3(camera.eye), 1.0f);
+        glm::vec3 l = glm::normalize(glm::mat3(glm::transpose(p.model)) * glm::normalize(glm::make_vec3(light.towardLight)));
+        f.lightObj = glm::vec4(l, 0.0f);
+        const Material* m = p.material >= 0 ? &materials_[size_t(p.material)] : nullptr;
+        f.baseColor = m ? glm::make_vec4(m->baseColor) : glm::vec4(1.0f);
+        const GpuHeightMap* map = m && m->heightMap >= 0 ? &maps_[size_t(m->heightMap)] : nullptr;
+        GLuint texture = map ? map->texture : flatTexture_;
+        glBindTextureUnit(0, texture);
+        if (map) {
+            f.height = {m->heightScale, m->heightOffset, float(map->width), float(map->height)};
+            f.uvOffsetRot = {m->uvTransform.offset[0], m->uvTransform.offset[1], m->uvTransform.rotation, 0.0f};
+            f.uvScale = {m->uvTransform.scale[0], m->uvTransform.scale[1], 0.0f, 0.0f};
+            f.wrap = {int(map->wrapS), int(map->wrapT), 0, 0};
+        } else {
+            f.height = {0.0f, 0.0f, 1.0f, 1.0f};
+            f.uvScale = {1.0f, 1.0f, 0.0f, 0.0f};
+        }
+        f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
+        f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, s.maxMipSkipping};
+        f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
+        glNamedBufferSubData(frame_, 0, sizeof f, &f);
+    }
+
+    GLuint program(const std::string& name, const std::string& define, ShaderSource source, std::string& error)
+    {
+        std::string key = name + "|" + define + "|" + (source == ShaderSource::Hlsl ? "hlsl" : "glsl");
+        auto it = programs_.find(key);
+        if (it != programs_.end()) return it->second;
+        std::string vs, fs;
+        if (!shaderProgramSources(name, define, source == ShaderSource::Hlsl, vs, fs, error)) return 0;
+        GLuint program = linkProgram(vs, fs, error);
+        if (!program) {
+            error = name + (define.empty() ? "" : " (" + define + ")") + ": " + error;
+            return 0;
+        }
+        programs_[key] = program;
+        return program;
+    }
+
+    std::vector<Material> materials_;
+    std::vector<GpuHeightMap> maps_;
+    std::vector<GpuPrimitive> primitives_;
+    std::map<std::string, GLuint> programs_;
+    GLuint flatTexture_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<GlRenderer> GlRenderer::create(const CookedScene& scene, std::string& error)
+{
+    auto renderer = std::make_unique<GlRendererImpl>();
+    if (!renderer->init(scene, error)) return nullptr;
+    return renderer;
+}
+
+}  // namespace ppom

@@ -1,0 +1,354 @@
+// load.cpp - cooked glTF -> CookedScene. Every value of the extension is checked before it is
+// used as an index or a size; the shared gltf library bounds-checks every accessor read.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <ppom/format.h>
+#include <ppom/runtime.h>
+
+#include "gltf_asset.h"
+
+namespace ppom {
+namespace {
+
+using gltf::Json;
+namespace key = format::key;
+
+struct Bad {
+    std::string message;
+};
+[[noreturn]] void bad(const std::string& message) { throw Bad{message}; }
+
+const Json& member(const Json& node, const char* name)
+{
+    static const Json empty;
+    auto it = node.find(name);
+    return it == node.end() ? empty : *it;
+}
+
+int64_t index(const Json& node, const char* name, int64_t limit, const std::string& where)
+{
+    const Json& v = member(node, name);
+    if (!v.is_number_integer() || v.get<int64_t>() < 0 || v.get<int64_t>() >= limit)
+        bad(where + ": '" + name + "' missing or out of range");
+    return v.get<int64_t>();
+}
+
+float number(const Json& node, const char* name, float fallback, const std::string& where)
+{
+    const Json& v = member(node, name);
+    if (v.is_null()) return fallback;
+    if (!v.is_number() || !std::isfinite(v.get<double>())) bad(where + ": '" + name + "' is not a finite number");
+    return v.get<float>();
+}
+
+Wrap wrapOf(const Json& node, const char* name, const std::string& where)
+{
+    const Json& v = member(node, name);
+    if (v.is_null()) return Wrap::Repeat;
+    if (v == format::kWrapRepeat) return Wrap::Repeat;
+    if (v == format::kWrapClampToEdge) return Wrap::Clamp;
+    if (v == format::kWrapMirroredRepeat) return Wrap::Mirror;
+    bad(where + ": '" + name + "' is not a glTF wrap mode");
+}
+
+size_t arraySize(const Json& doc, const char* name)
+{
+    const Json& v = member(doc, name);
+    return v.is_array() ? v.size() : 0;
+}
+
+HeightMap readHeightMap(const gltf::Asset& asset, const Json& entry, const std::string& where)
+{
+    HeightMap map;
+    if (member(entry, key::kFormat) != format::kHeightFormatR16) bad(where + ": format is not R16_UNORM");
+    map.wrapS = wrapOf(entry, key::kWrapS, where);
+    map.wrapT = wrapOf(entry, key::kWrapT, where);
+    int64_t width = index(entry, key::kWidth, 1 << 16, where), height = index(entry, key::kHeight, 1 << 16, where);
+    if (width == 0 || height == 0) bad(where + ": zero size");
+    const Json& levels = member(entry, key::kLevels);
+    if (!levels.is_array() || levels.empty() || levels.size() > 17) bad(where + ": levels missing or too many");
+    size_t viewCount = arraySize(asset.doc, "bufferViews");
+    for (size_t k = 0; k < levels.size(); ++k) {
+        std::string at = where + " level " + std::to_string(k);
+        HeightLevel level{uint32_t(width), uint32_t(height), {}};
+        gltf::BufferViewBytes bytes = gltf::bufferViewBytes(asset, index(levels[k], key::kBufferView, int64_t(viewCount), at));
+        size_t texels = size_t(width) * size_t(height);
+        if (bytes.length != texels * 2) bad(at + ": bufferView holds " + std::to_string(bytes.length) + " bytes, expected " + std::to_string(texels * 2));
+        level.texels.resize(texels);
+        std::memcpy(level.texels.data(), bytes.data, bytes.length);
+        map.levels.push_back(std::move(level));
+        if (width == 1 && height == 1 && k + 1 != levels.size()) bad(at + ": chain continues past 1x1");
+        width = std::max<int64_t>(1, width / 2);
+        height = std::max<int64_t>(1, height / 2);
+    }
+    const HeightLevel& last = map.levels.back();
+    if (last.width != 1 || last.height != 1) bad(where + ": chain does not end at 1x1");
+    return map;
+}
+
+Material readMaterial(const Json& material, size_t heightMapCount, const std::string& where)
+{
+    Material out;
+    const Json& factor = member(member(material, "pbrMetallicRoughness"), "baseColorFactor");
+    if (factor.is_array() && factor.size() == 4)
+        for (int c = 0; c < 4; ++c) out.baseColor[c] = factor[size_t(c)].is_number() ? factor[size_t(c)].get<float>() : 1.0f;
+    const Json& ext = member(member(material, "extensions"), format::kExtensionName);
+    if (ext.is_null()) return out;
+    out.heightMap = int(index(ext, key::kHeightMap, int64_t(heightMapCount), where));
+    out.heightScale = number(ext, key::kHeightScale, 0.0f, where);
+    out.heightOffset = number(ext, key::kHeightOffset, 0.0f, where);
+    out.texCoord = int(index(ext, key::kTexCoord, 64, where));
+    const Json& t = member(ext, key::kUvTransform);
+    if (!t.is_null()) {
+        const Json& offset = member(t, key::kOffset);
+        const Json& scale = member(t, key::kScale);
+        if (!offset.is_array() || offset.size() != 2 || !scale.is_array() || scale.size() != 2) bad(where + ": malformed uvTransform");
+        for (int c = 0; c < 2; ++c) {
+            out.uvTransform.offset[c] = number(Json{{"v", offset[size_t(c)]}}, "v", 0.0f, where);
+            out.uvTransform.scale[c] = number(Json{{"v", scale[size_t(c)]}}, "v", 1.0f, where);
+        }
+        out.uvTransform.rotation = number(t, key::kRotation, 0.0f, where);
+    }
+    return out;
+}
+
+// An extension stream: the accessor must have the type the spec gives, and `count` elements.
+std::vector<double> readStream(const gltf::Asset& asset, const Json& ext, const char* name, int components,
+                               int componentType, const std::string& where)
+{
+    int64_t accessor = index(ext, name, int64_t(arraySize(asset.doc, "accessors")), where);
+    const Json& a = asset.doc["accessors"][size_t(accessor)];
+    if (member(a, "componentType") != componentType || gltf::accessorComponents(asset, accessor) != components)
+        bad(where + ": " + name + " has the wrong accessor type");
+    return gltf::readAccessorValues(asset, accessor, components);
+}
+
+void readShell(const gltf::Asset& asset, const Json& ext, Primitive& out, const std::string& where)
+{
+    std::vector<double> extrusion = readStream(asset, ext, key::kExtrusion, 3, 5126, where);
+    if (extrusion.size() != out.positions.size()) bad(where + ": extrusion count differs from the vertex count");
+    out.extrusion.assign(extrusion.begin(), extrusion.end());
+    std::vector<double> triangles = readStream(asset, ext, key::kPrismTriangles, 1, 5125, where);
+    std::vector<double> bounds = readStream(asset, ext, key::kHeightBounds, 2, 5123, where);
+    std::vector<double> neighbors = readStream(asset, ext, key::kNeighbors, 3, 5125, where);
+    std::vector<double> diagonals = readStream(asset, ext, key::kSlabDiagonals, 1, 5121, where);
+    size_t prisms = triangles.size();
+    if (bounds.size() != prisms * 2 || neighbors.size() != prisms * 3 || diagonals.size() != prisms)
+        bad(where + ": prism streams differ in count");
+    out.prismTriangles.assign(triangles.begin(), triangles.end());
+    out.bounds.resize(prisms);
+    for (size_t p = 0; p < prisms; ++p) out.bounds[p] = uint32_t(bounds[2 * p]) | (uint32_t(bounds[2 * p + 1]) << 16);
+    out.neighbors.assign(neighbors.begin(), neighbors.end());
+    out.diagonals.assign(diagonals.begin(), diagonals.end());
+}
+
+void computeNormals(Primitive& p)
+{
+    p.normals.assign(p.positions.size(), 0.0f);
+    auto at = [&](const std::vector<float>& v, uint32_t i) { return glm::vec3(v[i * 3], v[i * 3 + 1], v[i * 3 + 2]); };
+    for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
+        glm::vec3 n = glm::cross(at(p.positions, p.indices[t + 1]) - at(p.positions, p.indices[t]),
+                                 at(p.positions, p.indices[t + 2]) - at(p.positions, p.indices[t]));
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 3; ++c) p.normals[p.indices[t + size_t(k)] * 3 + size_t(c)] += n[c];
+    }
+    for (size_t v = 0; v < p.vertexCount(); ++v) {
+        glm::vec3 n = at(p.normals, uint32_t(v));
+        float len = glm::length(n);
+        n = len > 0 ? n / len : glm::vec3(0, 0, 1);
+        for (int c = 0; c < 3; ++c) p.normals[v * 3 + size_t(c)] = n[c];
+    }
+}
+
+glm::mat4 localMatrix(const Json& node)
+{
+    const Json& m = member(node, "matrix");
+    if (m.is_array() && m.size() == 16) {
+        glm::mat4 out;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(out)[i] = m[size_t(i)].is_number() ? m[size_t(i)].get<float>() : 0.0f;
+        return out;
+    }
+    glm::vec3 t(0.0f), s(1.0f);
+    glm::quat r(1, 0, 0, 0);
+    const Json& jt = member(node, "translation");
+    const Json& jr = member(node, "rotation");
+    const Json& js = member(node, "scale");
+    if (jt.is_array() && jt.size() == 3) t = {jt[0].get<float>(), jt[1].get<float>(), jt[2].get<float>()};
+    if (jr.is_array() && jr.size() == 4) r = glm::quat(jr[3].get<float>(), jr[0].get<float>(), jr[1].get<float>(), jr[2].get<float>());
+    if (js.is_array() && js.size() == 3) s = {js[0].get<float>(), js[1].get<float>(), js[2].get<float>()};
+    return glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(r) * glm::scale(glm::mat4(1.0f), s);
+}
+
+// Every (node, mesh) instance of the default scene with its world matrix; meshes with no node
+// when the file has no scenes.
+std::vector<std::pair<size_t, glm::mat4>> meshInstances(const Json& doc)
+{
+    std::vector<std::pair<size_t, glm::mat4>> out;
+    size_t nodeCount = arraySize(doc, "nodes"), meshCount = arraySize(doc, "meshes");
+    std::vector<int> visiting(nodeCount, 0);
+    std::function<void(size_t, glm::mat4)> visit = [&](size_t n, glm::mat4 parent) {
+        if (n >= nodeCount || visiting[n]) bad("node graph has a cycle or a bad node index");
+        visiting[n] = 1;
+        const Json& node = doc["nodes"][n];
+        glm::mat4 world = parent * localMatrix(node);
+        const Json& mesh = member(node, "mesh");
+        if (mesh.is_number_integer() && mesh.get<int64_t>() >= 0 && size_t(mesh.get<int64_t>()) < meshCount)
+            out.emplace_back(size_t(mesh.get<int64_t>()), world);
+        for (const Json& child : member(node, "children")) visit(child.is_number_integer() ? child.get<size_t>() : nodeCount, world);
+        visiting[n] = 0;
+    };
+    const Json& scenes = member(doc, "scenes");
+    if (scenes.is_array() && !scenes.empty()) {
+        size_t scene = member(doc, "scene").is_number_integer() ? doc["scene"].get<size_t>() : 0;
+        if (scene >= scenes.size()) bad("'scene' out of range");
+        for (const Json& n : member(scenes[scene], "nodes")) visit(n.is_number_integer() ? n.get<size_t>() : nodeCount, glm::mat4(1.0f));
+    } else {
+        for (size_t m = 0; m < meshCount; ++m) out.emplace_back(m, glm::mat4(1.0f));
+    }
+    return out;
+}
+
+void extendBounds(CookedScene& scene, const Primitive& p, bool& first)
+{
+    float reach = 0.0f;
+    if (p.material >= 0 && !p.prismTriangles.empty()) {
+        const Material& m = scene.materials[size_t(p.material)];
+        reach = std::max(std::abs(m.heightOffset), std::abs(m.heightScale + m.heightOffset));
+    }
+    glm::mat4 model = glm::make_mat4(p.model);
+    for (size_t v = 0; v < p.vertexCount(); ++v) {
+        for (int corner = 0; corner < 2; ++corner) {
+            glm::vec3 pos(p.positions[v * 3], p.positions[v * 3 + 1], p.positions[v * 3 + 2]);
+            glm::vec3 dir(p.normals[v * 3], p.normals[v * 3 + 1], p.normals[v * 3 + 2]);
+            glm::vec3 w = glm::vec3(model * glm::vec4(pos + (corner ? reach : -reach) * dir, 1.0f));
+            for (int c = 0; c < 3; ++c) {
+                scene.boundsMin[c] = first ? w[c] : std::min(scene.boundsMin[c], w[c]);
+                scene.boundsMax[c] = first ? w[c] : std::max(scene.boundsMax[c], w[c]);
+            }
+            first = false;
+        }
+    }
+}
+
+CookedScene loadScene(const gltf::Asset& asset)
+{
+    CookedScene scene;
+    const Json& doc = asset.doc;
+    const Json& root = member(member(doc, "extensions"), format::kExtensionName);
+    if (!root.is_null()) {
+        if (member(root, key::kVersion) != format::kFormatVersion) bad("unsupported PPOM_prism_shell version");
+        const Json& maps = member(root, key::kHeightMaps);
+        for (size_t i = 0; i < maps.size(); ++i) scene.heightMaps.push_back(readHeightMap(asset, maps[i], "heightMaps[" + std::to_string(i) + "]"));
+    }
+    for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
+        scene.materials.push_back(readMaterial(doc["materials"][m], scene.heightMaps.size(), "materials[" + std::to_string(m) + "]"));
+    bool first = true;
+    for (const auto& [mesh, world] : meshInstances(doc)) {
+        const Json& primitives = member(doc["meshes"][mesh], "primitives");
+        for (size_t p = 0; p < primitives.size(); ++p) {
+            const Json& primitive = primitives[p];
+            if (member(primitive, "mode").is_number() && primitive["mode"] != 4) continue;
+            std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
+            Primitive out;
+            out.mesh = int(mesh);
+            out.primitive = int(p);
+            if (!member(primitive, "material").is_null())
+                out.material = int(index(primitive, "material", int64_t(scene.materials.size()), where));
+            int texCoord = out.material >= 0 ? scene.materials[size_t(out.material)].texCoord : 0;
+            gltf::Geometry g = gltf::loadGeometry(asset, int(mesh), int(p), texCoord);
+            for (const auto& v : g.positions) out.positions.insert(out.positions.end(), {v.x, v.y, v.z});
+            for (const auto& v : g.normals) out.normals.insert(out.normals.end(), {v.x, v.y, v.z});
+            for (const auto& v : g.uvs) out.uvs.insert(out.uvs.end(), {v.x, v.y});
+            if (out.uvs.empty()) out.uvs.assign(g.positions.size() * 2, 0.0f);
+            out.indices = std::move(g.indices);
+            if (out.normals.empty()) computeNormals(out);
+            std::memcpy(out.model, glm::value_ptr(world), sizeof out.model);
+            const Json& ext = member(member(primitive, "extensions"), format::kExtensionName);
+            if (!ext.is_null()) {
+                if (out.material < 0 || scene.materials[size_t(out.material)].heightMap < 0)
+                    bad(where + ": has a prism shell but its material has no height map");
+                readShell(asset, ext, out, where);
+            }
+            extendBounds(scene, out, first);
+            scene.primitives.push_back(std::move(out));
+        }
+    }
+    return scene;
+}
+
+}  // namespace
+
+std::string validateScene(const CookedScene& scene)
+{
+    for (size_t i = 0; i < scene.primitives.size(); ++i) {
+        const Primitive& p = scene.primitives[i];
+        std::string where = "primitive " + std::to_string(i) + ": ";
+        if (p.positions.size() % 3 || p.normals.size() != p.positions.size() || p.uvs.size() != p.vertexCount() * 2 ||
+            p.indices.size() % 3)
+            return where + "vertex arrays have inconsistent sizes";
+        for (uint32_t v : p.indices)
+            if (v >= p.vertexCount()) return where + "index out of range";
+        if (p.material >= int(scene.materials.size())) return where + "material out of range";
+        if (p.prismTriangles.empty()) continue;
+        if (p.material < 0 || scene.materials[size_t(p.material)].heightMap < 0 ||
+            scene.materials[size_t(p.material)].heightMap >= int(scene.heightMaps.size()))
+            return where + "prisms without a height map";
+        size_t prisms = p.prismCount();
+        if (p.extrusion.size() != p.positions.size()) return where + "extrusion count differs from the vertex count";
+        if (p.bounds.size() != prisms || p.neighbors.size() != prisms * 3 || p.diagonals.size() != prisms)
+            return where + "prism streams differ in count";
+        if (prisms > format::kMaxPrismCount) return where + "too many prisms";
+        for (size_t k = 0; k < prisms; ++k) {
+            if (p.prismTriangles[k] >= p.triangleCount()) return where + "prism triangle out of range";
+            if (k > 0 && p.prismTriangles[k] <= p.prismTriangles[k - 1]) return where + "prism triangles not ascending";
+            if ((p.bounds[k] & 0xFFFFu) > (p.bounds[k] >> 16)) return where + "height bounds with lo > hi";
+            if (p.diagonals[k] > format::kDiagonalBits) return where + "diagonal bits out of range";
+            for (uint32_t e = 0; e < 3; ++e) {
+                uint32_t link = p.neighbors[k * 3 + e];
+                if (!format::isNeighborLink(link)) {
+                    if (link < format::kNeighborFlat) return where + "neighbor value is neither a link nor a sentinel";
+                    continue;
+                }
+                uint32_t q = format::neighborPrism(link), qe = format::neighborEdge(link);
+                if (q >= prisms || qe > 2) return where + "neighbor link out of range";
+                if (p.neighbors[q * 3 + qe] != format::packNeighbor(uint32_t(k), e)) return where + "neighbor links not symmetric";
+            }
+        }
+    }
+    for (size_t i = 0; i < scene.heightMaps.size(); ++i) {
+        const HeightMap& map = scene.heightMaps[i];
+        if (map.levels.empty()) return "height map " + std::to_string(i) + ": no levels";
+        for (const HeightLevel& level : map.levels)
+            if (level.texels.size() != size_t(level.width) * level.height) return "height map " + std::to_string(i) + ": level size mismatch";
+    }
+    return "";
+}
+
+LoadResult loadCookedScene(const std::string& path)
+{
+    LoadResult result;
+    try {
+        gltf::Asset asset = gltf::loadAsset(path, gltf::LoadOptions{});
+        result.scene = loadScene(asset);
+        std::string problem = validateScene(result.scene);
+        if (!problem.empty()) bad(problem);
+        result.ok = true;
+    } catch (const gltf::Error& e) {
+        result.error = e.message;
+    } catch (const Bad& e) {
+        result.error = path + ": " + e.message;
+    } catch (const std::exception& e) {
+        result.error = path + ": malformed glTF: " + e.what();
+    }
+    if (!result.ok) result.scene = CookedScene();
+    return result;
+}
+
+}  // namespace ppom
