@@ -247,7 +247,8 @@ public:
         uint32_t counters[4] = {};
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         glGetNamedBufferSubData(counters_, 0, sizeof counters, counters);
-        frame.fragmentInvocations = invocations;
+        frame.pipelineFragmentInvocations = invocations;
+        frame.fragmentInvocations = counters[2];
         frame.gpuMilliseconds = double(nanoseconds) * 1e-6;
         frame.marchSteps = counters[0];
         frame.shadedFragments = counters[1];

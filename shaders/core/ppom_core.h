@@ -226,7 +226,7 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoin
         if (hits > 0) ppomTakeHit(hit.x, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), entry, exit);
         if (hits > 1) ppomTakeHit(hit2.x, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), entry, exit);
     }
-    return entry.t < exit.t;
+    return entry.t <= exit.t;  // equal: a zero-thickness prism, hit once at its cap
 }
 
 // ---- marching the height field ------------------------------------------------------------------
@@ -241,6 +241,7 @@ struct PpomMarchParams {
     int refineSteps;      // secant refinement steps after the linear search
     int maxMipSkip;       // 1: skip empty space with the max-mip chain
     int mipLevels;
+    float hitTolerance;   // object units: a sample this close above the surface counts as a hit
 };
 
 PPOM_INLINE float ppomHeightAt(vec2 uv, PpomMarchParams m)
@@ -266,7 +267,7 @@ PPOM_INLINE float ppomMarch(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchPar
     float ds = 1.0f / n;
     float prevF = w0 - ppomHeightAt(uv0, m);
     steps += 1;
-    if (prevF <= 0.0f) return 0.0f;  // entered below the surface
+    if (prevF <= m.hitTolerance) return 0.0f;  // entered at or below the surface
     float s = 0.0f;
     int i = 0;
     int limit = int(n) + 64;  // skipping may take extra iterations near the surface
@@ -294,7 +295,9 @@ PPOM_INLINE float ppomMarch(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchPar
         vec2 uv = mix(uv0, uv1, next);
         float f = mix(w0, w1, next) - ppomHeightAt(uv, m);
         steps += 1;
-        if (f <= 0.0f) {
+        // The tolerance matters where the surface touches the prism's bottom (bounds are tight:
+        // the lowest texel is exactly the bottom): rounding must not let such rays through.
+        if (f <= m.hitTolerance) {
             // Secant refinement between the last sample above and the first below [3].
             float sa = s;
             float fa = prevF;

@@ -30,6 +30,7 @@ PpomPrism ppomBasePrism(uint tri)
 
 void main()
 {
+    atomicAdd(bFragmentInvocations, 1u);
     PpomPrism p = ppomBasePrism(vTriangle);
     PpomMarchParams m = ppomMarchParams(ppomFade(vObj));
     vec3 bary = vBary;

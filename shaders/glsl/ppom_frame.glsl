@@ -24,7 +24,7 @@ layout(std430, binding = 4) readonly buffer PpomIndices { uint bIndices[]; };
 layout(std430, binding = 5) readonly buffer PpomPrisms { uint bPrismTriangles[]; };
 layout(std430, binding = 6) readonly buffer PpomBounds { uint bBounds[]; };      // lo | hi << 16
 layout(std430, binding = 7) readonly buffer PpomDiagonals { uint bDiagonals[]; };
-layout(std430, binding = 8) buffer PpomCounters { uint bMarchSteps; uint bShadedFragments; };
+layout(std430, binding = 8) buffer PpomCounters { uint bMarchSteps; uint bShadedFragments; uint bFragmentInvocations; };
 layout(std430, binding = 9) readonly buffer PpomTriangleList { uint bTriangleList[]; };  // base passes: triangles to draw
 
 layout(binding = 0) uniform sampler2D uHeightMap;  // R16, levels = the max-mip chain
@@ -95,6 +95,7 @@ PpomMarchParams ppomMarchParams(float fade)
     m.refineSteps = uSteps.z;
     m.maxMipSkip = uSwitches.w;
     m.mipLevels = uSteps.w;
+    m.hitTolerance = 1e-5 * abs(uHeight.x) * fade;
     return m;
 }
 

@@ -11,6 +11,7 @@ layout(location = 0) out vec4 oColor;
 
 void main()
 {
+    atomicAdd(bFragmentInvocations, 1u);
     PpomPrism p = ppomLoadPrism(vPrism);
     vec3 o = uCameraObj.xyz;
     vec3 d = normalize(vObj - o);

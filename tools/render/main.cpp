@@ -143,7 +143,8 @@ int main(int argc, char** argv)
     std::printf("method: %s (%s shaders), %dx%d\n", method.c_str(), hlsl ? "HLSL" : "GLSL", width, height);
     std::printf("prisms drawn: %llu, triangles drawn: %llu\n", (unsigned long long)stats.prismsDrawn,
                 (unsigned long long)stats.trianglesDrawn);
-    std::printf("fragment shader invocations: %llu\n", (unsigned long long)stats.fragmentInvocations);
+    std::printf("fragment shader invocations: %llu (pipeline statistics query: %llu)\n",
+                (unsigned long long)stats.fragmentInvocations, (unsigned long long)stats.pipelineFragmentInvocations);
     std::printf("shaded fragments: %llu, covered pixels: %zu\n", (unsigned long long)stats.shadedFragments, covered);
     std::printf("march steps: %llu (%.2f per shaded fragment)\n", (unsigned long long)stats.marchSteps,
                 stats.shadedFragments ? double(stats.marchSteps) / double(stats.shadedFragments) : 0.0);

@@ -47,7 +47,8 @@ struct DirectionalLight {
 
 // Deterministic counters of one frame.
 struct FrameStats {
-    uint64_t fragmentInvocations = 0;  // GL_FRAGMENT_SHADER_INVOCATIONS (pipeline statistics)
+    uint64_t fragmentInvocations = 0;  // fragment shader invocations, counted by the shaders
+    uint64_t pipelineFragmentInvocations = 0;  // GL_FRAGMENT_SHADER_INVOCATIONS_ARB (0 on llvmpipe)
     uint64_t marchSteps = 0;           // height samples taken by the march, all fragments
     uint64_t shadedFragments = 0;      // fragments that hit the surface and were shaded
     uint64_t prismsDrawn = 0;
