@@ -4,10 +4,13 @@
 # The HLSL route to OpenGL: HLSL -> SPIR-V (glslang) -> GLSL 450 core (SPIRV-Cross), which an
 # OpenGL 4.5 context compiles like the native GLSL. STAGE is vert or frag; the entry point is main.
 #
-# glslang runs with -Od: its default optimiser (spirv-opt) rewrites float arithmetic (a * b + c into
-# fma, x / c into x * (1 / c)), which the native GLSL path never sees; without it the cross-compiled
+# glslang runs with -Od. Its default optimiser (spirv-opt) rewrites float arithmetic (a * b + c into
+# fma(), x / c into x * (1 / c)), which the native GLSL never sees, and merges the identical
+# struct { float[] } types of the storage buffers, so SPIRV-Cross names the binding-1 block
+# "bExtrusion" in one stage and the binding-2 block "bExtrusion" in another: Mesa then refuses to
+# link the program ("buffer block has mismatching definitions"). Unoptimised, the cross-compiled
 # GLSL computes what the GLSL entry points compute. The HLSL entry points pass no resources through
-# functions or locals, so they need no legalisation; spirv-val checks that (when installed).
+# functions or locals, so they need no legalisation; spirv-val checks the SPIR-V (when installed).
 # --combined-samplers-inherit-bindings keeps the texture's binding on the combined GLSL sampler.
 set -euo pipefail
 

@@ -10,3 +10,22 @@ add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_ou
 set_tests_properties(cli gltf_validator PROPERTIES LABELS cooker)
 add_test(NAME cook_pipeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_test.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cook_pipeline PROPERTIES LABELS cooker)
+
+# Rendering through the OpenGL backend on llvmpipe (EGL surfaceless): needs no display.
+add_executable(ppom_render_tests test_render.cpp test_core_gpu_agreement.cpp)
+target_include_directories(ppom_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ppom_render_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen GTest::gtest_main ppom_warnings)
+gtest_discover_tests(ppom_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# The viewer under Xvfb: a few frames, a screenshot, a missing file (skipped without xvfb-run).
+if(TARGET ppom-viewer)
+  add_test(NAME viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:ppom-viewer>)
+  set_tests_properties(viewer PROPERTIES LABELS viewer TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
+
+# Shader pack: every GLSL and HLSL entry compiles with glslang; the HLSL ones cross-compile to
+# GLSL with the same interface; both versions render identically through OSMesa.
+add_test(NAME shaders_compile COMMAND bash ${PROJECT_SOURCE_DIR}/tests/shaders/compile_shaders.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME shaders_gl_equivalence COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/shaders/gl_equivalence.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(shaders_compile shaders_gl_equivalence PROPERTIES LABELS shaders)
+set_tests_properties(shaders_gl_equivalence PROPERTIES SKIP_RETURN_CODE 77)

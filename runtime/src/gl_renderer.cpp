@@ -27,6 +27,7 @@ enum Binding : GLuint {
     kDiagonals = 7,
     kCounters = 8,
     kTriangleList = 9,
+    kNeighbors = 10,
 };
 
 // std140 image of PpomFrame: only mat4 and 16-byte vectors, so the C++ layout matches.
@@ -42,7 +43,7 @@ struct FrameBlock {
     glm::ivec4 steps;      // min, max, refine, levels
     glm::ivec4 switches;   // shadows, ao, ao directions, max-mip skipping
     glm::vec4 tuning;      // steps per texel, fade distance, softness, horizon samples
-    glm::ivec4 wrap;
+    glm::ivec4 wrap;       // wrapS, wrapT, neighbor traversal hops, unused
 };
 
 GLuint makeBuffer(const void* data, size_t bytes)
@@ -63,7 +64,7 @@ GLuint makeBuffer(const std::vector<T>& v)
 }
 
 struct GpuPrimitive {
-    GLuint positions = 0, extrusion = 0, uvs = 0, indices = 0, prisms = 0, bounds = 0, diagonals = 0;
+    GLuint positions = 0, extrusion = 0, uvs = 0, indices = 0, prisms = 0, bounds = 0, diagonals = 0, neighbors = 0;
     GLuint allTriangles = 0, flatTriangles = 0;
     GLsizei prismCount = 0, triangleCount = 0, flatCount = 0;
     int material = -1;
@@ -179,7 +180,7 @@ public:
     {
         for (auto& [key, program] : programs_) glDeleteProgram(program);
         for (GpuPrimitive& p : primitives_) {
-            GLuint buffers[] = {p.positions, p.extrusion, p.uvs, p.indices, p.prisms, p.bounds, p.diagonals, p.allTriangles, p.flatTriangles};
+            GLuint buffers[] = {p.positions, p.extrusion, p.uvs, p.indices, p.prisms, p.bounds, p.diagonals, p.neighbors, p.allTriangles, p.flatTriangles};
             glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
         }
         for (GpuHeightMap& m : maps_) glDeleteTextures(1, &m.texture);
@@ -195,7 +196,9 @@ public:
                 FrameStats* stats, std::string& error) override
     {
         GLuint prismProgram = 0, baseProgram = 0;
-        if (settings.method == Method::Ppom && !(prismProgram = program("prism", "", settings.shaders, error))) return false;
+        if (settings.method == Method::Ppom &&
+            !(prismProgram = program("prism", settings.showHull ? "PPOM_SHOW_HULL" : "", settings.shaders, error)))
+            return false;
         if (!(baseProgram = program("base", settings.method == Method::Pom ? "USE_POM" : "", settings.shaders, error))) return false;
 
         glViewport(0, 0, width, height);
@@ -270,6 +273,7 @@ private:
         g.prisms = makeBuffer(p.prismTriangles);
         g.bounds = makeBuffer(p.bounds);
         g.diagonals = makeBuffer(p.diagonals);
+        g.neighbors = makeBuffer(p.neighbors);
         std::vector<uint32_t> all(p.triangleCount()), flat;
         std::vector<bool> hasPrism(p.triangleCount(), false);
         for (uint32_t t : p.prismTriangles) hasPrism[t] = true;
@@ -296,6 +300,7 @@ private:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPrisms, p.prisms);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBounds, p.bounds);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDiagonals, p.diagonals);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kNeighbors, p.neighbors);
     }
 
     void setFrame(const GpuPrimitive& p, const glm::mat4& viewProj, const Camera& camera, const DirectionalLight& light,
@@ -317,7 +322,7 @@ private:
             f.height = {m->heightScale, m->heightOffset, float(map->width), float(map->height)};
             f.uvOffsetRot = {m->uvTransform.offset[0], m->uvTransform.offset[1], m->uvTransform.rotation, 0.0f};
             f.uvScale = {m->uvTransform.scale[0], m->uvTransform.scale[1], 0.0f, 0.0f};
-            f.wrap = {int(map->wrapS), int(map->wrapT), 0, 0};
+            f.wrap = {int(map->wrapS), int(map->wrapT), s.neighborTraversal, 0};
         } else {
             f.height = {0.0f, 0.0f, 1.0f, 1.0f};
             f.uvScale = {1.0f, 1.0f, 0.0f, 0.0f};

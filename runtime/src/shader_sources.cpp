@@ -86,6 +86,10 @@ bool shaderProgramSources(const std::string& name, const std::string& define, bo
 {
     if (hlsl) {
         // Cross-compiled ahead of time, one file per variant (defines are baked in).
+        if (!define.empty() && define != "USE_POM") {
+            error = "no HLSL build of the " + define + " variant";
+            return false;
+        }
         std::string variant = name + (define == "USE_POM" ? "_pom" : "");
         return resolveShader("hlsl-glsl/" + name + ".vert.glsl", "", vertex, error) &&
                resolveShader("hlsl-glsl/" + variant + ".frag.glsl", "", fragment, error);

@@ -66,6 +66,7 @@ struct PpomPoint {
     float t;
     vec3 bary;
     float w;
+    int face;  // 0 bottom, 1 top, 2 + k slab over edge k (corner k -> k + 1)
 };
 
 // P(b, w) = sum_k b_k (v_k + w n_k)  (schemas/PPOM_prism_shell/README.md, "The prism").
@@ -105,7 +106,12 @@ PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT
     float b1 = dot(tv, pv) * inv;
     vec3 qv = cross(tv, e1);
     float b2 = dot(d, qv) * inv;
-    if (b1 < 0.0f || b2 < 0.0f || b1 + b2 > 1.0f) return false;
+    // A sliver of tolerance, then clamped back: a ray through a shared edge or vertex must hit at
+    // least one of the faces that meet there (the rasterizer sent it here because it does).
+    const float eps = 1e-5f;
+    if (b1 < -eps || b2 < -eps || b1 + b2 > 1.0f + eps) return false;
+    b1 = clamp(b1, 0.0f, 1.0f);
+    b2 = clamp(b2, 0.0f, 1.0f - b1);
     hit = vec3(dot(e2, qv) * inv, b1, b2);
     return true;
 }
@@ -115,7 +121,7 @@ PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT
 PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float u, PPOM_OUT(vec3) hit)
 {
     hit = PPOM_VEC3(0.0f);
-    if (!(u >= -1e-6f && u <= 1.0f + 1e-6f)) return false;
+    if (!(u >= -1e-5f && u <= 1.0f + 1e-5f)) return false;
     u = clamp(u, 0.0f, 1.0f);
     vec3 base = mix(p00, p10, u);
     vec3 ruling = mix(p01, p11, u) - base;
@@ -129,7 +135,7 @@ PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p1
     if (!(denom > 1e-12f * a * c)) return false;  // ray parallel to the ruling
     float t = (b * e - c * f) / denom;
     float v = (a * e - b * f) / denom;
-    if (!(v >= -1e-6f && v <= 1.0f + 1e-6f)) return false;
+    if (!(v >= -1e-5f && v <= 1.0f + 1e-5f)) return false;
     hit = vec3(t, u, clamp(v, 0.0f, 1.0f));
     return true;
 }
@@ -181,18 +187,21 @@ PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, v
 
 // ---- the ray's segment inside the prism ---------------------------------------------------------
 
-PPOM_INLINE void ppomTakeHit(float t, vec3 bary, float w, PPOM_INOUT(PpomPoint) entry, PPOM_INOUT(PpomPoint) exit)
+PPOM_INLINE void ppomTakeHit(float t, vec3 bary, float w, int face, PPOM_INOUT(PpomPoint) entry,
+                             PPOM_INOUT(PpomPoint) exit)
 {
     if (!(t > 0.0f)) return;  // only what lies ahead of the origin
     if (t < entry.t) {
         entry.t = t;
         entry.bary = bary;
         entry.w = w;
+        entry.face = face;
     }
     if (t > exit.t) {
         exit.t = t;
         exit.bary = bary;
         exit.w = w;
+        exit.face = face;
     }
 }
 
@@ -204,15 +213,17 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoin
     entry.t = 3.0e38f;
     entry.bary = PPOM_VEC3(0.0f);
     entry.w = 0.0f;
+    entry.face = -1;
     exit.t = -3.0e38f;
     exit.bary = PPOM_VEC3(0.0f);
     exit.w = 0.0f;
+    exit.face = -1;
     vec3 hit;
     vec3 hit2;
     for (int cap = 0; cap < 2; ++cap) {
         float w = cap == 0 ? p.wlo : p.whi;
         if (rayTriangle(o, d, p.v[0] + w * p.n[0], p.v[1] + w * p.n[1], p.v[2] + w * p.n[2], hit))
-            ppomTakeHit(hit.x, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, entry, exit);
+            ppomTakeHit(hit.x, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, entry, exit);
     }
     for (int k = 0; k < 3; ++k) {
         int k1 = k == 2 ? 0 : k + 1;
@@ -223,8 +234,8 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoin
         int hits = rayBilinearPatch(o, d, a0, b0, a1, b1, hit, hit2);
         vec3 ba = ppomCornerBary(k);
         vec3 bb = ppomCornerBary(k1);
-        if (hits > 0) ppomTakeHit(hit.x, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), entry, exit);
-        if (hits > 1) ppomTakeHit(hit2.x, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), entry, exit);
+        if (hits > 0) ppomTakeHit(hit.x, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), 2 + k, entry, exit);
+        if (hits > 1) ppomTakeHit(hit2.x, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), 2 + k, entry, exit);
     }
     return entry.t <= exit.t;  // equal: a zero-thickness prism, hit once at its cap
 }

@@ -14,7 +14,7 @@ layout(std140, binding = 0) uniform PpomFrame {
     ivec4 uSteps;         // minSteps, maxSteps, refineSteps, mip levels
     ivec4 uSwitches;      // shadows, AO, AO directions, max-mip skipping
     vec4 uTuning;         // steps per texel, fade distance, shadow softness (rad), AO samples
-    ivec4 uWrap;          // wrapS, wrapT as 0 repeat / 1 clamp / 2 mirror, unused x2
+    ivec4 uWrap;          // wrapS, wrapT as 0 repeat / 1 clamp / 2 mirror; neighbor traversal hops; unused
 };
 
 layout(std430, binding = 1) readonly buffer PpomPositions { float bPositions[]; };
@@ -26,6 +26,7 @@ layout(std430, binding = 6) readonly buffer PpomBounds { uint bBounds[]; };     
 layout(std430, binding = 7) readonly buffer PpomDiagonals { uint bDiagonals[]; };
 layout(std430, binding = 8) buffer PpomCounters { uint bMarchSteps; uint bShadedFragments; uint bFragmentInvocations; };
 layout(std430, binding = 9) readonly buffer PpomTriangleList { uint bTriangleList[]; };  // base passes: triangles to draw
+layout(std430, binding = 10) readonly buffer PpomNeighbors { uint bNeighbors[]; };         // 3 per prism
 
 layout(binding = 0) uniform sampler2D uHeightMap;  // R16, levels = the max-mip chain
 

@@ -9,20 +9,52 @@ layout(location = 0) in vec3 vObj;
 layout(location = 1) flat in uint vPrism;
 layout(location = 0) out vec4 oColor;
 
+// The ray's segment through prism `prism` and its march; s < 0: no crossing in this prism.
+bool ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, out PpomPrism p, out PpomPoint entry,
+                  out PpomPoint exit_, out float s, inout int steps)
+{
+    p = ppomLoadPrism(prism);
+    s = -1.0;
+    if (!ppomPrismSegment(p, o, d, entry, exit_)) return false;
+    s = ppomMarch(ppomPrismUv(p, entry.bary), entry.w, ppomPrismUv(p, exit_.bary), exit_.w, m, steps);
+    return true;
+}
+
 void main()
 {
     atomicAdd(bFragmentInvocations, 1u);
-    PpomPrism p = ppomLoadPrism(vPrism);
+#ifdef PPOM_SHOW_HULL
+    oColor = vec4(1.0, 0.0, 1.0, 1.0);  // debug: the rasterized hull itself
+    return;
+#endif
     vec3 o = uCameraObj.xyz;
     vec3 d = normalize(vObj - o);
-    PpomPoint entry, exit_;
-    if (!ppomPrismSegment(p, o, d, entry, exit_)) discard;
     PpomMarchParams m = ppomMarchParams(ppomFade(vObj));
     int steps = 0;
-    vec2 uv0 = ppomPrismUv(p, entry.bary), uv1 = ppomPrismUv(p, exit_.bary);
-    float s = ppomMarch(uv0, entry.w, uv1, exit_.w, m, steps);
+    uint current = vPrism;
+    PpomPrism p;
+    PpomPoint entry, exit_;
+    float s;
+    bool inside = ppomTraceOne(current, o, d, m, p, entry, exit_, s, steps);
+    // The rasterizer and the exact ray test round differently at shared edges (most at grazing
+    // angles): a ray that misses its own prism entirely belongs to a neighbour.
+    for (int k = 0; k < 3 && !inside; ++k) {
+        uint link = bNeighbors[vPrism * 3u + uint(k)];
+        if (link < 0xFFFFFFFCu) {
+            current = link >> 2;
+            inside = ppomTraceOne(current, o, d, m, p, entry, exit_, s, steps);
+        }
+    }
+    // Optional traversal: follow the ray out through a slab into the neighbour, up to N prisms.
+    for (int hop = 0; inside && s < 0.0 && hop < uWrap.z && exit_.face >= 2; ++hop) {
+        uint link = bNeighbors[current * 3u + uint(exit_.face - 2)];
+        if (link >= 0xFFFFFFFCu) break;
+        current = link >> 2;
+        inside = ppomTraceOne(current, o, d, m, p, entry, exit_, s, steps);
+    }
     atomicAdd(bMarchSteps, uint(steps));
-    if (s < 0.0) discard;
+    if (!inside || s < 0.0) discard;
+    vec2 uv0 = ppomPrismUv(p, entry.bary), uv1 = ppomPrismUv(p, exit_.bary);
     vec3 bary = mix(entry.bary, exit_.bary, s);
     float w = mix(entry.w, exit_.w, s);
     vec3 hitObj = ppomPrismPoint(p, bary, w);

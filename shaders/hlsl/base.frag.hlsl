@@ -31,6 +31,7 @@ PpomPrism ppomBasePrism(uint tri)
 
 [[vk::location(0)]] float4 main(BaseVaryings i) : SV_Target0
 {
+    InterlockedAdd(bCounters[PPOM_COUNTER_FRAGMENT_INVOCATIONS], 1u);
     PpomPrism p = ppomBasePrism(i.vTriangle);
     PpomMarchParams m = ppomMarchParams(ppomFade(i.vObj));
     float3 bary = i.vBary;

@@ -33,11 +33,14 @@
 [[vk::binding(5)]] StructuredBuffer<uint> bPrismTriangles;
 [[vk::binding(6)]] StructuredBuffer<uint> bBounds;  // lo | hi << 16
 [[vk::binding(7)]] StructuredBuffer<uint> bDiagonals;
-// [0] march steps, [1] shaded fragments (GLSL: bMarchSteps, bShadedFragments).
+// [0] march steps, [1] shaded fragments, [2] fragment invocations (GLSL: bMarchSteps,
+// bShadedFragments, bFragmentInvocations).
 [[vk::binding(8)]] RWStructuredBuffer<uint> bCounters;
 #define PPOM_COUNTER_MARCH_STEPS 0
 #define PPOM_COUNTER_SHADED_FRAGMENTS 1
+#define PPOM_COUNTER_FRAGMENT_INVOCATIONS 2
 [[vk::binding(9)]] StructuredBuffer<uint> bTriangleList;  // base passes: triangles to draw
+[[vk::binding(10)]] StructuredBuffer<uint> bNeighbors;    // 3 per prism
 
 // R16, levels = the max-mip chain. In GL the sampler state is the texture's own, so the separate
 // SamplerState only feeds SampleLevel. After cross-compilation SampleLevel reads a sampler2D made
@@ -116,6 +119,7 @@ PpomMarchParams ppomMarchParams(float fade)
     m.refineSteps = uSteps.z;
     m.maxMipSkip = uSwitches.w;
     m.mipLevels = uSteps.w;
+    m.hitTolerance = 1e-5f * abs(uHeight.x) * fade;
     return m;
 }
 

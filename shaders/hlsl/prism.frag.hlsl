@@ -16,19 +16,55 @@ struct PrismFragment {
     float depth : SV_Depth;
 };
 
+// The ray's segment through prism `prism` and its march; s < 0: no crossing in this prism.
+bool ppomTraceOne(uint prism, float3 o, float3 d, PpomMarchParams m, out PpomPrism p, out PpomPoint entry,
+                  out PpomPoint exit_, out float s, inout int steps)
+{
+    p = ppomLoadPrism(prism);
+    s = -1.0f;
+    if (!ppomPrismSegment(p, o, d, entry, exit_)) return false;
+    s = ppomMarch(ppomPrismUv(p, entry.bary), entry.w, ppomPrismUv(p, exit_.bary), exit_.w, m, steps);
+    return true;
+}
+
 PrismFragment main(PrismVaryings i)
 {
-    PpomPrism p = ppomLoadPrism(i.vPrism);
+    InterlockedAdd(bCounters[PPOM_COUNTER_FRAGMENT_INVOCATIONS], 1u);
+#ifdef PPOM_SHOW_HULL
+    PrismFragment hull;
+    hull.oColor = float4(1.0f, 0.0f, 1.0f, 1.0f);  // debug: the rasterized hull itself
+    // The GLSL leaves gl_FragDepth unwritten here (undefined); SV_Depth must be written: the
+    // hull's own depth.
+    hull.depth = i.fragCoord.z;
+    return hull;
+#endif
     float3 o = uCameraObj.xyz;
     float3 d = normalize(i.vObj - o);
-    PpomPoint entry, exit_;
-    if (!ppomPrismSegment(p, o, d, entry, exit_)) discard;
     PpomMarchParams m = ppomMarchParams(ppomFade(i.vObj));
     int steps = 0;
-    float2 uv0 = ppomPrismUv(p, entry.bary), uv1 = ppomPrismUv(p, exit_.bary);
-    float s = ppomMarch(uv0, entry.w, uv1, exit_.w, m, steps);
+    uint current = i.vPrism;
+    PpomPrism p;
+    PpomPoint entry, exit_;
+    float s;
+    bool inside = ppomTraceOne(current, o, d, m, p, entry, exit_, s, steps);
+    // A ray that misses its own prism entirely belongs to a neighbour (rasterizer vs ray rounding).
+    for (int k = 0; k < 3 && !inside; ++k) {
+        uint link = bNeighbors[i.vPrism * 3u + uint(k)];
+        if (link < 0xFFFFFFFCu) {
+            current = link >> 2;
+            inside = ppomTraceOne(current, o, d, m, p, entry, exit_, s, steps);
+        }
+    }
+    // Optional traversal through slabs into neighbours, up to uWrap.z prisms.
+    for (int hop = 0; inside && s < 0.0f && hop < uWrap.z && exit_.face >= 2; ++hop) {
+        uint link = bNeighbors[current * 3u + uint(exit_.face - 2)];
+        if (link >= 0xFFFFFFFCu) break;
+        current = link >> 2;
+        inside = ppomTraceOne(current, o, d, m, p, entry, exit_, s, steps);
+    }
     InterlockedAdd(bCounters[PPOM_COUNTER_MARCH_STEPS], uint(steps));
-    if (s < 0.0f) discard;
+    if (!inside || s < 0.0f) discard;
+    float2 uv0 = ppomPrismUv(p, entry.bary), uv1 = ppomPrismUv(p, exit_.bary);
     float3 bary = lerp(entry.bary, exit_.bary, s);
     float w = lerp(entry.w, exit_.w, s);
     float3 hitObj = ppomPrismPoint(p, bary, w);

@@ -74,6 +74,7 @@ int main(int argc, char** argv)
     app.add_option("--horizon-samples", s.horizonSamples, "max-mip samples per horizon (default 6)");
     app.add_option("--shadow-softness", s.shadowSoftness, "penumbra in radians (default 0.1)");
     app.add_flag("--max-mip-skip", s.maxMipSkipping, "empty-space skipping with the max-mip chain");
+    app.add_option("--traverse", s.neighborTraversal, "follow rays into neighbouring prisms, up to N per fragment (default 0)");
     app.add_flag("--hlsl", hlsl, "use the HLSL shaders (cross-compiled to GLSL) instead of the GLSL ones");
     app.add_option("--frames", frames, "frames to render for the timing (median; default 1)");
     try {

@@ -29,7 +29,9 @@ struct RenderSettings {
     int horizonSamples = 6;       // max-mip samples per horizon (2^k texels, level k)
     float shadowSoftness = 0.1f;  // penumbra, radians
     bool maxMipSkipping = false;  // empty-space skipping while marching
+    int neighborTraversal = 0;    // prisms a ray may follow through slabs within one fragment (0: off)
     ShaderSource shaders = ShaderSource::Glsl;
+    bool showHull = false;        // debug (Ppom): draw the rasterized prism hulls flat, no ray casting
 };
 
 struct Camera {

@@ -1,0 +1,93 @@
+// render_util.h - what the render tests share: the built-in sample cooked once per process, a
+// headless GL context, and renders read back as images.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <ppom/gl_renderer.h>
+
+#include "cook.h"
+#include "offscreen.h"
+#include "test_util.h"
+
+namespace ppom::test {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+    std::vector<float> depth;
+    FrameStats stats;
+    bool covered(int x, int y) const { return rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + 3] > 0; }
+    size_t coverage() const
+    {
+        size_t n = 0;
+        for (size_t i = 3; i < rgba.size(); i += 4) n += rgba[i] > 0;
+        return n;
+    }
+};
+
+// The sample's sphere.glb and cylinder.glb, cooked once into a folder that lives as long as
+// the test process.
+inline const std::string& sampleDir()
+{
+    static TempDir dir;
+    static bool cooked = [] {
+        cook::Settings s;
+        s.output = dir.path().string();
+        return cook::cookBuiltinSample(s).status == cook::Status::Ok;
+    }();
+    EXPECT_TRUE(cooked);
+    static std::string path = dir.path().string();
+    return path;
+}
+
+inline CookedScene loadSample(const std::string& name)
+{
+    LoadResult r = loadCookedScene(sampleDir() + "/" + name);
+    EXPECT_TRUE(r.ok) << r.error;
+    return r.scene;
+}
+
+// One headless context for the whole test process (creating EGL contexts repeatedly is slow).
+inline tools::HeadlessContext& context()
+{
+    static std::string error;
+    static std::unique_ptr<tools::HeadlessContext> ctx = tools::HeadlessContext::create(error);
+    if (!ctx) ADD_FAILURE() << error;
+    return *ctx;
+}
+
+inline Camera sampleCamera(const CookedScene& scene, float yawDegrees, float pitchDegrees, float distance = 2.6f)
+{
+    Camera c;
+    float center[3];
+    for (int i = 0; i < 3; ++i) center[i] = 0.5f * (scene.boundsMin[i] + scene.boundsMax[i]);
+    float y = yawDegrees * 3.14159265f / 180.0f, p = pitchDegrees * 3.14159265f / 180.0f;
+    for (int i = 0; i < 3; ++i) c.target[i] = center[i];
+    c.eye[0] = center[0] + distance * std::cos(p) * std::sin(y);
+    c.eye[1] = center[1] + distance * std::sin(p);
+    c.eye[2] = center[2] + distance * std::cos(p) * std::cos(y);
+    c.fovYDegrees = 45.0f;
+    c.nearPlane = 0.1f;
+    c.farPlane = 10.0f;
+    return c;
+}
+
+inline Image render(const CookedScene& scene, const Camera& camera, const RenderSettings& settings, int size = 256)
+{
+    context();
+    std::string error;
+    auto renderer = GlRenderer::create(scene, error);
+    EXPECT_TRUE(renderer) << error;
+    Image image;
+    if (!renderer) return image;
+    tools::OffscreenTarget target(size, size);
+    target.bind();
+    EXPECT_TRUE(renderer->render(camera, DirectionalLight{}, settings, size, size, &image.stats, error)) << error;
+    image.width = image.height = size;
+    image.rgba = target.readColor();
+    image.depth = target.readDepth();
+    return image;
+}
+
+}  // namespace ppom::test
