@@ -73,3 +73,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ppomConfig.cmake ${CMAKE_CURRENT_BINAR
   ${PROJECT_SOURCE_DIR}/cmake/PpomCook.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/core ${PROJECT_SOURCE_DIR}/shaders/glsl ${PROJECT_SOURCE_DIR}/shaders/hlsl
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ppom/shaders OPTIONAL)
+# Installed names match the in-tree aliases: ppom::runtime, ppom::gl, ppom::format.
+set_target_properties(ppom_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(ppom_gl PROPERTIES EXPORT_NAME gl)
+set_target_properties(ppom_format PROPERTIES EXPORT_NAME format)
+set_target_properties(ppom_gltf PROPERTIES EXPORT_NAME gltf_internal)

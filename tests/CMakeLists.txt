@@ -19,7 +19,8 @@ gtest_discover_tests(ppom_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS re
 
 # The viewer under Xvfb: a few frames, a screenshot, a missing file (skipped without xvfb-run).
 if(TARGET ppom-viewer)
-  add_test(NAME viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:ppom-viewer>)
+  add_test(NAME viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:ppom-viewer>
+           $<TARGET_FILE:ppom-cook>)
   set_tests_properties(viewer PROPERTIES LABELS viewer TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
@@ -29,3 +30,10 @@ add_test(NAME shaders_compile COMMAND bash ${PROJECT_SOURCE_DIR}/tests/shaders/c
 add_test(NAME shaders_gl_equivalence COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/shaders/gl_equivalence.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(shaders_compile shaders_gl_equivalence PROPERTIES LABELS shaders)
 set_tests_properties(shaders_gl_equivalence PROPERTIES SKIP_RETURN_CODE 77)
+
+add_executable(ppom_runtime_tests test_runtime.cpp)
+target_link_libraries(ppom_runtime_tests PRIVATE ppom::runtime ppom::cooker GTest::gtest_main ppom_warnings)
+gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
+add_test(NAME find_package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh ${PROJECT_BINARY_DIR}
+  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook>)
+set_tests_properties(find_package_consumer PROPERTIES LABELS runtime)

@@ -1,0 +1,173 @@
+// The runtime loader on cooked files and on corrupted ones: every inconsistency in the extension
+// data is an error value naming the file, never a crash or an out-of-bounds read.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <ppom/format.h>
+#include <ppom/runtime.h>
+
+#include "cook.h"
+#include "test_util.h"
+
+using namespace ppom;
+using cook::Json;
+
+namespace {
+
+std::vector<uint8_t> readBytes(const std::string& path)
+{
+    std::ifstream f(path, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
+}
+
+void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes)
+{
+    std::ofstream f(path, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+// The built-in sphere cooked as .gltf + .bin, so tests can edit JSON and binary separately.
+struct CookedSphere {
+    test::TempDir dir;
+    std::string gltf, bin;
+    Json doc;
+    CookedSphere()
+    {
+        cook::Settings s;
+        s.output = dir.file("sample");
+        EXPECT_EQ(cook::cookBuiltinSample(s).status, cook::Status::Ok);
+        cook::Settings c;
+        c.input = dir.file("sample/sphere.source.glb");
+        c.output = gltf = dir.file("sphere.gltf");
+        c.heights = {{"", dir.file("sample/bricks.png")}};
+        c.heightScale = 0.08;
+        c.heightOffset = -0.04;
+        EXPECT_EQ(cook::cook(c).status, cook::Status::Ok);
+        bin = dir.file("sphere.bin");
+        doc = Json::parse(std::ifstream(gltf));
+    }
+    Json& ext() { return doc["meshes"][0]["primitives"][0]["extensions"][format::kExtensionName]; }
+    void saveJson() { std::ofstream(gltf) << doc.dump(); }
+    // Byte offset in the .bin of element `i` of accessor `a`.
+    size_t offsetOf(int64_t a, size_t i, size_t elementSize)
+    {
+        const Json& accessor = doc["accessors"][size_t(a)];
+        const Json& view = doc["bufferViews"][accessor["bufferView"].get<size_t>()];
+        return view.value("byteOffset", size_t(0)) + accessor.value("byteOffset", size_t(0)) + i * elementSize;
+    }
+};
+
+void expectRejected(const std::string& path, const std::string& mentions)
+{
+    LoadResult r = loadCookedScene(path);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find(path), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find(mentions), std::string::npos) << r.error;
+    EXPECT_TRUE(r.scene.primitives.empty());
+}
+
+TEST(Runtime, LoadsTheCookedSampleWithEveryStream)
+{
+    CookedSphere s;
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.scene.primitives.size(), 1u);
+    const Primitive& p = r.scene.primitives[0];
+    EXPECT_EQ(p.triangleCount(), 500u);
+    EXPECT_EQ(p.prismCount(), 500u);
+    EXPECT_EQ(p.extrusion.size(), p.positions.size());
+    ASSERT_EQ(r.scene.heightMaps.size(), 1u);
+    EXPECT_EQ(r.scene.heightMaps[0].levels.size(), 10u);
+    EXPECT_EQ(r.scene.heightMaps[0].levels.back().width, 1u);
+    EXPECT_FLOAT_EQ(r.scene.materials[0].heightScale, 0.08f);
+    EXPECT_EQ(validateScene(r.scene), "");
+    // A plain glTF (the uncooked input) loads too, without prisms.
+    LoadResult plain = loadCookedScene(s.dir.file("sample/sphere.source.glb"));
+    ASSERT_TRUE(plain.ok) << plain.error;
+    EXPECT_EQ(plain.scene.primitives[0].prismCount(), 0u);
+}
+
+TEST(Runtime, RejectsCorruptedJson)
+{
+    struct Case {
+        const char* name;
+        std::function<void(CookedSphere&)> corrupt;
+        const char* mentions;
+    };
+    std::vector<Case> cases = {
+        {"height map index", [](CookedSphere& s) { s.doc["materials"][0]["extensions"][format::kExtensionName]["heightMap"] = 7; }, "heightMap"},
+        {"version", [](CookedSphere& s) { s.doc["extensions"][format::kExtensionName]["version"] = 99; }, "version"},
+        {"level size", [](CookedSphere& s) {
+             Json& levels = s.doc["extensions"][format::kExtensionName]["heightMaps"][0]["levels"];
+             std::swap(levels[0], levels[1]);
+         }, "level 0"},
+        {"chain end", [](CookedSphere& s) { s.doc["extensions"][format::kExtensionName]["heightMaps"][0]["levels"].erase(9); }, "1x1"},
+        {"format", [](CookedSphere& s) { s.doc["extensions"][format::kExtensionName]["heightMaps"][0]["format"] = "R8"; }, "R16_UNORM"},
+        {"stream type", [](CookedSphere& s) { s.ext()["prismTriangles"] = s.ext()["heightBounds"]; }, "wrong accessor type"},
+        {"stream index", [](CookedSphere& s) { s.ext()["neighbors"] = 9999; }, "neighbors"},
+        {"extrusion count", [](CookedSphere& s) { s.doc["accessors"][s.ext()["extrusion"].get<size_t>()]["count"] = 10; }, "extrusion"},
+        {"stream counts", [](CookedSphere& s) { s.doc["accessors"][s.ext()["slabDiagonals"].get<size_t>()]["count"] = 499; }, "count"},
+        {"accessor past view", [](CookedSphere& s) { s.doc["accessors"][s.ext()["neighbors"].get<size_t>()]["count"] = 100000; }, "past the end"},
+        {"no height map", [](CookedSphere& s) { s.doc["materials"][0]["extensions"].erase(format::kExtensionName); }, "no height map"},
+    };
+    for (const Case& c : cases) {
+        CookedSphere s;
+        c.corrupt(s);
+        s.saveJson();
+        SCOPED_TRACE(c.name);
+        expectRejected(s.gltf, c.mentions);
+    }
+}
+
+TEST(Runtime, RejectsCorruptedStreams)
+{
+    struct Case {
+        const char* name;
+        const char* stream;
+        size_t element, elementSize;
+        uint32_t value;
+        int bytes;
+        const char* mentions;
+    };
+    std::vector<Case> cases = {
+        {"triangle out of range", "prismTriangles", 3, 4, 0x00FFFFFFu, 4, "prism triangle out of range"},
+        {"triangles not ascending", "prismTriangles", 10, 4, 2u, 4, "not ascending"},
+        {"bounds lo > hi", "heightBounds", 5, 4, 0x0000FFFFu, 4, "lo > hi"},
+        {"diagonal bits", "slabDiagonals", 7, 1, 0xFFu, 1, "diagonal bits"},
+        {"neighbour out of range", "neighbors", 12, 4, format::packNeighbor(4000, 1), 4, "neighbor link"},
+        {"neighbour asymmetric", "neighbors", 12, 4, format::packNeighbor(0, 0), 4, "not symmetric"},
+        {"neighbour garbage", "neighbors", 13, 4, 0xFFFFFFFCu, 4, "neither a link nor a sentinel"},
+    };
+    for (const Case& c : cases) {
+        CookedSphere s;
+        std::vector<uint8_t> bin = readBytes(s.bin);
+        size_t at = s.offsetOf(s.ext()[c.stream].get<int64_t>(), c.element, c.elementSize);
+        std::memcpy(bin.data() + at, &c.value, size_t(c.bytes));
+        writeBytes(s.bin, bin);
+        SCOPED_TRACE(c.name);
+        expectRejected(s.gltf, c.mentions);
+    }
+}
+
+TEST(Runtime, RejectsTruncatedFiles)
+{
+    CookedSphere s;
+    std::vector<uint8_t> bin = readBytes(s.bin);
+    bin.resize(bin.size() / 2);
+    writeBytes(s.bin, bin);
+    LoadResult r = loadCookedScene(s.gltf);
+    EXPECT_FALSE(r.ok);
+    // Prefixes of the cooked GLB: 400 lengths spread over the file, every one an error.
+    std::vector<uint8_t> glb = readBytes(s.dir.file("sample/sphere.glb"));
+    std::string prefix = s.dir.file("prefix.glb");
+    for (size_t k = 0; k < 400; ++k) {
+        size_t n = glb.size() * k / 400 + k % 7;
+        writeBytes(prefix, std::vector<uint8_t>(glb.begin(), glb.begin() + std::ptrdiff_t(n)));
+        LoadResult p = loadCookedScene(prefix);
+        ASSERT_FALSE(p.ok) << n << " bytes";
+        ASSERT_NE(p.error.find("prefix.glb"), std::string::npos) << p.error;
+    }
+}
+
+}  // namespace
