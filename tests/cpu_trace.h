@@ -114,6 +114,15 @@ inline float ppomSampleHeight(vec2 uv)
     return (1 - ay) * ((1 - ax) * test::texel(level, x0, y0) + ax * test::texel(level, x0 + 1, y0)) +
            ay * ((1 - ax) * test::texel(level, x0, y0 + 1) + ax * test::texel(level, x0 + 1, y0 + 1));
 }
+inline float ppomFilteredMaxHeight(vec2 uv, int k)
+{
+    const HeightLevel& level = test::tCurrentMap->levels[size_t(k)];
+    float x = uv.x * float(level.width) - 0.5f, y = uv.y * float(level.height) - 0.5f;
+    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    float ax = x - float(x0), ay = y - float(y0);
+    return (1 - ay) * ((1 - ax) * test::texel(level, x0, y0) + ax * test::texel(level, x0 + 1, y0)) +
+           ay * ((1 - ax) * test::texel(level, x0, y0 + 1) + ax * test::texel(level, x0 + 1, y0 + 1));
+}
 inline float ppomFetchMaxHeight(vec2 uv, int k)
 {
     const HeightLevel& level = test::tCurrentMap->levels[size_t(k)];

@@ -2,6 +2,7 @@
 // one R16 texture whose mip levels are the max-mip chain, one program per method and shader source.
 #include <ppom/gl_renderer.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -220,6 +221,8 @@ public:
         glm::mat4 proj = glm::perspective(glm::radians(camera.fovYDegrees), float(width) / float(height), camera.nearPlane,
                                           camera.farPlane);
         FrameStats frame;
+        glFinish();
+        auto start = std::chrono::steady_clock::now();
         glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
         glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
         for (const GpuPrimitive& p : primitives_) {
@@ -244,6 +247,8 @@ public:
         }
         glEndQuery(GL_TIME_ELAPSED);
         glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+        glFinish();
+        frame.wallMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         GLuint64 invocations = 0, nanoseconds = 0;
         glGetQueryObjectui64v(fragmentQuery_, GL_QUERY_RESULT, &invocations);
         glGetQueryObjectui64v(timeQuery_, GL_QUERY_RESULT, &nanoseconds);

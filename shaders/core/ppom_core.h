@@ -10,6 +10,7 @@
 // The entry point defines, before including this file (C++: anywhere in namespace ppom::core):
 //   float ppomSampleHeight(vec2 uv);          bilinear sample of level 0, 0..1
 //   float ppomFetchMaxHeight(vec2 uv, int k); max-mip level k texel containing uv, 0..1
+//   float ppomFilteredMaxHeight(vec2 uv, int k); level k sampled bilinearly (horizons), 0..1
 #ifndef PPOM_CORE_H
 #define PPOM_CORE_H
 
@@ -20,6 +21,7 @@ PPOM_CORE_BEGIN
 // Provided by the entry point (declared here so the core compiles before their definitions).
 float ppomSampleHeight(vec2 uv);
 float ppomFetchMaxHeight(vec2 uv, int level);
+float ppomFilteredMaxHeight(vec2 uv, int level);
 
 // ---- slab diagonals (used by the cooker) ----------------------------------------------------
 
@@ -286,19 +288,22 @@ PPOM_INLINE float ppomMarch(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchPar
         i += 1;
         float next = min(s + ds, 1.0f);
         if (m.maxMipSkip != 0 && m.heightScale > 0.0f) {
-            // Climb the max-mip chain while the whole span to the next level-k texel border stays
-            // above that texel's maximum, then jump over it (quadtree displacement mapping).
-            for (int k = m.mipLevels - 1; k >= 1; --k) {
-                vec2 uv = mix(uv0, uv1, s);
+            // Jump a whole level-k cell when the ray stays above that cell's maximum over the
+            // span (quadtree displacement mapping). The span is at most one cell long, so it
+            // touches at most the start cell, the end cell and the two cells at their corners;
+            // all four are tested. Levels above the segment's own footprint are not tried.
+            int top = min(m.mipLevels - 1, int(ceil(log2(max(texels, 1.0f)))));
+            for (int k = top; k >= 1; --k) {
                 float cell = exp2(float(k)) / max(m.texSize.x, m.texSize.y);
                 float span = min(1.0f - s, cell / max(length(uv1 - uv0), 1e-20f));
-                float wEnd = mix(w0, w1, s + span);
-                float wNow = mix(w0, w1, s);
-                // Conservative: the span's uv range may straddle two level-k texels; test both ends.
-                float bound = max(ppomMaxHeightAt(uv, k, m), ppomMaxHeightAt(mix(uv0, uv1, s + span), k, m));
-                steps += 2;
-                if (min(wNow, wEnd) > bound) {
-                    next = max(next, s + span);
+                if (span <= ds) break;  // no better than a plain step
+                vec2 a = mix(uv0, uv1, s);
+                vec2 b = mix(uv0, uv1, s + span);
+                float bound = max(max(ppomMaxHeightAt(a, k, m), ppomMaxHeightAt(b, k, m)),
+                                  max(ppomMaxHeightAt(vec2(a.x, b.y), k, m), ppomMaxHeightAt(vec2(b.x, a.y), k, m)));
+                steps += 4;
+                if (min(mix(w0, w1, s), mix(w0, w1, s + span)) > bound) {
+                    next = s + span;
                     break;
                 }
             }
@@ -372,8 +377,12 @@ PPOM_INLINE vec3 ppomDisplacedNormal(vec3 n, vec3 gu, vec3 gv, vec2 uv, PpomMarc
 }
 
 // Largest horizon slope (rise over run, object units) seen from (uv, h0) along the tangent
-// direction dir (object space, unit, in the base plane): sample k at 2^k texels, from max-mip
-// level k, so distant small features drop out ([1] section 2).
+// direction dir (object space, unit, in the base plane): sample k at 2^k texels from the max-mip
+// chain, so distant small features drop out ([1] section 2). Deviation from the paper, measured
+// in the sample renders: the sample at 2^k texels reads level k - 1, not k, because a level-k
+// texel around a point 2^k texels away can contain the shading point itself, which then shadows
+// itself; and it reads the level filtered, not texel by texel, so shadow edges do not come out
+// as blocks of 2^k texels.
 PPOM_INLINE float ppomHorizonSlope(vec2 uv, float h0, vec3 dir, vec3 gu, vec3 gv, int samples, PpomMarchParams m)
 {
     vec2 uvPerUnit = vec2(dot(dir, gu), dot(dir, gv));
@@ -384,8 +393,8 @@ PPOM_INLINE float ppomHorizonSlope(vec2 uv, float h0, vec3 dir, vec3 gu, vec3 gv
     for (int k = 0; k < samples; ++k) {
         float texels = exp2(float(k));
         vec2 at = uv + uvPerUnit * (texels * unitsPerTexel);
-        int level = min(k, m.mipLevels - 1);
-        float rise = ppomMaxHeightAt(at, level, m) - h0;
+        int level = min(max(k - 1, 0), m.mipLevels - 1);
+        float rise = m.heightScale * ppomFilteredMaxHeight(at, level) + m.heightOffset - h0;
         slope = max(slope, rise / (texels * unitsPerTexel));
     }
     return slope;

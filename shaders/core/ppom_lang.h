@@ -30,6 +30,7 @@ using std::atan;
 using std::ceil;
 using std::cos;
 using std::exp2;
+using std::log2;
 using std::floor;
 using std::sin;
 using std::sqrt;

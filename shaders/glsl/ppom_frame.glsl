@@ -65,14 +65,22 @@ PpomPrism ppomLoadPrism(uint prism)
 
 float ppomSampleHeight(vec2 uv) { return textureLod(uHeightMap, uv, 0.0).r; }
 
+// Floor modulo with non-negative operands only: GLSL leaves % undefined for negative operands
+// (regression: max-mip reads left of u = 0 went wrong on llvmpipe, so skipping lost hits).
+int ppomFloorMod(int i, int n)
+{
+    int q = i >= 0 ? i / n : -((n - 1 - i) / n);
+    return i - q * n;
+}
+
 int ppomWrap(int i, int n, int mode)
 {
     if (mode == 1) return clamp(i, 0, n - 1);
     if (mode == 2) {
-        int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+        int m = ppomFloorMod(i, 2 * n);
         return m < n ? m : 2 * n - 1 - m;
     }
-    return ((i % n) + n) % n;
+    return ppomFloorMod(i, n);
 }
 
 // Level-k texels are bounds over their footprint: read them unfiltered.
@@ -83,6 +91,8 @@ float ppomFetchMaxHeight(vec2 uv, int level)
     texel = ivec2(ppomWrap(texel.x, size.x, uWrap.x), ppomWrap(texel.y, size.y, uWrap.y));
     return texelFetch(uHeightMap, texel, level).r;
 }
+
+float ppomFilteredMaxHeight(vec2 uv, int level) { return textureLod(uHeightMap, uv, float(level)).r; }
 
 PpomMarchParams ppomMarchParams(float fade)
 {

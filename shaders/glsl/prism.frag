@@ -8,6 +8,9 @@
 layout(location = 0) in vec3 vObj;
 layout(location = 1) flat in uint vPrism;
 layout(location = 0) out vec4 oColor;
+// The hull contains the prism, so the true hit is never in front of the rasterized hull: the
+// written depth only grows, which keeps early depth rejection of hidden hull fragments valid.
+layout(depth_greater) out float gl_FragDepth;
 
 // The ray's segment through prism `prism` and its march; s < 0: no crossing in this prism.
 bool ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, out PpomPrism p, out PpomPoint entry,

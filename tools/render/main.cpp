@@ -128,7 +128,7 @@ int main(int argc, char** argv)
             std::fprintf(stderr, "Error: %s\n", error.c_str());
             return 3;
         }
-        times.push_back(stats.gpuMilliseconds);
+        times.push_back(stats.wallMilliseconds);
     }
     std::sort(times.begin(), times.end());
     std::vector<uint8_t> color = targetBuffer.readColor();
@@ -149,6 +149,6 @@ int main(int argc, char** argv)
     std::printf("shaded fragments: %llu, covered pixels: %zu\n", (unsigned long long)stats.shadedFragments, covered);
     std::printf("march steps: %llu (%.2f per shaded fragment)\n", (unsigned long long)stats.marchSteps,
                 stats.shadedFragments ? double(stats.marchSteps) / double(stats.shadedFragments) : 0.0);
-    std::printf("frame time: %.2f ms (GPU timer, median of %zu)\n", times[times.size() / 2], times.size());
+    std::printf("frame time: %.2f ms (wall time to glFinish, median of %zu frames)\n", times[times.size() / 2], times.size());
     return 0;
 }

@@ -55,7 +55,8 @@ struct FrameStats {
     uint64_t shadedFragments = 0;      // fragments that hit the surface and were shaded
     uint64_t prismsDrawn = 0;
     uint64_t trianglesDrawn = 0;       // base triangles (Pom/Base) or hull triangles (Ppom)
-    double gpuMilliseconds = 0.0;      // GL_TIME_ELAPSED
+    double gpuMilliseconds = 0.0;      // GL_TIME_ELAPSED (llvmpipe: does not cover its deferred rasterization)
+    double wallMilliseconds = 0.0;     // CPU wall time of the draws up to glFinish: the figure for software GL
 };
 
 class GlRenderer {
