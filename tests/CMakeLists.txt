@@ -37,3 +37,10 @@ gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS r
 add_test(NAME find_package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh ${PROJECT_BINARY_DIR}
   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook>)
 set_tests_properties(find_package_consumer PROPERTIES LABELS runtime)
+
+# Accuracy against the ground truth (micro-tessellated displaced surface).
+add_executable(ppom_accuracy_tests test_accuracy.cpp)
+target_include_directories(ppom_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ppom_accuracy_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen ppom_micromesh ppom_compare
+  GTest::gtest_main ppom_warnings)
+gtest_discover_tests(ppom_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS accuracy)

@@ -1,8 +1,27 @@
-# Tools: headless rendering.
+# Tools: headless rendering, the ground-truth reference, image comparison, baking.
 add_library(ppom_offscreen STATIC common/offscreen.cpp)
 target_include_directories(ppom_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(ppom_offscreen PRIVATE PkgConfig::EPOXY OpenImageIO::OpenImageIO ppom_warnings)
 
+# The ground truth as geometry (micro-tessellated, displaced on the CPU).
+add_library(ppom_micromesh STATIC reference/micromesh.cpp)
+target_include_directories(ppom_micromesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+target_link_libraries(ppom_micromesh PUBLIC ppom::runtime PRIVATE glm::glm ppom_warnings)
+
+# Error metrics between two renders (also a library for tests and benchmarks).
+add_library(ppom_compare STATIC compare/compare.cpp)
+target_include_directories(ppom_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compare)
+target_link_libraries(ppom_compare PRIVATE OpenImageIO::OpenImageIO ppom_warnings)
+
+add_library(ppom_render_app STATIC render/render_app.cpp)
+target_link_libraries(ppom_render_app PUBLIC ppom::gl ppom_offscreen ppom_micromesh PRIVATE CLI11::CLI11 ppom_warnings)
+
 add_executable(ppom-render render/main.cpp)
-target_link_libraries(ppom-render PRIVATE ppom::gl ppom_offscreen CLI11::CLI11 ppom_warnings)
-install(TARGETS ppom-render RUNTIME DESTINATION bin)
+target_link_libraries(ppom-render PRIVATE ppom_render_app ppom_warnings)
+add_executable(ppom-reference reference/main.cpp)
+target_link_libraries(ppom-reference PRIVATE ppom_render_app ppom_warnings)
+add_executable(ppom-compare compare/main.cpp)
+target_link_libraries(ppom-compare PRIVATE ppom_compare CLI11::CLI11 ppom_warnings)
+add_executable(ppom-bake reference/bake.cpp)
+target_link_libraries(ppom-bake PRIVATE ppom_micromesh ppom::cooker CLI11::CLI11 ppom_warnings)
+install(TARGETS ppom-render ppom-reference ppom-compare ppom-bake RUNTIME DESTINATION bin)

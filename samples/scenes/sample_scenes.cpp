@@ -100,6 +100,29 @@ Mesh plane(int cells, float h)
     return m;
 }
 
+Mesh torus(int rings, int sides, float R, float r)
+{
+    Mesh m;
+    for (int j = 0; j <= rings; ++j) {
+        float u = float(j) / float(rings), a = j == rings ? 0.0f : u * 2.0f * kPi;
+        for (int i = 0; i <= sides; ++i) {
+            float v = float(i) / float(sides), b = i == sides ? 0.0f : v * 2.0f * kPi;
+            glm::vec3 center(R * std::cos(a), 0.0f, -R * std::sin(a));
+            glm::vec3 n(std::cos(b) * std::cos(a), std::sin(b), -std::cos(b) * std::sin(a));
+            m.positions.push_back(center + r * n);
+            m.normals.push_back(n);
+            m.uvs.push_back({u * 4.0f, v});
+        }
+    }
+    const uint32_t row = uint32_t(sides + 1);
+    for (int j = 0; j < rings; ++j)
+        for (int i = 0; i < sides; ++i) {
+            uint32_t a = uint32_t(j) * row + uint32_t(i);
+            addQuad(m, a, a + row, a + row + 1, a + 1);
+        }
+    return m;
+}
+
 Height bricks(int width, int height, int across, int down)
 {
     Height map{width, height, std::vector<uint16_t>(size_t(width) * size_t(height))};
@@ -135,6 +158,48 @@ Height thinFeatures(int width, int height)
     }
     for (int k = 0; k < 16; ++k)  // single-texel spikes on a grid
         set((k % 4) * width / 4 + width / 8, (k / 4) * height / 4 + height / 8, 1.0f);
+    return map;
+}
+
+Height noise(int width, int height, uint32_t seed)
+{
+    Height map{width, height, std::vector<uint16_t>(size_t(width) * size_t(height))};
+    auto lattice = [&](int x, int y, int period) {
+        x = ((x % period) + period) % period;
+        y = ((y % period) + period) % period;
+        uint32_t h = seed * 747796405u + uint32_t(x) * 2891336453u + uint32_t(y) * 2246822519u + uint32_t(period) * 3266489917u;
+        h ^= h >> 15;
+        h *= 2654435761u;
+        h ^= h >> 13;
+        return float(h & 0xFFFFu) / 65535.0f;
+    };
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            float value = 0.0f, amplitude = 0.5f;
+            for (int period = 4; period <= 32; period *= 2) {  // tileable: periods divide the map
+                float fx = float(x) / float(width) * float(period), fy = float(y) / float(height) * float(period);
+                int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+                float ax = fx - float(x0), ay = fy - float(y0);
+                ax = ax * ax * (3 - 2 * ax);
+                ay = ay * ay * (3 - 2 * ay);
+                float v = (1 - ay) * ((1 - ax) * lattice(x0, y0, period) + ax * lattice(x0 + 1, y0, period)) +
+                          ay * ((1 - ax) * lattice(x0, y0 + 1, period) + ax * lattice(x0 + 1, y0 + 1, period));
+                value += amplitude * v;
+                amplitude *= 0.5f;
+            }
+            map.texels[size_t(y) * size_t(width) + size_t(x)] = uint16_t(std::lround(std::clamp(value / 0.9375f, 0.0f, 1.0f) * 65535.0f));
+        }
+    return map;
+}
+
+Height checker(int width, int height, int cells)
+{
+    Height map{width, height, std::vector<uint16_t>(size_t(width) * size_t(height))};
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            bool high = ((x * cells / width) + (y * cells / height)) % 2 == 1;
+            map.texels[size_t(y) * size_t(width) + size_t(x)] = high ? 65535 : 0;
+        }
     return map;
 }
 

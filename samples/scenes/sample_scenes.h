@@ -26,6 +26,8 @@ Mesh cylinder(int slices, int rings, float radius, float height);
 Mesh cube(float halfSize);
 // Square grid in the xz-plane facing +y, UVs 0..1 across.
 Mesh plane(int cells, float halfSize);
+// Torus around +y: 2 * rings * sides triangles, UV seams on both circles.
+Mesh torus(int rings, int sides, float majorRadius, float minorRadius);
 
 struct Height {
     int width = 0, height = 0;
@@ -37,5 +39,9 @@ Height bricks(int width, int height, int bricksAcross, int bricksDown);
 // Thin raised ridges one or two texels wide and isolated spikes on a low base: the case that a
 // fixed-step march steps over and max-mip skipping must not.
 Height thinFeatures(int width, int height);
+// Smooth value noise (a few octaves), seeded: no flat regions.
+Height noise(int width, int height, uint32_t seed);
+// A checker of steps: cells alternately low and high with vertical walls.
+Height checker(int width, int height, int cells);
 
 }  // namespace ppom::samples

@@ -26,11 +26,13 @@ void main()
     int corner = local % 3;
     PpomPrism p = ppomLoadPrism(prism);
     vec3 pos;
-    if (face < 2) {
-        // 0: bottom, wound clockwise from above so it faces out; 1: top.
-        int k = face == 0 ? (corner == 0 ? 0 : 3 - corner) : corner;
-        float w = face == 0 ? p.wlo : p.whi;
-        pos = p.v[k] + w * p.n[k];
+    if (face == 0) {
+        // The bottom faces into the object: a ray through it sees the surface from behind, which
+        // a single-sided glTF material does not show. Not rasterized (a degenerate triangle);
+        // the ray test still uses the bottom as an exit.
+        pos = p.v[0] + p.wlo * p.n[0];
+    } else if (face == 1) {
+        pos = p.v[corner] + p.whi * p.n[corner];
     } else {
         int k = (face - 2) / 2;
         int half_ = (face - 2) % 2;

@@ -24,6 +24,10 @@ bool ppomTraceOne(uint prism, float3 o, float3 d, PpomMarchParams m, out PpomPri
     s = -1.0f;
     if (!ppomPrismSegment(p, o, d, entry, exit_)) return false;
     s = ppomMarch(ppomPrismUv(p, entry.bary), entry.w, ppomPrismUv(p, exit_.bary), exit_.w, m, steps);
+    // Entering through a slab already below the surface: across a shared edge the surface was hit
+    // before (in the neighbour), but across a boundary (or towards a flat triangle) there is no
+    // surface at all: the shell has no walls there.
+    if (s == 0.0f && entry.face >= 2 && bNeighbors[prism * 3u + uint(entry.face - 2)] >= 0xFFFFFFFCu) s = -1.0f;
     return true;
 }
 

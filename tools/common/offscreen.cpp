@@ -104,6 +104,16 @@ std::vector<float> OffscreenTarget::readDepth() const
     return depth;
 }
 
+std::vector<float> viewDepth(const std::vector<float>& window, float n, float f)
+{
+    std::vector<float> out(window.size());
+    for (size_t i = 0; i < window.size(); ++i) {
+        float ndc = 2.0f * window[i] - 1.0f;
+        out[i] = window[i] >= 1.0f ? 0.0f : 2.0f * n * f / ((f + n) - ndc * (f - n));
+    }
+    return out;
+}
+
 namespace {
 bool writeImage(const std::string& path, const void* data, int width, int height, int channels, OIIO::TypeDesc type)
 {

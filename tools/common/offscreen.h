@@ -40,6 +40,9 @@ private:
     unsigned framebuffer_ = 0, color_ = 0, depth_ = 0;
 };
 
+// Window-space depth (0..1, 1 = empty) to view-space depth along the camera axis (0 = empty).
+std::vector<float> viewDepth(const std::vector<float>& window, float nearPlane, float farPlane);
+
 // PNG writers (OpenImageIO): RGBA8 colour, 8-bit coverage (alpha > 0), and depth as a float EXR.
 bool writeColorPng(const std::string& path, const std::vector<uint8_t>& rgba, int width, int height);
 bool writeCoveragePng(const std::string& path, const std::vector<uint8_t>& rgba, int width, int height);

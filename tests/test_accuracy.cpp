@@ -1,0 +1,97 @@
+// Prism POM against the ground truth (the displaced micro-mesh, ppom-reference's renderer) on the
+// accuracy scenes: per scene and view, bounds on coverage mismatch, depth error and colour, and
+// prism POM's coverage mismatch far below classic POM's on every curved scene. Also the
+// reference's own convergence: halving the micro-triangles changes it far less than the bounds.
+#include "compare.h"
+#include "micromesh.h"
+#include "render_util.h"
+#include "scenes.h"
+
+using namespace ppom;
+
+namespace {
+
+compare::Render toRender(const test::Image& image, const Camera& camera)
+{
+    return {image.width, image.height, image.rgba, tools::viewDepth(image.depth, camera.nearPlane, camera.farPlane)};
+}
+
+struct Bounds {
+    double mismatchPerSilhouette, depthP95, minPsnr;
+};
+
+// Stated per scene: the measured values (docs/accuracy.md) with headroom of about 1.5 to 2,
+// never loosened to pass. Each is at least three times the reference's own convergence error.
+Bounds boundsFor(const std::string& scene)
+{
+    if (scene == "sphere-bricks") return {0.25, 0.04, 28.0};
+    if (scene == "cylinder-thin") return {0.50, 0.03, 26.0};  // one-texel ridges: sub-pixel at 256^2
+    if (scene == "torus-noise") return {0.02, 0.005, 45.0};
+    if (scene == "cube-checker") return {0.02, 0.01, 38.0};
+    if (scene == "plane-noise-grazing") return {0.20, 0.01, 27.0};
+    if (scene == "lowpoly-sphere-tall") return {0.10, 0.06, 28.0};
+    ADD_FAILURE() << "no bounds for " << scene;
+    return {0, 0, 0};
+}
+
+// "Far below" classic POM, asserted as at least 5x fewer mismatched pixels; the report's 10x
+// target is reached on every curved scene but cylinder-thin at 45 degrees (docs/accuracy.md).
+constexpr size_t kPomMismatchFactor = 5;
+
+TEST(Accuracy, PrismPomAgainstTheDisplacedSurface)
+{
+    test::TempDir dir;
+    for (const test::Scene& scene : test::accuracyScenes()) {
+        LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
+        ASSERT_TRUE(loaded.ok) << loaded.error;
+        CookedScene micro = reference::displacedMicroMesh(loaded.scene, {scene.referenceTexelsPerEdge, 512});
+        Bounds bounds = boundsFor(scene.name);
+        for (const test::View& view : scene.views) {
+            Camera camera = test::sampleCamera(loaded.scene, view.yaw, view.pitch, view.distance);
+            RenderSettings base, prism, pom;
+            base.method = Method::Base;
+            pom.method = Method::Pom;
+            compare::Render ref = toRender(test::render(micro, camera, base), camera);
+            compare::Metrics p = compare::compareRenders(ref, toRender(test::render(loaded.scene, camera, prism), camera), scene.scale);
+            compare::Metrics c = compare::compareRenders(ref, toRender(test::render(loaded.scene, camera, pom), camera), scene.scale);
+            std::printf("%-20s %-8s ppom: mismatch %5zu (%.3f/silhouette px) depth mean %.4f p95 %.4f PSNR %5.2f | "
+                        "pom: mismatch %5zu (%.3f) depth p95 %.4f PSNR %5.2f\n",
+                        scene.name, view.name, p.coverageMismatch, p.mismatchPerSilhouette, p.depthMean, p.depthP95, p.psnr,
+                        c.coverageMismatch, c.mismatchPerSilhouette, c.depthP95, c.psnr);
+            SCOPED_TRACE(std::string(scene.name) + " " + view.name);
+            EXPECT_GT(ref.rgba.size(), 0u);
+            EXPECT_LE(p.mismatchPerSilhouette, bounds.mismatchPerSilhouette);
+            EXPECT_LE(p.depthP95, bounds.depthP95);
+            EXPECT_GE(p.psnr, bounds.minPsnr);
+            if (scene.curved) EXPECT_GE(c.coverageMismatch, kPomMismatchFactor * std::max<size_t>(p.coverageMismatch, 1));
+        }
+    }
+}
+
+TEST(Accuracy, ReferenceConvergesFarBelowTheBounds)
+{
+    // Halving the micro-triangles must change the reference by at most a third of each bound.
+    test::TempDir dir;
+    for (const test::Scene& scene : test::accuracyScenes()) {
+        LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
+        ASSERT_TRUE(loaded.ok) << loaded.error;
+        const test::View& view = scene.views[1 % scene.views.size()];
+        Camera camera = test::sampleCamera(loaded.scene, view.yaw, view.pitch, view.distance);
+        RenderSettings base;
+        base.method = Method::Base;
+        size_t coarseTriangles = 0, fineTriangles = 0;
+        CookedScene coarse = reference::displacedMicroMesh(loaded.scene, {scene.referenceTexelsPerEdge, 1024}, &coarseTriangles);
+        CookedScene fine = reference::displacedMicroMesh(loaded.scene, {scene.referenceTexelsPerEdge / 2, 1024}, &fineTriangles);
+        compare::Metrics m = compare::compareRenders(toRender(test::render(fine, camera, base), camera),
+                                                     toRender(test::render(coarse, camera, base), camera), scene.scale);
+        std::printf("reference %-20s %zu -> %zu micro-triangles: mismatch %zu (%.4f/silhouette px), depth p95 %.5f, PSNR %.2f\n",
+                    scene.name, coarseTriangles, fineTriangles, m.coverageMismatch, m.mismatchPerSilhouette, m.depthP95, m.psnr);
+        SCOPED_TRACE(scene.name);
+        EXPECT_GT(fineTriangles, 3 * coarseTriangles);
+        const Bounds bounds = boundsFor(scene.name);
+        EXPECT_LE(m.mismatchPerSilhouette, bounds.mismatchPerSilhouette / 3);
+        EXPECT_LE(m.depthP95, bounds.depthP95 / 3);
+    }
+}
+
+}  // namespace

@@ -1,0 +1,145 @@
+// micromesh.cpp - see micromesh.h.
+#include "micromesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace ppom::reference {
+namespace {
+
+int wrap(int i, int n, Wrap mode)
+{
+    if (mode == Wrap::Clamp) return std::clamp(i, 0, n - 1);
+    if (mode == Wrap::Mirror) {
+        int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return m < n ? m : 2 * n - 1 - m;
+    }
+    return ((i % n) + n) % n;
+}
+
+// The height map as the GPU filters level 0 (bilinear, texel centres at +1/2), in double.
+double bilinear(const HeightMap& map, glm::dvec2 uv)
+{
+    const HeightLevel& l = map.levels[0];
+    double x = uv.x * l.width - 0.5, y = uv.y * l.height - 0.5;
+    double fx = std::floor(x), fy = std::floor(y);
+    int x0 = int(fx), y0 = int(fy);
+    auto t = [&](int i, int j) {
+        return double(l.texels[size_t(wrap(j, int(l.height), map.wrapT)) * l.width + size_t(wrap(i, int(l.width), map.wrapS))]) / 65535.0;
+    };
+    double ax = x - fx, ay = y - fy;
+    return (1 - ay) * ((1 - ax) * t(x0, y0) + ax * t(x0 + 1, y0)) + ay * ((1 - ax) * t(x0, y0 + 1) + ax * t(x0 + 1, y0 + 1));
+}
+
+glm::dvec2 transformUv(const UvTransform& t, glm::dvec2 uv)
+{
+    glm::dvec2 s = uv * glm::dvec2(t.scale[0], t.scale[1]);
+    double c = std::cos(double(t.rotation)), n = std::sin(double(t.rotation));
+    return {c * s.x + n * s.y + t.offset[0], -n * s.x + c * s.y + t.offset[1]};
+}
+
+struct Corner {
+    glm::dvec3 v, n;
+    glm::dvec2 t;
+};
+
+// Gradients of u and v on the base triangle (as ppomUvGradients in the shader core).
+void uvGradients(const Corner c[3], glm::dvec3& gu, glm::dvec3& gv)
+{
+    glm::dvec3 e1 = c[1].v - c[0].v, e2 = c[2].v - c[0].v;
+    glm::dvec2 d1 = c[1].t - c[0].t, d2 = c[2].t - c[0].t;
+    double g11 = glm::dot(e1, e1), g12 = glm::dot(e1, e2), g22 = glm::dot(e2, e2), det = g11 * g22 - g12 * g12;
+    gu = gv = glm::dvec3(0.0);
+    if (!(std::abs(det) > 0.0)) return;
+    gu = ((g22 * d1.x - g12 * d2.x) * e1 + (g11 * d2.x - g12 * d1.x) * e2) / det;
+    gv = ((g22 * d1.y - g12 * d2.y) * e1 + (g11 * d2.y - g12 * d1.y) * e2) / det;
+}
+
+void appendTriangle(const Primitive& p, const Material* m, const HeightMap* map, size_t tri, const MicroMeshOptions& o,
+                    Primitive& out)
+{
+    Corner c[3];
+    for (int k = 0; k < 3; ++k) {
+        uint32_t v = p.indices[tri * 3 + size_t(k)];
+        c[k].v = glm::dvec3(glm::make_vec3(&p.positions[v * 3]));
+        const std::vector<float>& dirs = p.extrusion.empty() ? p.normals : p.extrusion;
+        c[k].n = glm::dvec3(glm::make_vec3(&dirs[v * 3]));
+        glm::dvec2 uv(p.uvs[v * 2], p.uvs[v * 2 + 1]);
+        c[k].t = m ? transformUv(m->uvTransform, uv) : uv;
+    }
+    int n = 1;
+    if (map) {
+        double longest = 0.0;
+        glm::dvec2 size(map->levels[0].width, map->levels[0].height);
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec2 e = (c[(k + 1) % 3].t - c[k].t) * size;
+            longest = std::max({longest, std::abs(e.x), std::abs(e.y)});
+        }
+        n = std::clamp(int(std::ceil(longest / o.texelsPerEdge)), 1, o.maxSubdivision);
+    }
+    glm::dvec3 gu, gv;
+    uvGradients(c, gu, gv);
+    const double scale = map ? double(m->heightScale) : 0.0, offset = map ? double(m->heightOffset) : 0.0;
+    glm::dvec2 texel = map ? 1.0 / glm::dvec2(map->levels[0].width, map->levels[0].height) : glm::dvec2(0.0);
+    auto height = [&](glm::dvec2 uv) { return map ? scale * bilinear(*map, uv) + offset : 0.0; };
+    uint32_t base = uint32_t(out.positions.size() / 3);
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n - i; ++j) {
+            glm::dvec3 b(double(n - i - j) / n, double(i) / n, double(j) / n);
+            glm::dvec2 uv = b.x * c[0].t + b.y * c[1].t + b.z * c[2].t;
+            double h = height(uv);
+            glm::dvec3 pos = b.x * (c[0].v + h * c[0].n) + b.y * (c[1].v + h * c[1].n) + b.z * (c[2].v + h * c[2].n);
+            glm::dvec3 normal = glm::normalize(b.x * c[0].n + b.y * c[1].n + b.z * c[2].n);
+            if (map) {
+                double hu = (height(uv + glm::dvec2(texel.x, 0)) - height(uv - glm::dvec2(texel.x, 0))) / (2 * texel.x);
+                double hv = (height(uv + glm::dvec2(0, texel.y)) - height(uv - glm::dvec2(0, texel.y))) / (2 * texel.y);
+                glm::dvec3 bent = normal - (hu * gu + hv * gv);
+                if (glm::length(bent) > 0) normal = glm::normalize(bent);
+            }
+            for (int a = 0; a < 3; ++a) {
+                out.positions.push_back(float(pos[a]));
+                out.normals.push_back(float(normal[a]));
+            }
+            out.uvs.push_back(float(uv.x));
+            out.uvs.push_back(float(uv.y));
+        }
+    // Row i holds n - i + 1 vertices; index of (i, j) is offset(i) + j.
+    auto at = [&](int i, int j) { return base + uint32_t(i * (n + 1) - i * (i - 1) / 2 + j); };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n - i; ++j) {
+            out.indices.insert(out.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+            if (j + 1 < n - i) out.indices.insert(out.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+}
+
+}  // namespace
+
+CookedScene displacedMicroMesh(const CookedScene& cooked, const MicroMeshOptions& options, size_t* triangles)
+{
+    CookedScene out;
+    out.materials = cooked.materials;
+    for (Material& m : out.materials) m.heightMap = -1;
+    std::copy(cooked.boundsMin, cooked.boundsMin + 3, out.boundsMin);
+    std::copy(cooked.boundsMax, cooked.boundsMax + 3, out.boundsMax);
+    size_t count = 0;
+    for (const Primitive& p : cooked.primitives) {
+        const Material* m = p.material >= 0 ? &cooked.materials[size_t(p.material)] : nullptr;
+        const HeightMap* map = m && m->heightMap >= 0 && !p.prismTriangles.empty() ? &cooked.heightMaps[size_t(m->heightMap)] : nullptr;
+        Primitive micro;
+        micro.mesh = p.mesh;
+        micro.primitive = p.primitive;
+        micro.material = p.material;
+        std::copy(p.model, p.model + 16, micro.model);
+        for (size_t t = 0; t < p.triangleCount(); ++t) appendTriangle(p, m, map, t, options, micro);
+        micro.extrusion = micro.normals;  // the base shader reads its normal from here
+        count += micro.triangleCount();
+        out.primitives.push_back(std::move(micro));
+    }
+    if (triangles) *triangles = count;
+    return out;
+}
+
+}  // namespace ppom::reference

@@ -1,0 +1,22 @@
+// micromesh.h - the ground truth of DESIGN.md section 1, as geometry: every triangle micro-
+// tessellated below a texel of its height map and displaced on the CPU (in double), P(b, H(uv(b))).
+// Used by ppom-reference (rendered with the same camera, light and shading as ppom-render) and by
+// ppom-bake (written out as a plain glTF fallback mesh).
+#pragma once
+
+#include <ppom/runtime.h>
+
+namespace ppom::reference {
+
+struct MicroMeshOptions {
+    double texelsPerEdge = 1.0;  // micro-triangle edges at most this many height texels long
+    int maxSubdivision = 512;    // per base triangle edge
+};
+
+// A scene whose primitives are the displaced micro-meshes of `cooked`'s. Each vertex's normal
+// (and extrusion, which the base shader reads as its normal) is the displaced surface's shading
+// normal, computed with the same first-order formula the shaders use, so a base-mesh render of it
+// differs from a prism POM render by geometry only. Materials lose their height maps.
+CookedScene displacedMicroMesh(const CookedScene& cooked, const MicroMeshOptions& options, size_t* triangles = nullptr);
+
+}  // namespace ppom::reference
