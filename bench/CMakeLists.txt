@@ -3,3 +3,13 @@ add_executable(make_bench_inputs make_bench_inputs.cpp)
 target_link_libraries(make_bench_inputs PRIVATE ppom_cooker ppom_warnings)
 add_executable(maxmip_bench maxmip_bench.cpp)
 target_link_libraries(maxmip_bench PRIVATE ppom_cooker ppom_warnings)
+add_executable(speed_error speed_error.cpp)
+target_link_libraries(speed_error PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_micromesh ppom_compare ppom_warnings)
+
+# Numerical hard cases of the shared core, with and without FMA contraction (tests/numerics/).
+include(${PROJECT_SOURCE_DIR}/tests/numerics/numerics.cmake)
+ppom_numerics_core_object(ppom_numerics_core_fma fma numericsCoreFma ppom_numcore_fma)
+ppom_numerics_core_object(ppom_numerics_core_nofma nofma numericsCoreNoFma ppom_numcore_nofma)
+add_executable(numerics_report numerics_report.cpp $<TARGET_OBJECTS:ppom_numerics_core_fma>
+  $<TARGET_OBJECTS:ppom_numerics_core_nofma>)
+target_link_libraries(numerics_report PRIVATE ppom_numerics_common ppom_warnings)

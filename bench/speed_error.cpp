@@ -1,0 +1,196 @@
+// speed_error: speed against error per scene and method, in one run on this machine's GL.
+// Methods: prism POM at several step densities, with neighbour traversal, max-mip skipping,
+// shadows and AO (4 and 8 directions); classic POM at several step densities; tessellated
+// displacement (the displaced micro-mesh at several edge lengths, drawn as plain geometry); the
+// base mesh. Cost: median frame wall time over the base mesh's in the same run, plus counters.
+// Error: against the converged reference (ppom-reference's micro-mesh) of the same view.
+// Writes a markdown table and a gnuplot data file; bench/speed_error.sh makes the plot.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include <ppom/gl_renderer.h>
+
+#include "compare.h"
+#include "micromesh.h"
+#include "offscreen.h"
+#include "sample.h"
+
+using namespace ppom;
+
+namespace {
+
+struct SceneSpec {
+    const char* name;
+    samples::Mesh mesh;
+    samples::Height height;
+    double scale, offset, referenceTexels;
+};
+
+struct Variant {
+    std::string method, label;
+    RenderSettings settings;
+    double tessellationTexels = 0;  // > 0: the micro-mesh at this edge length, drawn as geometry
+};
+
+struct Frame {
+    compare::Render render;
+    FrameStats stats;
+    double medianMs = 0;
+};
+
+Frame renderFrames(const CookedScene& scene, const Camera& camera, const RenderSettings& s, int size, int frames)
+{
+    std::string error;
+    auto renderer = GlRenderer::create(scene, error);
+    if (!renderer) {
+        std::fprintf(stderr, "Error: %s\n", error.c_str());
+        std::exit(3);
+    }
+    tools::OffscreenTarget target(size, size);
+    target.bind();
+    Frame f;
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        if (!renderer->render(camera, DirectionalLight{}, s, size, size, &f.stats, error)) {
+            std::fprintf(stderr, "Error: %s\n", error.c_str());
+            std::exit(3);
+        }
+        times.push_back(f.stats.wallMilliseconds);
+    }
+    std::sort(times.begin(), times.end());
+    f.medianMs = times[times.size() / 2];
+    f.render = {size, size, target.readColor(), tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane)};
+    return f;
+}
+
+CookedScene cookScene(const SceneSpec& spec, const std::string& dir)
+{
+    std::string source = dir + "/" + spec.name + ".source.glb", height = dir + "/" + spec.name + ".png";
+    cook::writeAsset(cook::meshAsset(spec.mesh, spec.name, {0.7f, 0.5f, 0.4f}), source);
+    cook::HeightImage image;
+    image.width = spec.height.width, image.height = spec.height.height, image.texels = spec.height.texels;
+    cook::saveHeightImagePng(image, height);
+    cook::Settings s;
+    s.input = source;
+    s.output = dir + "/" + spec.name + ".glb";
+    s.heights = {{"", height}};
+    s.heightScale = spec.scale;
+    s.heightOffset = spec.offset;
+    cook::CookResult r = cook::cook(s);
+    LoadResult loaded = loadCookedScene(s.output);
+    if (r.status != cook::Status::Ok || !loaded.ok) {
+        std::fprintf(stderr, "Error: cannot cook %s\n", spec.name);
+        std::exit(2);
+    }
+    return loaded.scene;
+}
+
+Camera orbit(const CookedScene& scene, float yaw, float pitch, float distance)
+{
+    Camera c;
+    for (int i = 0; i < 3; ++i) c.target[i] = 0.5f * (scene.boundsMin[i] + scene.boundsMax[i]);
+    float y = yaw * 3.14159265f / 180.0f, p = pitch * 3.14159265f / 180.0f;
+    c.eye[0] = c.target[0] + distance * std::cos(p) * std::sin(y);
+    c.eye[1] = c.target[1] + distance * std::sin(p);
+    c.eye[2] = c.target[2] + distance * std::cos(p) * std::cos(y);
+    c.fovYDegrees = 45.0f;
+    c.nearPlane = 0.1f;
+    c.farPlane = 10.0f;
+    return c;
+}
+
+std::vector<Variant> variants()
+{
+    std::vector<Variant> out;
+    auto add = [&](const char* method, std::string label, RenderSettings s, double tess = 0) {
+        out.push_back({method, std::move(label), s, tess});
+    };
+    for (float spt : {0.25f, 0.5f, 1.0f, 2.0f}) {
+        RenderSettings s;
+        s.minSteps = 4;
+        s.maxSteps = 256;
+        s.stepsPerTexel = spt;
+        add("ppom", "ppom " + std::to_string(spt).substr(0, 4) + " steps/texel", s);
+        RenderSettings p = s;
+        p.method = Method::Pom;
+        add("pom", "pom " + std::to_string(spt).substr(0, 4) + " steps/texel", p);
+    }
+    RenderSettings d;
+    RenderSettings t = d;
+    t.neighborTraversal = 4;
+    add("ppom-traverse", "ppom traverse 4", t);
+    RenderSettings k = d;
+    k.maxMipSkipping = true;
+    add("ppom-skip", "ppom max-mip skip", k);
+    RenderSettings sh = d;
+    sh.shadows = true;
+    add("ppom-shadows", "ppom shadows", sh);
+    RenderSettings a4 = d;
+    a4.ambientOcclusion = true;
+    a4.aoDirections = 4;
+    add("ppom-ao4", "ppom AO 4 dirs", a4);
+    RenderSettings a8 = a4;
+    a8.aoDirections = 8;
+    add("ppom-ao8", "ppom AO 8 dirs", a8);
+    RenderSettings base;
+    base.method = Method::Base;
+    for (double texels : {16.0, 8.0, 4.0, 2.0}) add("tessellation", "tessellation " + std::to_string(int(texels)) + " texels/edge", base, texels);
+    return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    std::string outMarkdown = argc > 1 ? argv[1] : "speed-vs-error.md";
+    std::string outData = argc > 2 ? argv[2] : "speed-vs-error.dat";
+    const int size = 256, frames = 3;
+    std::string error;
+    auto context = tools::HeadlessContext::create(error);
+    if (!context) {
+        std::fprintf(stderr, "Error: %s\n", error.c_str());
+        return 3;
+    }
+    char folder[] = "/tmp/ppom-speed-XXXXXX";
+    if (!mkdtemp(folder)) return 4;
+    std::vector<SceneSpec> specs = {
+        {"sphere-bricks", samples::uvSphere(25, 11, 1.0f), samples::bricks(512, 512, 8, 16), 0.08, -0.04, 1.0},
+        {"cylinder-thin", samples::cylinder(70, 50, 0.5f, 2.0f), samples::thinFeatures(128, 128), 0.05, 0.0, 0.25},
+        {"torus-noise", samples::torus(48, 24, 0.75f, 0.3f), samples::noise(256, 256, 7), 0.06, -0.03, 1.0},
+        {"lowpoly-sphere-tall", samples::uvSphere(12, 6, 1.0f), samples::bricks(256, 256, 4, 8), 0.3, -0.1, 1.0},
+    };
+    std::ofstream md(outMarkdown), dat(outData);
+    md << "# Speed against error\n\nGenerated by `bench/speed_error.sh` on " << context->renderer() << ", " << size << "x" << size
+       << ", 45-degree view; cost = median frame wall time (" << frames << " frames) / the base mesh's in the same run.\n\n";
+    md << "| scene | method | cost (x base) | frame ms | fragment invocations | march steps | triangles | mismatch / silhouette px | depth p95 (height scales) | PSNR dB |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|\n";
+    dat << "# scene method cost mismatchPerSilhouette depthP95 psnr\n";
+    for (const SceneSpec& spec : specs) {
+        CookedScene scene = cookScene(spec, folder);
+        Camera camera = orbit(scene, 45, 30, 2.6f);
+        RenderSettings baseSettings;
+        baseSettings.method = Method::Base;
+        Frame reference = renderFrames(reference::displacedMicroMesh(scene, {spec.referenceTexels, 1024}), camera, baseSettings, size, 1);
+        Frame base = renderFrames(scene, camera, baseSettings, size, frames);
+        for (const Variant& v : variants()) {
+            Frame f = v.tessellationTexels > 0
+                          ? renderFrames(reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}), camera, v.settings, size, frames)
+                          : renderFrames(scene, camera, v.settings, size, frames);
+            compare::Metrics m = compare::compareRenders(reference.render, f.render, spec.scale);
+            double cost = f.medianMs / std::max(base.medianMs, 1e-3);
+            char row[512];
+            std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.1f | %llu | %llu | %llu | %.3f | %.4f | %.2f |\n", spec.name,
+                          v.label.c_str(), cost, f.medianMs, (unsigned long long)f.stats.fragmentInvocations,
+                          (unsigned long long)f.stats.marchSteps, (unsigned long long)f.stats.trianglesDrawn, m.mismatchPerSilhouette,
+                          m.depthP95, m.psnr);
+            md << row;
+            dat << spec.name << " " << v.method << " " << cost << " " << m.mismatchPerSilhouette << " " << m.depthP95 << " " << m.psnr << "\n";
+            std::fputs(row, stdout);
+            std::fflush(stdout);
+        }
+        md << "| " << spec.name << " | base mesh | 1.00 | " << base.medianMs << " | | | | | | |\n";
+    }
+    std::string cleanup = std::string("rm -rf ") + folder;
+    return std::system(cleanup.c_str()) == 0 ? 0 : 4;
+}
