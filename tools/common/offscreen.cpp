@@ -10,12 +10,21 @@ namespace ppom::tools {
 
 std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error)
 {
-    // Mesa's surfaceless platform: no display server, no window (../shared/PLATFORM.md).
+    // Mesa's surfaceless platform (no display server, no window: ../shared/PLATFORM.md); on
+    // drivers without it (NVIDIA), the first EGL device, then the default display.
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    EGLDisplay display = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)
-                                            : eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
     EGLint major = 0, minor = 0;
-    if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    auto usable = [&](EGLDisplay d) { return d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor); };
+    if (getPlatformDisplay) display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (!usable(display) && getPlatformDisplay && queryDevices) {
+        EGLDeviceEXT devices[8];
+        EGLint count = 0;
+        if (queryDevices(8, devices, &count) && count > 0) display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[0], nullptr);
+    }
+    if (!usable(display)) display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    if (!usable(display)) {
         error = "cannot initialise an EGL display";
         return nullptr;
     }
