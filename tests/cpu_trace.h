@@ -103,26 +103,22 @@ inline CpuHit traceCpu(const CookedScene& scene, const Primitive& p, glm::vec3 o
 
 }  // namespace ppom::test
 
+namespace ppom::test {
+// GL's bilinear filter of one level (texel centres at +1/2), with the map's wrap modes.
+inline float bilinearLevel(const HeightLevel& level, glm::vec2 uv)
+{
+    float x = uv.x * float(level.width) - 0.5f, y = uv.y * float(level.height) - 0.5f;
+    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    float ax = x - float(x0), ay = y - float(y0);
+    return (1 - ay) * ((1 - ax) * texel(level, x0, y0) + ax * texel(level, x0 + 1, y0)) +
+           ay * ((1 - ax) * texel(level, x0, y0 + 1) + ax * texel(level, x0 + 1, y0 + 1));
+}
+}  // namespace ppom::test
+
 namespace ppom::core {
-// The core's callbacks, on the CPU: GL's bilinear filter (texel centres at +0.5) and texel fetch.
-inline float ppomSampleHeight(vec2 uv)
-{
-    const HeightLevel& level = test::tCurrentMap->levels[0];
-    float x = uv.x * float(level.width) - 0.5f, y = uv.y * float(level.height) - 0.5f;
-    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-    float ax = x - float(x0), ay = y - float(y0);
-    return (1 - ay) * ((1 - ax) * test::texel(level, x0, y0) + ax * test::texel(level, x0 + 1, y0)) +
-           ay * ((1 - ax) * test::texel(level, x0, y0 + 1) + ax * test::texel(level, x0 + 1, y0 + 1));
-}
-inline float ppomFilteredMaxHeight(vec2 uv, int k)
-{
-    const HeightLevel& level = test::tCurrentMap->levels[size_t(k)];
-    float x = uv.x * float(level.width) - 0.5f, y = uv.y * float(level.height) - 0.5f;
-    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-    float ax = x - float(x0), ay = y - float(y0);
-    return (1 - ay) * ((1 - ax) * test::texel(level, x0, y0) + ax * test::texel(level, x0 + 1, y0)) +
-           ay * ((1 - ax) * test::texel(level, x0, y0 + 1) + ax * test::texel(level, x0 + 1, y0 + 1));
-}
+// The core's callbacks, on the CPU, reading the current map as the GPU does.
+inline float ppomSampleHeight(vec2 uv) { return test::bilinearLevel(test::tCurrentMap->levels[0], uv); }
+inline float ppomFilteredMaxHeight(vec2 uv, int k) { return test::bilinearLevel(test::tCurrentMap->levels[size_t(k)], uv); }
 inline float ppomFetchMaxHeight(vec2 uv, int k)
 {
     const HeightLevel& level = test::tCurrentMap->levels[size_t(k)];

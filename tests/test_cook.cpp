@@ -20,17 +20,8 @@ using cook::Json;
 
 namespace {
 
-std::vector<uint8_t> readBytes(const std::string& path)
-{
-    std::ifstream f(path, std::ios::binary);
-    return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
-}
-
-void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes)
-{
-    std::ofstream f(path, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
+using test::readBytes;
+using test::writeBytes;
 
 // A sample input plus a height map in `dir`; returns the settings to cook it.
 cook::Settings sampleInput(const test::TempDir& dir, const samples::Mesh& mesh, const std::string& ext = ".glb")
