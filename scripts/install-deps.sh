@@ -13,7 +13,7 @@ packages=(
   glslang-dev glslang-tools libglfw3-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
   libstb-dev libglm-dev libcli11-dev spirv-tools spirv-cross libembree-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev mesa-utils xvfb xauth libepoxy-dev
-  libimgui-dev
+  libimgui-dev chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -44,3 +44,10 @@ target_include_directories(ppom_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(ppom_accuracy_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen ppom_micromesh ppom_compare
   GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS accuracy)
+
+# External reference (tests/external/): the Khronos glTF Sample Viewer (npm @khronosgroup/gltf-viewer) in
+# headless Chromium renders the baked sample; its coverage must match ppom-render's prism POM, and the
+# cooked file must render there exactly like its input. Skipped (77) without chromium or the npm packages.
+add_test(NAME external_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external/run_external.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ppom-cook>)
+set_tests_properties(external_reference PROPERTIES LABELS external TIMEOUT 600 SKIP_RETURN_CODE 77)
