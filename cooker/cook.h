@@ -143,7 +143,26 @@ struct Shell {
     uint32_t boundaryEdges = 0;
     uint32_t nonManifoldEdges = 0;
     uint32_t zeroDirections = 0;
+    // Bad prisms (schemas/PPOM_prism_shell/README.md, "Bad prisms"), each reported as a warning:
+    uint32_t foldedPrisms = 0;    // height range crossed a fold of the extrusion: clamped
+    uint32_t invertedPrisms = 0;  // a direction on or behind its triangle, or a fold no texel value
+                                  // reaches below: kept, flagged
+    uint32_t sliverTriangles = 0; // height below kSliverRatio of the longest edge: kept, flagged
+    double largestFoldCut = 0.0;  // glTF units of height range removed by the clamp, worst prism
 };
+
+// Fold rule: a prism is regular while the Jacobian of P(b, w) keeps its sign, which (being linear
+// in b) holds when det_k(w) = dot(cross(e1(w), e2(w)), n_k) > 0 at its three corners, with
+// e1(w) = (v1 + w n1) - (v0 + w n0), e2(w) likewise. The range is clamped to this fraction of the
+// first fold height on either side of the base.
+inline constexpr double kFoldClampFraction = 0.9;
+// A triangle whose smallest height is below this fraction of its longest edge is a sliver.
+inline constexpr double kSliverRatio = 1e-3;
+
+// The open interval of heights (wBelow < 0 < wAbove) around the base in which the prism over the
+// triangle with positions v and directions n does not fold; infinite where it never folds.
+// Returns false when the base itself is not regular (a direction on or behind the triangle).
+bool foldFreeRange(const glm::dvec3 v[3], const glm::dvec3 n[3], double& wBelow, double& wAbove);
 
 struct ShellParams {
     const MipLevel* level0 = nullptr;

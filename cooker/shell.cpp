@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <unordered_map>
 
@@ -160,7 +161,55 @@ uint8_t slabDiagonals(const Geometry& g, const Weld& weld, size_t t)
     return bits;
 }
 
+// The stored texel value nearest to height w (glTF units) whose height is on w's side toward
+// the base: the clamp never rounds outward into the fold.
+uint16_t texelAtOrInside(double w, double scale, double offset, bool above)
+{
+    double t = (w - offset) / scale * double(format::kHeightTexelMax);
+    // Heights grow with t when scale > 0: an upper limit rounds t down, a lower limit up.
+    bool down = above == (scale > 0.0);
+    t = down ? std::floor(t) : std::ceil(t);
+    return uint16_t(std::clamp(t, 0.0, double(format::kHeightTexelMax)));
+}
+
 }  // namespace
+
+bool foldFreeRange(const glm::dvec3 v[3], const glm::dvec3 n[3], double& wBelow, double& wAbove)
+{
+    wBelow = -INFINITY;
+    wAbove = INFINITY;
+    // cross(e1 + w f1, e2 + w f2) = c0 + w c1 + w^2 c2
+    glm::dvec3 e1 = v[1] - v[0], e2 = v[2] - v[0], f1 = n[1] - n[0], f2 = n[2] - n[0];
+    glm::dvec3 c0 = glm::cross(e1, e2), c1 = glm::cross(e1, f2) + glm::cross(f1, e2), c2 = glm::cross(f1, f2);
+    bool regular = true;
+    for (int k = 0; k < 3; ++k) {
+        if (n[k] == glm::dvec3(0.0)) continue;  // a zero direction: that corner never moves
+        double a = glm::dot(c0, n[k]), b = glm::dot(c1, n[k]), c = glm::dot(c2, n[k]);
+        double scale = glm::length(c0) * glm::length(n[k]);
+        if (!(a > 1e-12 * scale)) {
+            regular = false;
+            continue;
+        }
+        // Roots of a + b w + c w^2 (a > 0), cancellation-free.
+        double roots[2];
+        int count = 0;
+        if (c == 0.0) {
+            if (b != 0.0) roots[count++] = -a / b;
+        } else {
+            double disc = b * b - 4.0 * a * c;
+            if (disc >= 0.0) {
+                double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+                if (q != 0.0) roots[count++] = a / q;
+                roots[count++] = q / c;
+            }
+        }
+        for (int i = 0; i < count; ++i) {
+            if (roots[i] > 0.0) wAbove = std::min(wAbove, roots[i]);
+            if (roots[i] < 0.0) wBelow = std::max(wBelow, roots[i]);
+        }
+    }
+    return regular;
+}
 
 Shell buildShell(const Geometry& g, const ShellParams& params, const std::string& where, std::vector<std::string>& warnings)
 {
@@ -207,6 +256,68 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
         shell.prismTriangles.push_back(uint32_t(t));
         shell.bounds.push_back(bounds[t]);
     }
+    // Bad prisms: clamp height ranges that cross a fold, flag inverted prisms and slivers.
+    for (size_t p = 0; p < shell.prismTriangles.size(); ++p) {
+        size_t t = shell.prismTriangles[p];
+        glm::dvec3 v[3], n[3];
+        for (int k = 0; k < 3; ++k) {
+            uint32_t i = g.indices[t * 3 + size_t(k)];
+            v[k] = glm::dvec3(g.positions[i]);
+            n[k] = glm::dvec3(weld.directions[i]);
+        }
+        double area2 = glm::length(glm::cross(v[1] - v[0], v[2] - v[0]));
+        double longest = std::max({glm::length(v[1] - v[0]), glm::length(v[2] - v[1]), glm::length(v[0] - v[2])});
+        if (area2 < kSliverRatio * longest * longest) ++shell.sliverTriangles;
+        double wBelow, wAbove;
+        if (!foldFreeRange(v, n, wBelow, wAbove)) {
+            ++shell.invertedPrisms;
+            continue;
+        }
+        HeightBounds& b = shell.bounds[p];
+        double w0 = toUnits(b.lo), w1 = toUnits(b.hi);
+        double lo = std::min(w0, w1), hi = std::max(w0, w1);
+        double limitAbove = kFoldClampFraction * wAbove, limitBelow = kFoldClampFraction * wBelow;
+        if (lo >= limitBelow && hi <= limitAbove) continue;
+        if (params.valueScale == 0.0) {  // every texel value is the same height: nothing to clamp to
+            ++shell.invertedPrisms;
+            continue;
+        }
+        HeightBounds clamped = b;
+        for (uint16_t* texel : {&clamped.lo, &clamped.hi}) {
+            double w = toUnits(*texel);
+            if (w > limitAbove) *texel = texelAtOrInside(limitAbove, params.valueScale, params.valueOffset, true);
+            if (w < limitBelow) *texel = texelAtOrInside(limitBelow, params.valueScale, params.valueOffset, false);
+        }
+        if (clamped.lo > clamped.hi) std::swap(clamped.lo, clamped.hi);
+        double c0 = toUnits(clamped.lo), c1 = toUnits(clamped.hi);
+        if (std::max(c0, c1) > limitAbove || std::min(c0, c1) < limitBelow) {
+            // No stored texel value lies inside the fold-free range (the height map's scale and
+            // offset start past the fold): nothing to clamp to.
+            ++shell.invertedPrisms;
+            continue;
+        }
+        ++shell.foldedPrisms;
+        b = clamped;
+        shell.largestFoldCut = std::max(shell.largestFoldCut, (hi - lo) - std::abs(c1 - c0));
+    }
+    if (shell.foldedPrisms > 0) {
+        char cut[32];
+        std::snprintf(cut, sizeof cut, "%.6g", shell.largestFoldCut);
+        warnings.push_back(where + ": " + std::to_string(shell.foldedPrisms) +
+                           " prisms fold over inside their height range (extrusion directions converge, as in concave "
+                           "regions, and top corners cross); their ranges were clamped to 90 % of the fold height, "
+                           "which flattens the relief there (largest cut: " + cut + " units)");
+    }
+    if (shell.invertedPrisms > 0)
+        warnings.push_back(where + ": " + std::to_string(shell.invertedPrisms) +
+                           " prisms are inverted (an extrusion direction lies on or behind its triangle, e.g. normals "
+                           "opposite to the winding, or the whole height range lies past a fold that no stored height "
+                           "reaches below); kept as they are, expect missing or doubled relief there");
+    if (shell.sliverTriangles > 0)
+        warnings.push_back(where + ": " + std::to_string(shell.sliverTriangles) +
+                           " sliver triangles (height below 1e-3 of the longest edge); their prisms are kept, but ray "
+                           "tests and UV gradients in float lose precision on them");
+
     if (shell.degenerateTriangles > 0) {
         std::string message = where + ": " + std::to_string(shell.degenerateTriangles) +
                               " degenerate triangles (repeated or coincident corners, or zero area)";

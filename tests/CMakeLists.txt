@@ -51,3 +51,18 @@ gtest_discover_tests(ppom_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 add_test(NAME external_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external/run_external.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ppom-cook>)
 set_tests_properties(external_reference PROPERTIES LABELS external TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# Numerical hard cases of the shared core against a double reference (tests/numerics/), built
+# twice: with FMA contraction where the CPU has it, and with -ffp-contract=off.
+include(${PROJECT_SOURCE_DIR}/tests/numerics/numerics.cmake)
+foreach(_variant fma nofma)
+  if(_variant STREQUAL "fma")
+    set(_target ppom_numerics_tests)
+  else()
+    set(_target ppom_numerics_tests_nofma)
+  endif()
+  add_executable(${_target} numerics/test_numerics.cpp numerics/core_variant.cpp)
+  ppom_numerics_flags(${_target} ${_variant})
+  target_link_libraries(${_target} PRIVATE ppom_numerics_common GTest::gtest_main ppom_warnings)
+  gtest_discover_tests(${_target} TEST_PREFIX "${_variant}." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS numerics)
+endforeach()

@@ -1,6 +1,7 @@
 // The prism shell: welded directions, symmetric neighbour links, closed shells on a cube with
-// hard normals and a sphere with a UV seam (also checked with OpenMesh), flat triangles, and the
-// slab diagonal's outside property with both sides of every edge agreeing.
+// hard normals and a sphere with a UV seam (also checked with OpenMesh), flat triangles, the
+// slab diagonal's outside property with both sides of every edge agreeing, and bad prisms (folds
+// clamped, inversions, slivers and cancelling normals reported).
 #include <gtest/gtest.h>
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -295,6 +296,207 @@ TEST(Diagonals, PlanarSlabsOfASphereWithRadialNormals)
             Slab s{a + lo * na, b + lo * nb, a + hi * na, b + hi * nb};
             EXPECT_LE(worstProtrusion(s, (shell.diagonals[p] >> k) & 1), 1e-6 * glm::length(b - a)) << "prism " << p;
         }
+}
+
+// ---- bad prisms (schemas/PPOM_prism_shell/README.md, "Bad prisms") -----------------------------
+
+cook::Geometry oneTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 na, glm::vec3 nb, glm::vec3 nc)
+{
+    cook::Geometry g;
+    g.positions = {a, b, c};
+    g.normals = {na, nb, nc};
+    g.uvs = {{0.1f, 0.1f}, {0.9f, 0.1f}, {0.1f, 0.9f}};
+    g.indices = {0, 1, 2};
+    return g;
+}
+
+cook::Shell badShell(const cook::Geometry& g, const cook::MipLevel& level, double scale, double offset,
+                     std::vector<std::string>& warnings)
+{
+    cook::ShellParams params;
+    params.level0 = &level;
+    params.valueScale = scale;
+    params.valueOffset = offset;
+    params.flatTolerance = 0.0;
+    params.threads = 1;
+    return cook::buildShell(g, params, "test", warnings);
+}
+
+bool mentions(const std::vector<std::string>& warnings, const std::string& word)
+{
+    for (const auto& w : warnings)
+        if (w.find(word) != std::string::npos) return true;
+    return false;
+}
+
+// det_k(w) = dot(cross(e1(w), e2(w)), n_k) at every corner: the prism's Jacobian there.
+double worstJacobian(const cook::Geometry& g, const cook::Shell& shell, double w)
+{
+    glm::dvec3 v[3], n[3];
+    for (int k = 0; k < 3; ++k) {
+        v[k] = glm::dvec3(g.positions[g.indices[size_t(k)]]);
+        n[k] = glm::dvec3(shell.extrusion[g.indices[size_t(k)]]);
+    }
+    glm::dvec3 N = glm::cross(v[1] + w * n[1] - v[0] - w * n[0], v[2] + w * n[2] - v[0] - w * n[0]);
+    return std::min({glm::dot(N, n[0]), glm::dot(N, n[1]), glm::dot(N, n[2])});
+}
+
+// A triangle in z = 0 whose directions converge on a focus at height f (a concave region).
+cook::Geometry concaveTriangle(float f)
+{
+    glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), focus(0.3f, 0.3f, f);
+    return oneTriangle(a, b, c, glm::normalize(focus - a), glm::normalize(focus - b), glm::normalize(focus - c));
+}
+
+TEST(BadPrisms, AFoldInAConcaveRegionIsClampedToTheFoldFreeRangeAndReported)
+{
+    cook::Geometry g = concaveTriangle(0.35f);
+    cook::MipLevel level = test::randomLevel(8, 8, 5);
+    std::vector<std::string> warnings;
+    cook::Shell shell = badShell(g, level, 1.0, 0.0, warnings);  // heights 0 .. ~1, folds near 0.45
+    ASSERT_EQ(shell.prismTriangles.size(), 1u);
+    EXPECT_EQ(shell.foldedPrisms, 1u);
+    EXPECT_EQ(shell.invertedPrisms, 0u);
+    EXPECT_TRUE(mentions(warnings, "fold")) << "the clamp must be visible in the cook's warnings";
+    cook::HeightBounds unclamped = cook::triangleHeightBounds(level, cook::Wrap::Repeat, cook::Wrap::Repeat, g.uvs[0], g.uvs[1], g.uvs[2]);
+    EXPECT_EQ(shell.bounds[0].lo, unclamped.lo);
+    EXPECT_LT(shell.bounds[0].hi, unclamped.hi);
+    glm::dvec3 v[3], n[3];
+    for (int k = 0; k < 3; ++k) {
+        v[k] = glm::dvec3(g.positions[size_t(k)]);
+        n[k] = glm::dvec3(shell.extrusion[size_t(k)]);
+    }
+    double below, above;
+    ASSERT_TRUE(cook::foldFreeRange(v, n, below, above));
+    EXPECT_GT(above, 0.2);
+    EXPECT_LT(unclamped.hi / 65535.0, 1.0 + 1e-9);
+    ASSERT_GT(unclamped.hi / 65535.0, above) << "the test needs a range past the fold";
+    double hi = shell.bounds[0].hi / 65535.0;
+    EXPECT_LE(hi, cook::kFoldClampFraction * above);
+    EXPECT_GT(hi, cook::kFoldClampFraction * above - 2.0 / 65535.0);  // the nearest texel inside
+    EXPECT_GT(worstJacobian(g, shell, hi), 0.0);
+    // The unclamped range crossed the fold: the Jacobian changes sign inside it (past the focus it
+    // can turn positive again, the cross-section point-reflected).
+    double worst = INFINITY;
+    for (int i = 0; i <= 64; ++i) worst = std::min(worst, worstJacobian(g, shell, unclamped.hi / 65535.0 * i / 64.0));
+    EXPECT_LT(worst, 0.0) << "the unclamped range was folded";
+    EXPECT_NEAR(shell.largestFoldCut, (unclamped.hi - shell.bounds[0].hi) / 65535.0, 1e-9);
+}
+
+TEST(BadPrisms, FoldsBelowTheBaseAreClampedWithPositiveAndNegativeScales)
+{
+    // Directions diverging from a focus 0.4 below: going down the corners converge there.
+    glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), focus(0.3f, 0.3f, -0.4f);
+    cook::Geometry g = oneTriangle(a, b, c, glm::normalize(a - focus), glm::normalize(b - focus), glm::normalize(c - focus));
+    cook::MipLevel level = test::randomLevel(8, 8, 6);
+    for (double scale : {1.0, -1.0}) {
+        std::vector<std::string> warnings;
+        // scale 1, offset -1 and scale -1, offset 0 both give heights -1 .. 0.
+        cook::Shell shell = badShell(g, level, scale, scale > 0 ? -1.0 : 0.0, warnings);
+        EXPECT_EQ(shell.foldedPrisms, 1u) << scale;
+        auto units = [&](uint16_t t) { return scale * t / 65535.0 + (scale > 0 ? -1.0 : 0.0); };
+        double lo = std::min(units(shell.bounds[0].lo), units(shell.bounds[0].hi));
+        glm::dvec3 v[3], n[3];
+        for (int k = 0; k < 3; ++k) {
+            v[k] = glm::dvec3(g.positions[size_t(k)]);
+            n[k] = glm::dvec3(shell.extrusion[size_t(k)]);
+        }
+        double below, above;
+        ASSERT_TRUE(cook::foldFreeRange(v, n, below, above));
+        EXPECT_TRUE(std::isinf(above)) << "diverging upward never folds";
+        EXPECT_GE(lo, cook::kFoldClampFraction * below) << scale;
+        EXPECT_LT(lo, cook::kFoldClampFraction * below + 2.0 / 65535.0) << scale;
+        EXPECT_GT(worstJacobian(g, shell, lo), 0.0) << scale;
+        EXPECT_TRUE(mentions(warnings, "fold")) << scale;
+    }
+}
+
+TEST(BadPrisms, ARangeEntirelyPastTheFoldCollapsesToTheLimit)
+{
+    cook::Geometry g = concaveTriangle(0.35f);
+    cook::MipLevel level = test::randomLevel(8, 8, 7);
+    for (auto& t : level.texels) t = uint16_t(52428 + t % 13107);  // heights 0.8 .. 1.0, all past the fold
+    std::vector<std::string> warnings;
+    cook::Shell shell = badShell(g, level, 1.0, 0.0, warnings);
+    ASSERT_EQ(shell.prismTriangles.size(), 1u);
+    EXPECT_EQ(shell.foldedPrisms, 1u);
+    EXPECT_EQ(shell.bounds[0].lo, shell.bounds[0].hi) << "zero thickness at the limit";
+    EXPECT_GT(worstJacobian(g, shell, shell.bounds[0].hi / 65535.0), 0.0);
+}
+
+TEST(BadPrisms, AFoldTheBoundsCannotReachBelowIsFlaggedAsInverted)
+{
+    // Heights 0.8 .. 1.0 stored as 0.8 + 0.2 t: no texel value reaches below the fold near 0.45.
+    cook::Geometry g = concaveTriangle(0.35f);
+    cook::MipLevel level = test::randomLevel(8, 8, 7);
+    std::vector<std::string> warnings;
+    cook::Shell shell = badShell(g, level, 0.2, 0.8, warnings);
+    EXPECT_EQ(shell.foldedPrisms, 0u);
+    EXPECT_EQ(shell.invertedPrisms, 1u);
+    cook::HeightBounds unclamped = cook::triangleHeightBounds(level, cook::Wrap::Repeat, cook::Wrap::Repeat, g.uvs[0], g.uvs[1], g.uvs[2]);
+    EXPECT_EQ(shell.bounds[0].lo, unclamped.lo) << "kept as it is";
+    EXPECT_EQ(shell.bounds[0].hi, unclamped.hi);
+    EXPECT_TRUE(mentions(warnings, "inverted"));
+}
+
+TEST(BadPrisms, InvertedPrismsAreFlaggedAndKept)
+{
+    // Normals opposite to the counter-clockwise winding's face normal.
+    glm::vec3 down(0, 0, -1);
+    cook::Geometry g = oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, down, down, down);
+    cook::MipLevel level = test::randomLevel(8, 8, 8);
+    std::vector<std::string> warnings;
+    cook::Shell shell = badShell(g, level, 0.1, 0.0, warnings);
+    EXPECT_EQ(shell.invertedPrisms, 1u);
+    EXPECT_EQ(shell.foldedPrisms, 0u);
+    EXPECT_EQ(shell.prismTriangles.size(), 1u);
+    cook::HeightBounds unclamped = cook::triangleHeightBounds(level, cook::Wrap::Repeat, cook::Wrap::Repeat, g.uvs[0], g.uvs[1], g.uvs[2]);
+    EXPECT_EQ(shell.bounds[0].lo, unclamped.lo);
+    EXPECT_EQ(shell.bounds[0].hi, unclamped.hi);
+    EXPECT_TRUE(mentions(warnings, "inverted"));
+}
+
+TEST(BadPrisms, SliversAreFlagged)
+{
+    glm::vec3 up(0, 0, 1);
+    cook::Geometry g = oneTriangle({0, 0, 0}, {1, 0, 0}, {0.5f, 1e-5f, 0}, up, up, up);
+    cook::MipLevel level = test::randomLevel(8, 8, 9);
+    std::vector<std::string> warnings;
+    cook::Shell shell = badShell(g, level, 0.1, 0.0, warnings);
+    EXPECT_EQ(shell.sliverTriangles, 1u);
+    EXPECT_EQ(shell.prismTriangles.size(), 1u);
+    EXPECT_TRUE(mentions(warnings, "sliver"));
+}
+
+TEST(BadPrisms, NormalsThatCancelFallBackToFaceNormalsAndAreReported)
+{
+    // Two copies of one position with opposite normals: their sum is zero.
+    cook::Geometry g;
+    g.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}};
+    g.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, -1}};
+    g.uvs = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {1, 0}};
+    g.indices = {0, 1, 2, 4, 3, 2};
+    cook::MipLevel level = test::randomLevel(8, 8, 10);
+    std::vector<std::string> warnings;
+    cook::Shell shell = badShell(g, level, 0.1, 0.0, warnings);
+    EXPECT_EQ(shell.zeroDirections, 1u);
+    EXPECT_TRUE(mentions(warnings, "cancel"));
+    EXPECT_LT(glm::length(shell.extrusion[1] - glm::vec3(0, 0, 1)), 1e-6f) << "face-normal fallback";
+    EXPECT_EQ(shell.extrusion[1], shell.extrusion[4]);
+    EXPECT_EQ(shell.foldedPrisms + shell.invertedPrisms, 0u);
+}
+
+TEST(BadPrisms, TheSampleShellsHaveNone)
+{
+    cook::MipLevel level = test::randomLevel(32, 32, 11);
+    for (const Shape& s : shapes()) {
+        std::vector<std::string> warnings;
+        cook::Shell shell = badShell(geometryOf(s.mesh), level, 0.2, -0.1, warnings);
+        EXPECT_EQ(shell.foldedPrisms, 0u) << s.name;
+        EXPECT_EQ(shell.invertedPrisms, 0u) << s.name;
+        EXPECT_EQ(shell.sliverTriangles, 0u) << s.name;
+        EXPECT_FALSE(mentions(warnings, "fold") || mentions(warnings, "inverted") || mentions(warnings, "sliver")) << s.name;
+    }
 }
 
 }  // namespace

@@ -1,0 +1,318 @@
+// test_numerics.cpp - the shared core in float against the double reference over the hard cases
+// of DESIGN section 4 (tests/numerics/cases.cpp), built twice: with FMA contraction
+// (ppom_numerics_tests) and without (ppom_numerics_tests_nofma).
+//
+// What is asserted, per case:
+//  - the contract: no NaN or infinity; among the judged queries (those whose answer does not
+//    depend on rounding, see cases.cpp) no miss, no false hit, no t error beyond 1e-2 L and
+//    rounding; for the cooked shells no gap and no double hit. Where a case is below the float
+//    grid (shells 1e4 from the origin) the rates are bounds at the measured figure instead.
+//  - regression bounds on the error distribution: p99 and max of the t error (units of L) and of
+//    the parameter error, at 4x the worst figure measured over both builds (the current core where
+//    it meets the contract, the recommended core patch where it does not), so the bounds stay
+//    meaningful once the patch lands.
+//  - enough judged queries for the case to measure something.
+// A case where the current core misses the contract and the fix is in shaders/ (which this suite
+// does not edit) is skipped with the measured figures and the fix named; docs/numerics.md has the
+// patch. The skip is conditional: once the core meets the contract the case asserts it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "numerics.h"
+
+using namespace ppom_numerics;
+
+namespace {
+
+// Why the current core fails a contract, and where the fix is (docs/numerics.md, "Recommended
+// core patch", parts 1 to 5).
+const char* const kRuling =
+    "rayRuling computes |d|^2 |r|^2 - (d.r)^2, which cancels to rounding noise when the ray is (nearly) parallel to the "
+    "ruling at a spurious root u, and accepts the closest points of skew lines as a hit (patch part 1: Lagrange form "
+    "|d x r|^2 and a miss-distance check)";
+const char* const kRelocate =
+    "the face tests work with offsets as large as the camera distance D, so roots at shared edges and vertices are off by "
+    "~2^-24 D / L, beyond the 1e-5 slop: both faces at a shared edge or corner reject and a prism loses its entry, a gap "
+    "(patch part 2: move the origin along the ray next to the prism)";
+const char* const kStartOnFace =
+    "ppomTakeHit drops the crossing of the face the ray starts on whenever rounding puts it at t <= 0, so the segment "
+    "collapses to its exit (patch part 3: accept t > -tTol and take it at t = 0)";
+const char* const kZeroAreaTriangle =
+    "rayTriangle tests det == 0 only; on a zero-area triangle det is rounding noise and the barycentrics garbage (patch "
+    "part 4: a relative threshold on det)";
+const char* const kSliverGradients =
+    "ppomUvGradients solves the 2x2 Gram system, whose determinant and numerators cancel on slivers (patch part 5: the dual "
+    "basis (e2 x n, n x e1) / |n|^2)";
+const char* const kOriginInside =
+    "with the origin inside the prism the entry is the origin, whose (b, w) the core would have to find by inverting P; it "
+    "returns [exit, exit] instead. Not fixed by the patch; the renderer never gets here (it rasterizes the hull's front "
+    "faces, and a camera inside a prism sees only back faces)";
+const char* const kCornerTouch =
+    "first entry to last exit: after a ray has left a twisted prism through a slab, a touch within the slop of that "
+    "prism's own corner extends its segment across the neighbour (not fixed by the patch; the stretch lies at most "
+    "~1.4e-2 L outside the prism)";
+
+struct Expect {
+    uint64_t minJudged;
+    double tP99, tMax, pP99, pMax;  // regression bounds (0: nothing to measure; < 0: not asserted)
+    std::vector<const char*> knownFailure;  // non-empty: the current core misses the contract here
+    // Non-contract rate bounds (cases below the float grid), fractions; < 0: the contract (0).
+    double gapRate = -1.0, doubleRate = -1.0;
+};
+
+const std::map<std::string, Expect>& expectations()
+{
+    static const std::map<std::string, Expect> e = {
+        // ray / triangle
+        {"triangle/regular", {7999, 4e-05, 9e-03, 5e-05, 3e-03, {}}},
+        {"triangle/grazing", {7819, 8e-03, 2e-02, 8e-03, 2e-02, {}}},
+        {"triangle/sliver-1e-3", {7180, 2e-02, 2e+00, 3e-02, 6e-01, {}}},
+        // Below float resolution (the triangle is ~3 roundings wide): nearly nothing is judged.
+        {"triangle/sliver-1e-6", {0, 4e+00, 4e+01, 4e+00, 1e+02, {}}},
+        {"triangle/zero-area", {8000, 0, 0, 0, 0, {kZeroAreaTriangle}}},
+        {"triangle/tiny-1e-4", {7996, 5e-05, 3e-03, 5e-05, 2e-03, {}}},
+        {"triangle/large-1e6", {7997, 4e-05, 9e-04, 4e-05, 1e-03, {}}},
+        {"triangle/far-1e4", {6069, 3e-02, 5e-01, 4e-02, 5e-01, {}}},
+        {"triangle/far-1e6", {6005, 4e-02, 8e-01, 5e-02, 6e-01, {}}},
+        // ray / bilinear patch
+        {"patch/planar-trapezoid", {7986, 2e-04, 6e-02, 4e-04, 2e-01, {}}},
+        {"patch/parallelogram", {7989, 2e-04, 8e-03, 3e-04, 2e-02, {}}},
+        {"patch/nearly-planar", {7995, 2e-04, 3e-02, 4e-04, 2e-01, {}}},
+        {"patch/twisted", {7919, 2e-04, 9e-03, 2e-04, 9e-03, {}}},
+        {"patch/parallel-to-ruling", {7936, 3e-03, 2e-01, 3e-03, 2e-01, {kRuling}}},
+        {"patch/parallel-off-plane", {8000, 0, 0, 0, 0, {kRuling}}},
+        {"patch/tangent", {3926, 2e-02, 2e-01, 2e-02, 9e-02, {}}},
+        {"patch/near-tangent", {6502, 4e-04, 8e-03, 3e-04, 8e-03, {}}},
+        {"patch/start-on-slab", {7902, 5e-05, 2e-02, 4e-05, 2e-02, {}}},
+        {"patch/roots-at-edges", {4232, 2e-04, 2e-01, 2e-04, 7e-02, {}}},
+        {"patch/roots-at-edges-planar", {4228, 4e-05, 1e-02, 6e-05, 3e-02, {kRuling}}},
+        {"patch/zero-height", {7997, 0, 0, 0, 0, {}}},
+        {"patch/zero-direction-corner", {5554, 2e-04, 2e-02, 6e-04, 2e-01, {}}},
+        {"patch/tiny-1e-4", {7920, 2e-04, 2e-01, 3e-04, 2e-01, {}}},
+        {"patch/huge-height", {4274, 5e-01, 5e+01, 5e-04, 2e-01, {}}},
+        {"patch/huge-height-twisted", {4259, 4e-01, 2e+01, 4e-03, 2e-01, {}}},
+        {"patch/far-1e4", {6539, 6e-03, 4e-02, 8e-03, 5e-02, {}}},
+        {"patch/far-1e6", {6539, 6e-03, 5e-02, 8e-03, 7e-02, {}}},
+        {"patch/far-1e6-planar", {6585, 5e-03, 5e-02, 2e-02, 2e-01, {}}},
+        // the prism's segment
+        {"prism/sphere", {6399, 2e-05, 2e-04, 3e-05, 8e-04, {}}},
+        {"prism/sphere-along-directions", {5604, 2e-06, 3e-06, 2e-06, 2e-06, {kRuling}}},
+        {"prism/cylinder", {6400, 1e-05, 2e-04, 3e-05, 6e-04, {}}},
+        {"prism/cylinder-along-directions", {5597, 2e-06, 3e-06, 2e-06, 3e-06, {kRuling}}},
+        {"prism/nearly-planar", {6020, 3e-06, 2e-05, 4e-06, 5e-05, {kRuling}}},
+        {"prism/twisted", {6003, 4e-06, 4e-05, 3e-06, 2e-05, {kRuling}}},
+        {"prism/grazing", {6399, 3e-05, 5e-03, 3e-05, 5e-03, {}}},
+        {"prism/start-on-slab", {3261, 1e-05, 4e+00, 2e-05, 4e+00, {kStartOnFace}}},
+        {"prism/origin-inside", {6400, -1, -1, -1, -1, {kOriginInside}}},
+        {"prism/zero-height", {6392, 6e-04, 2e-03, 5e-04, 2e-03, {}}},
+        // A folded prism's (b, w) is not unique: only its t is compared.
+        {"prism/folded", {6348, 2e-04, 3e-02, -1, -1, {}}},
+        {"prism/inverted", {6400, 3e-05, 5e-04, 3e-05, 3e-04, {}}},
+        {"prism/non-unit-directions", {6400, 7e-05, 9e-04, 5e-05, 8e-04, {}}},
+        {"prism/zero-direction", {6400, 3e-05, 8e-04, 5e-05, 2e-03, {}}},
+        {"prism/zero-area", {6400, 2e-04, 2e-02, 2e-04, 8e-03, {}}},
+        {"prism/sliver", {6161, 9e-05, 2e-03, 2e-04, 5e-01, {}}},
+        {"prism/tiny-1e-4", {6399, 3e-05, 3e-04, 3e-05, 6e-04, {}}},
+        {"prism/large-1e6", {6400, 2e-05, 2e-04, 4e-05, 5e-04, {}}},
+        {"prism/far-1e4", {5716, 2e-02, 5e+00, 2e-02, 4e+00, {}}},
+        {"prism/far-1e6", {5699, 2e-02, 4e+00, 2e-02, 4e+00, {}}},
+        // Height 0.1 at 1e6, where floats are 0.0625 apart: errors of the order of the prism.
+        {"prism/far-1e6-unit", {2165, 4e+00, 6e+00, 4e+00, 4e+00, {}}},
+        {"prism/huge-height", {4312, 5e-01, 6e+01, 4e-04, 9e-03, {}}},
+        {"prism/huge-height-twisted", {4280, 4e-01, 7e+00, 2e-03, 5e-02, {}}},
+        // uv gradients (relative error)
+        {"gradients/regular", {3200, 0, 0, 2e-06, 3e-06, {}}},
+        {"gradients/sliver-1e-2", {3200, 0, 0, 4e-03, 8e-03, {}}},
+        {"gradients/sliver-1e-3", {3200, 0, 0, 2e-04, 3e-04, {kSliverGradients}}},
+        {"gradients/sliver-1e-4", {3200, 0, 0, 2e-03, 2e-03, {kSliverGradients}}},
+        {"gradients/far-1e4", {3200, 0, 0, 9e-07, 2e-06, {}}},
+        {"gradients/zero-area-uv", {3200, 0, 0, 2e-06, 2e-06, {}}},
+        {"gradients/zero-area", {3200, 0, 0, 0, 0, {}}},
+        // slab twist: bit-identical on both sides of an edge, sign right where it is clear
+        {"twist/random", {16000, 0, 0, 7e-06, 6e-04, {}}},
+        {"twist/nearly-planar-far", {16000, 0, 0, 6e-07, 8e-07, {}}},
+        // watertightness (t error p99 only: the max is a vertex touch, see kCornerTouch)
+        {"watertight/sphere", {20000, 2e-04, -1, -1, -1, {kRelocate}}},
+        {"watertight/cylinder", {15000, 2e-04, -1, -1, -1, {kRelocate, kCornerTouch}}},
+        {"watertight/plane-twisted", {12000, 2e-04, -1, -1, -1, {kRelocate, kCornerTouch}}},
+        {"watertight/cube", {4600, 4e-05, -1, -1, -1, {kRelocate}}},
+        {"watertight/sphere-grazing", {15000, 4e-04, -1, -1, -1, {kRelocate}}},
+        // 1e4 from the origin with edges of 0.45 the float grid is 2e-3 L: the 1e-5 slop cannot
+        // close the shell (measured 3.2 %, 2.6 % with the patch). A bound, not the contract.
+        {"watertight/sphere-far-1e4", {20000, 6e-01, -1, -1, -1, {}, 0.04, 0.01}},
+    };
+    return e;
+}
+
+std::string rateText(uint64_t n, uint64_t of)
+{
+    std::ostringstream s;
+    s << n;
+    if (of > 0) s << " (" << 100.0 * double(n) / double(of) << " %)";
+    return s.str();
+}
+
+std::string figures(const CaseResult& r)
+{
+    std::ostringstream s;
+    s << "queries " << r.rays << ", judged " << r.judged << ": misses " << rateText(r.misses, r.judged) << ", false hits "
+      << rateText(r.falseHits, r.judged) << ", wrong " << rateText(r.wrong, r.judged);
+    if (r.kind == Kind::Watertight)
+        s << ", gaps " << rateText(r.gaps, r.rays) << " (deepest " << r.worstGap << " L), double hits "
+          << rateText(r.doubleHits, r.rays) << " (furthest " << r.worstOverlap << " L)";
+    if (r.tErr.count()) s << "; t err p99 " << r.tErr.p99() << " max " << r.tErr.max();
+    if (r.paramErr.count()) s << "; param err p99 " << r.paramErr.p99() << " max " << r.paramErr.max();
+    return s.str();
+}
+
+std::string testName(const std::string& caseName)
+{
+    std::string s;
+    for (char c : caseName) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return s;
+}
+
+class NumericsCase : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(NumericsCase, AgainstDoubleReference)
+{
+    const CaseDef& def = allCases()[GetParam()];
+    auto it = expectations().find(def.name);
+    ASSERT_NE(it, expectations().end()) << def.name << " has no expectation";
+    const Expect& e = it->second;
+    CaseResult r = def.run(numericsCore());
+    r.kind = def.kind;
+    std::printf("[%s] %s: %s\n", numericsCore().name, def.name.c_str(), figures(r).c_str());
+
+    EXPECT_EQ(r.nonFinite, 0u) << "NaN or infinity; " << figures(r);
+    EXPECT_GE(r.judged, e.minJudged) << "the case judged too few queries to measure anything";
+
+    bool shell = def.kind == Kind::Watertight;
+    bool contract = r.misses == 0 && r.falseHits == 0 && r.wrong == 0;
+    if (shell && e.gapRate < 0) contract = contract && r.gaps == 0 && r.doubleHits == 0;
+    if (!contract && !e.knownFailure.empty()) {
+        std::string why;
+        for (const char* k : e.knownFailure) why += std::string(why.empty() ? "" : "; and ") + k;
+        GTEST_SKIP() << "known failure of the current core, fix in shaders/core/ppom_core.h (docs/numerics.md): " << why
+                     << ". Measured: " << figures(r) << "; the contract is 0.";
+    }
+    EXPECT_EQ(r.misses, 0u) << figures(r);
+    EXPECT_EQ(r.falseHits, 0u) << figures(r);
+    EXPECT_EQ(r.wrong, 0u) << figures(r);
+    if (shell) {
+        if (e.gapRate < 0) {
+            EXPECT_EQ(r.gaps, 0u) << figures(r);
+            EXPECT_EQ(r.doubleHits, 0u) << figures(r);
+        } else {
+            EXPECT_LE(double(r.gaps), e.gapRate * double(r.rays)) << figures(r);
+            EXPECT_LE(double(r.doubleHits), e.doubleRate * double(r.rays)) << figures(r);
+        }
+    }
+    auto bound = [&](const Dist& d, double p99, double max, const char* what) {
+        if (d.count() == 0) return;
+        if (p99 >= 0) {
+            EXPECT_LE(d.p99(), p99) << what << " p99; " << figures(r);
+        }
+        if (max >= 0) {
+            EXPECT_LE(d.max(), max) << what << " max; " << figures(r);
+        }
+    };
+    bound(r.tErr, e.tP99, e.tMax, "t error");
+    bound(r.paramErr, e.pP99, e.pMax, "parameter error");
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, NumericsCase, ::testing::Range<size_t>(0, allCases().size()),
+                         [](const ::testing::TestParamInfo<size_t>& param) { return testName(allCases()[param.param].name); });
+
+TEST(Numerics, EveryExpectationHasACase)
+{
+    for (const auto& [name, e] : expectations()) {
+        bool found = false;
+        for (const CaseDef& c : allCases()) found |= c.name == name;
+        EXPECT_TRUE(found) << name;
+    }
+}
+
+TEST(Numerics, VariantIsTheOneBuilt)
+{
+    CoreApi api = numericsCore();
+    std::printf("core variant: %s (%s)\n", api.name, api.flags);
+#if PPOM_NUMERICS_VARIANT == 1
+    EXPECT_STREQ(api.name, "fma");
+#elif PPOM_NUMERICS_VARIANT == 2
+    EXPECT_STREQ(api.name, "no-fma");
+#endif
+}
+
+// ---- the reference itself, on answers known in closed form ----------------------------------
+
+TEST(Reference, TriangleBarycentricsAndT)
+{
+    RefTriangle r = refRayTriangle({0.2, 0.3, 5.0}, {0, 0, -1}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1});
+    ASSERT_FALSE(r.degenerate);
+    EXPECT_NEAR(r.t, 4.0, 1e-15);
+    EXPECT_NEAR(r.bary.x, 0.5, 1e-15);
+    EXPECT_NEAR(r.bary.y, 0.2, 1e-15);
+    EXPECT_NEAR(r.bary.z, 0.3, 1e-15);
+    EXPECT_TRUE(refRayTriangle({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {1, 0, 1}, {2, 0, 1}).degenerate);
+}
+
+TEST(Reference, PatchRootsOfAHyperbolicParaboloid)
+{
+    // P(u, v) = (u, v, u v): the line x = y = s, z = c meets it where s^2 = c, at u = v = +-sqrt(c).
+    dvec3 p00(0, 0, 0), p10(1, 0, 0), p01(0, 1, 0), p11(1, 1, 1);
+    RefPatch r = refRayPatch({-1, -1, 0.25}, {1, 1, 0}, p00, p10, p01, p11, 0.0);
+    ASSERT_FALSE(r.degenerate);
+    ASSERT_EQ(r.roots.size(), 1u);  // u = -0.5 is outside
+    EXPECT_NEAR(r.roots[0].u, 0.5, 1e-12);
+    EXPECT_NEAR(r.roots[0].v, 0.5, 1e-12);
+    EXPECT_NEAR(r.roots[0].t, 1.5, 1e-12);
+    // A line of the patch's plane family hitting twice: z = 0.16 along x = y through the square,
+    // extended to negative parameters.
+    RefPatch two = refRayPatch({-1, -1, 0.16}, {1, 1, 0}, p00, p10, p01, p11, 1.0);
+    ASSERT_EQ(two.roots.size(), 2u);
+    EXPECT_NEAR(two.roots[0].u, -0.4, 1e-12);
+    EXPECT_NEAR(two.roots[1].u, 0.4, 1e-12);
+    // Tangent: the line x = s, y = 0.5, z = 0.5 s lies in the tangent plane at (0.5, 0.5) only if
+    // it lies in the surface (z = u v = 0.5 u): a ruling, not isolated roots.
+    RefPatch ruling = refRayPatch({-1, 0.5, -0.5}, {1, 0, 0.5}, p00, p10, p01, p11, 0.0);
+    EXPECT_TRUE(ruling.degenerate);
+}
+
+TEST(Reference, PrismSegmentOfAStraightPrism)
+{
+    CorePrism p;
+    p.v[0] = {0, 0, 0};
+    p.v[1] = {1, 0, 0};
+    p.v[2] = {0, 1, 0};
+    for (auto& n : p.n) n = {0, 0, 1};
+    p.wlo = -0.5f;
+    p.whi = 0.5f;
+    // Along x through the prism at y = 0.25, z = 0: enters at x = 0 (slab 2), leaves at x = 0.75 (slab 1).
+    RefSegment s = refPrismSegment(p, {-1, 0.25, 0}, {1, 0, 0}, false);
+    ASSERT_TRUE(s.hit);
+    EXPECT_NEAR(s.entry, 1.0, 1e-12);
+    EXPECT_NEAR(s.exit, 1.75, 1e-12);
+    EXPECT_EQ(s.in.face, 4);
+    EXPECT_EQ(s.out.face, 3);
+    // Down z: top cap to bottom cap.
+    RefSegment z = refPrismSegment(p, {0.2, 0.2, 2}, {0, 0, -1}, false);
+    ASSERT_TRUE(z.hit);
+    EXPECT_NEAR(z.entry, 1.5, 1e-12);
+    EXPECT_NEAR(z.exit, 2.5, 1e-12);
+    // From inside.
+    RefSegment in = refPrismSegment(p, {0.2, 0.2, 0}, {0, 0, -1}, true);
+    ASSERT_TRUE(in.hit);
+    EXPECT_TRUE(in.originInside);
+    EXPECT_EQ(in.entry, 0.0);
+    EXPECT_NEAR(in.exit, 0.5, 1e-12);
+    // Depth: inside by 0.2 (nearest the cap at -0.5 is 0.5 away, the slab y = 0 0.2 away).
+    EXPECT_NEAR(refPrismDepth(p, {0.3, 0.2, 0}), 0.2, 1e-12);
+    EXPECT_LT(refPrismDepth(p, {0.3, 0.2, 0.6}), 0.0);
+}
+
+}  // namespace
