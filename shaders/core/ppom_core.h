@@ -102,7 +102,9 @@ PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT
     vec3 e2 = p2 - p0;
     vec3 pv = cross(d, e2);
     float det = dot(e1, pv);
-    if (det == 0.0f) return false;  // the ray lies in the triangle's plane
+    // The ray lies in the triangle's plane, or the triangle has no area: det is rounding noise
+    // (below 1e-6 of |e1| |e2| |d|), and so would the barycentrics be.
+    if (!(det * det > 1e-12f * dot(e1, e1) * dot(e2, e2) * dot(d, d))) return false;
     float inv = 1.0f / det;
     vec3 tv = o - p0;
     float b1 = dot(tv, pv) * inv;
@@ -128,15 +130,21 @@ PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p1
     vec3 base = mix(p00, p10, u);
     vec3 ruling = mix(p01, p11, u) - base;
     vec3 w0 = o - base;
-    float a = dot(d, d);
-    float b = dot(d, ruling);
-    float c = dot(ruling, ruling);
-    float e = dot(ruling, w0);
-    float f = dot(d, w0);
-    float denom = a * c - b * b;
-    if (!(denom > 1e-12f * a * c)) return false;  // ray parallel to the ruling
-    float t = (b * e - c * f) / denom;
-    float v = (a * e - b * f) / denom;
+    // Closest points of the two lines, in Lagrange's form: |d x r|^2 instead of
+    // |d|^2 |r|^2 - (d.r)^2, which cancels to rounding noise for a ray (nearly) parallel to the
+    // ruling and let that noise through as a hit.
+    vec3 n = cross(d, ruling);
+    float denom = dot(n, n);
+    float rr = dot(ruling, ruling);
+    if (!(denom > 1e-12f * dot(d, d) * rr)) return false;  // ray parallel to the ruling
+    // The quadratic makes the ruling and the ray coplanar, but a root of a ray parallel to some
+    // ruling (or a rounded root) gives skew lines: their distance |w0 . n| / |n| must be small
+    // against the patch (~2e-5 of its size) and the rounding of its coordinates (1e-6 of them).
+    vec3 edge = p10 - p00;
+    float miss = dot(w0, n);
+    if (miss * miss > denom * (3e-10f * (rr + dot(edge, edge)) + 1e-12f * dot(base, base))) return false;
+    float t = dot(n, cross(ruling, w0)) / denom;
+    float v = dot(n, cross(d, w0)) / denom;
     if (!(v >= -1e-5f && v <= 1.0f + 1e-5f)) return false;
     hit = vec3(t, u, clamp(v, 0.0f, 1.0f));
     return true;
@@ -189,10 +197,13 @@ PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, v
 
 // ---- the ray's segment inside the prism ---------------------------------------------------------
 
-PPOM_INLINE void ppomTakeHit(float t, vec3 bary, float w, int face, PPOM_INOUT(PpomPoint) entry,
+PPOM_INLINE void ppomTakeHit(float t, float tTol, vec3 bary, float w, int face, PPOM_INOUT(PpomPoint) entry,
                              PPOM_INOUT(PpomPoint) exit)
 {
-    if (!(t > 0.0f)) return;  // only what lies ahead of the origin
+    // Only what lies ahead of the origin; a crossing within tTol behind it is the face the ray
+    // starts on (rounding puts it on either side), taken at t = 0.
+    if (!(t > -tTol)) return;
+    t = max(t, 0.0f);
     if (t < entry.t) {
         entry.t = t;
         entry.bary = bary;
@@ -222,10 +233,17 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoin
     exit.face = -1;
     vec3 hit;
     vec3 hit2;
+    // Move the origin along the ray to the point nearest the base triangle's first corner: the face
+    // tests then work with offsets of the prism's size instead of the camera distance, whose
+    // rounding would otherwise push roots at shared edges and vertices past the tolerance.
+    float t0 = dot(p.v[0] - o, d) / dot(d, d);
+    o = o + t0 * d;
+    float tTol = 1e-5f * (length(p.v[1] - p.v[0]) + length(p.v[2] - p.v[0]) + abs(p.whi - p.wlo) * length(p.n[0])) /
+                 length(d);
     for (int cap = 0; cap < 2; ++cap) {
         float w = cap == 0 ? p.wlo : p.whi;
         if (rayTriangle(o, d, p.v[0] + w * p.n[0], p.v[1] + w * p.n[1], p.v[2] + w * p.n[2], hit))
-            ppomTakeHit(hit.x, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, entry, exit);
+            ppomTakeHit(t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, entry, exit);
     }
     for (int k = 0; k < 3; ++k) {
         int k1 = k == 2 ? 0 : k + 1;
@@ -236,8 +254,8 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoin
         int hits = rayBilinearPatch(o, d, a0, b0, a1, b1, hit, hit2);
         vec3 ba = ppomCornerBary(k);
         vec3 bb = ppomCornerBary(k1);
-        if (hits > 0) ppomTakeHit(hit.x, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), 2 + k, entry, exit);
-        if (hits > 1) ppomTakeHit(hit2.x, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), 2 + k, entry, exit);
+        if (hits > 0) ppomTakeHit(t0 + hit.x, tTol, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), 2 + k, entry, exit);
+        if (hits > 1) ppomTakeHit(t0 + hit2.x, tTol, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), 2 + k, entry, exit);
     }
     return entry.t <= exit.t;  // equal: a zero-thickness prism, hit once at its cap
 }
@@ -349,17 +367,19 @@ PPOM_INLINE void ppomUvGradients(PpomPrism p, PPOM_OUT(vec3) gu, PPOM_OUT(vec3) 
     vec3 e2 = p.v[2] - p.v[0];
     vec2 d1 = p.t[1] - p.t[0];
     vec2 d2 = p.t[2] - p.t[0];
-    float g11 = dot(e1, e1);
-    float g12 = dot(e1, e2);
-    float g22 = dot(e2, e2);
-    float det = g11 * g22 - g12 * g12;
+    // gu = a e1 + b e2 with gu.e1 = du1, gu.e2 = du2, solved with the dual basis of (e1, e2) in the
+    // triangle's plane, (e2 x n, n x e1) / |n|^2 with n = e1 x e2: the same solution as the 2x2 Gram
+    // system, without its cancellations on slivers (g11 g22 - g12^2 and the numerators).
+    vec3 nrm = cross(e1, e2);
+    float det = dot(nrm, nrm);
     gu = PPOM_VEC3(0.0f);
     gv = PPOM_VEC3(0.0f);
-    if (!(abs(det) > 0.0f)) return;
-    // gu = a e1 + b e2 with gu.e1 = du1, gu.e2 = du2 (a 2x2 Gram system); likewise gv.
+    if (!(det > 0.0f)) return;
     float inv = 1.0f / det;
-    gu = ((g22 * d1.x - g12 * d2.x) * e1 + (g11 * d2.x - g12 * d1.x) * e2) * inv;
-    gv = ((g22 * d1.y - g12 * d2.y) * e1 + (g11 * d2.y - g12 * d1.y) * e2) * inv;
+    vec3 b1 = cross(e2, nrm) * inv;
+    vec3 b2 = cross(nrm, e1) * inv;
+    gu = d1.x * b1 + d2.x * b2;
+    gv = d1.y * b1 + d2.y * b2;
 }
 
 // Normal of the displaced surface at uv: the base frame bent by the height gradient (central
