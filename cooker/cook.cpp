@@ -83,13 +83,13 @@ UvSource uvSourceOf(const Json* material, bool inherit)
     auto pbr = material->find("pbrMetallicRoughness");
     if (pbr == material->end() || !pbr->contains("baseColorTexture")) return source;
     const Json& info = (*pbr)["baseColorTexture"];
-    source.texCoord = info.value("texCoord", 0);
+    source.texCoord = smallIntOr(info, "texCoord", 0);
     if (info.contains("extensions") && info["extensions"].contains("KHR_texture_transform")) {
         const Json& t = info["extensions"]["KHR_texture_transform"];
         if (t.contains("offset")) source.transform.offset = {t["offset"][0].get<float>(), t["offset"][1].get<float>()};
         if (t.contains("scale")) source.transform.scale = {t["scale"][0].get<float>(), t["scale"][1].get<float>()};
         source.transform.rotation = t.value("rotation", 0.0f);
-        source.texCoord = t.value("texCoord", source.texCoord);
+        source.texCoord = smallIntOr(t, "texCoord", source.texCoord);
     }
     return source;
 }
@@ -207,7 +207,7 @@ void cookInto(const Settings& settings, CookResult& result)
                 ++stats.primitivesPassedThrough;
                 continue;
             }
-            if (primitive.value("mode", 4) != 4) {
+            if (smallIntOr(primitive, "mode", 4) != 4) {
                 result.warnings.push_back(where + ": not a triangle list; passed through without a prism shell");
                 ++stats.primitivesPassedThrough;
                 continue;

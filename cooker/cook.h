@@ -203,6 +203,7 @@ CookResult cook(const Settings& settings);
 CookResult cookBuiltinSample(const Settings& settings);
 
 // Utilities shared by stages.
+int smallIntOr(const Json& object, const char* key, int fallback);
 void parallelFor(size_t count, int threads, const std::function<void(size_t begin, size_t end)>& body);
 int resolveThreads(int requested);
 int wrapGltfEnum(Wrap wrap);

@@ -53,7 +53,7 @@ std::map<int64_t, int> accessorUses(const Json& doc)
 
 bool eligible(const Asset& asset, const Json& primitive, const std::map<int64_t, int>& uses, std::string& why)
 {
-    if (primitive.value("mode", 4) != 4) return why = "not a triangle list", false;
+    if (smallIntOr(primitive, "mode", 4) != 4) return why = "not a triangle list", false;
     if (primitive.contains("targets")) return why = "has morph targets", false;
     if (primitive.contains("extensions") && primitive["extensions"].contains("KHR_draco_mesh_compression"))
         return why = "already Draco", false;

@@ -3,13 +3,64 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include <OpenImageIO/imageio.h>
 
 namespace ppom::cook {
 
+namespace {
+
+// OpenEXR 3.1 allocates every header attribute at the size the file declares before reading it:
+// a 2 KB file claiming a 2 GB string attribute cost 2 GB whatever --memory-budget said. So the
+// attribute sizes of anything OpenImageIO would read as OpenEXR (the magic decides, not the
+// extension) are checked against the file size first. Layout (OpenEXR file format, section
+// "Header"): magic, version, then name\0 type\0 int32 size, value, ...; an empty name ends a
+// header, and in a multi-part file an empty header ends the list.
+void checkExrHeader(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    char start[8];
+    if (!in.read(start, 8) || std::memcmp(start, "\x76\x2f\x31\x01", 4) != 0) return;  // not OpenEXR
+    std::error_code ec;
+    uint64_t fileSize = std::filesystem::file_size(path, ec);
+    if (ec) return;  // OpenImageIO reports it
+    uint32_t version;
+    std::memcpy(&version, start + 4, 4);
+    const bool multipart = (version & 0x1000u) != 0;
+    auto readName = [&](std::string& out) {
+        out.clear();
+        for (char c; in.get(c);) {
+            if (c == 0) return true;
+            if (out.size() >= 255) return false;
+            out += c;
+        }
+        return false;
+    };
+    const std::string malformed = path + ": malformed OpenEXR header";
+    for (std::string name, type;;) {
+        if (!readName(name)) fail(Status::Load, malformed + " (cut off)");
+        if (name.empty()) {
+            if (!multipart || in.peek() == 0 || in.peek() == std::char_traits<char>::eof()) return;
+            continue;  // the next part's header
+        }
+        int32_t size;
+        if (!readName(type) || !in.read(reinterpret_cast<char*>(&size), 4)) fail(Status::Load, malformed + " (cut off)");
+        std::streamoff at = in.tellg();
+        if (size < 0 || at < 0 || uint64_t(size) > fileSize - std::min(fileSize, uint64_t(at)))
+            fail(Status::Load, malformed + ": attribute '" + name + "' claims " + std::to_string(size) +
+                                   " bytes, more than the file holds");
+        in.seekg(size, std::ios::cur);
+    }
+}
+
+}  // namespace
+
 HeightImage loadHeightImage(const std::string& path, int channel, const Settings& settings)
 {
+    checkExrHeader(path);
     auto input = OIIO::ImageInput::open(path);
     if (!input) {
         std::string why = OIIO::geterror();

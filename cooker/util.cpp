@@ -32,6 +32,15 @@ void parallelFor(size_t count, int threads, const std::function<void(size_t, siz
     for (auto& t : pool) t.join();
 }
 
+// An integer member in [0, 2^31), else `fallback`: Json::value() would convert 1e30 to int (UB).
+int smallIntOr(const Json& object, const char* key, int fallback)
+{
+    auto it = object.find(key);
+    if (it == object.end() || !it->is_number_integer() || it->get<int64_t>() < 0 || it->get<int64_t>() > INT32_MAX)
+        return fallback;
+    return int(it->get<int64_t>());
+}
+
 int wrapGltfEnum(Wrap wrap)
 {
     switch (wrap) {

@@ -120,7 +120,8 @@ std::vector<double> readAccessor(const Asset& asset, int64_t index, int componen
     int componentType = int(intField(accessor, "componentType", 0, where));
     if (componentSize(componentType) == 0) where.error("accessor " + std::to_string(index) + " has an invalid componentType");
     uint64_t count = uint64_t(intField(accessor, "count", 0, where));
-    if (count * uint64_t(components) * sizeof(double) > budget)
+    // Divided, not multiplied: count * components * 8 wraps around for counts from 2^57 up.
+    if (count > budget / (uint64_t(components) * sizeof(double)))
         fail(ErrorKind::Load, where.file + ": " + where.what + ": accessor " + std::to_string(index) + " declares " +
                                std::to_string(count) + " elements, over the memory budget");
     bool normalized = accessor.value("normalized", false);
@@ -260,7 +261,15 @@ Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int
         if (int64_t uvs = accessorOf(uvName); uvs >= 0)
             geometry.uvs = toVectors<2>(readAccessor(asset, uvs, 2, limit, where), where, uvName.c_str());
         if (primitive.contains("indices")) {
-            std::vector<double> indices = readAccessor(asset, intField(primitive, "indices", 0, where), 1, limit, where);
+            // glTF 2.0 section 3.7.2.1: unsigned byte, short or int, not normalized. Anything else
+            // (floats, signed types) could hold values that do not convert to uint32_t at all.
+            int64_t indexAccessor = intField(primitive, "indices", 0, where);
+            const Json& accessor = arrayEntry(asset.doc, "accessors", indexAccessor, where);
+            int64_t indexType = intField(accessor, "componentType", 0, where);
+            if ((indexType != 5121 && indexType != 5123 && indexType != 5125) || accessor.value("normalized", false))
+                where.error("indices accessor " + std::to_string(indexAccessor) +
+                            " is not UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (not normalized)");
+            std::vector<double> indices = readAccessor(asset, indexAccessor, 1, limit, where);
             geometry.indices.assign(indices.begin(), indices.end());
         } else {
             geometry.indices.resize(geometry.positions.size() - geometry.positions.size() % 3);

@@ -107,7 +107,53 @@ std::string glbJsonChunk(const std::vector<uint8_t>& bytes, const std::string& p
     uint32_t length = readU32(bytes, 12);
     if (readU32(bytes, 16) != 0x4E4F534A) fail(ErrorKind::Load, path + ": first GLB chunk is not JSON");
     if (length > bytes.size() - 20) fail(ErrorKind::Load, path + ": GLB JSON chunk runs past the end of the file");
+    // The chunk after JSON (the BIN chunk): tinygltf 2.7 compares its length with the file size
+    // without counting its 8-byte header, so a length up to 8 too large would read past the end.
+    size_t next = 20 + size_t(length);
+    if (next < bytes.size()) {
+        if (bytes.size() - next < 8) fail(ErrorKind::Load, path + ": GLB chunk header after the JSON chunk is cut off");
+        if (readU32(bytes, next) > bytes.size() - next - 8)
+            fail(ErrorKind::Load, path + ": GLB BIN chunk runs past the end of the file");
+    }
     return std::string(reinterpret_cast<const char*>(bytes.data()) + 20, length);
+}
+
+// A non-negative integer member of a JSON object, or `fallback` when it is absent.
+uint64_t unsignedMember(const Json& object, const char* key, uint64_t fallback, const std::string& where)
+{
+    auto it = object.find(key);
+    if (it == object.end()) return fallback;
+    if (!it->is_number_unsigned()) fail(ErrorKind::Load, where + ": '" + key + "' is not a non-negative integer");
+    return it->get<uint64_t>();
+}
+
+// tinygltf 2.7 passes an image's bufferView to the image callback as a pointer into its buffer
+// without checking that the view lies inside the buffer. Checked here first: a buffer tinygltf
+// loads always holds exactly its declared byteLength (it refuses any other size).
+void checkImageViews(const Json& doc, const std::string& path)
+{
+    auto images = doc.find("images");
+    if (images == doc.end() || !images->is_array()) return;
+    auto entry = [&](const char* array, uint64_t index) -> const Json* {
+        auto it = doc.find(array);
+        if (it == doc.end() || !it->is_array() || index >= it->size() || !(*it)[size_t(index)].is_object()) return nullptr;
+        return &(*it)[size_t(index)];
+    };
+    for (size_t i = 0; i < images->size(); ++i) {
+        const Json& image = (*images)[i];
+        if (!image.is_object() || !image.contains("bufferView")) continue;
+        std::string where = path + ": image " + std::to_string(i);
+        uint64_t viewIndex = unsignedMember(image, "bufferView", 0, where);
+        const Json* view = entry("bufferViews", viewIndex);
+        if (!view) fail(ErrorKind::Load, where + ": bufferView " + std::to_string(viewIndex) + " out of range");
+        std::string at = where + ": bufferView " + std::to_string(viewIndex);
+        const Json* buffer = entry("buffers", unsignedMember(*view, "buffer", UINT64_MAX, at));
+        if (!buffer) fail(ErrorKind::Load, at + ": buffer out of range");
+        uint64_t size = unsignedMember(*buffer, "byteLength", 0, at);
+        uint64_t offset = unsignedMember(*view, "byteOffset", 0, at), length = unsignedMember(*view, "byteLength", 0, at);
+        if (offset > size || length > size - offset) fail(ErrorKind::Load, at + " lies outside its buffer");
+        if (length > uint64_t(INT32_MAX)) fail(ErrorKind::Load, where + " is larger than 2 GiB");
+    }
 }
 
 // The same GLB with its JSON chunk replaced (the BIN chunk and anything after it kept).
@@ -124,6 +170,31 @@ std::vector<uint8_t> withJsonChunk(const std::vector<uint8_t>& bytes, const std:
     uint32_t total = uint32_t(out.size());
     std::memcpy(out.data() + 8, &total, 4);
     return out;
+}
+
+// nlohmann::json parses any depth (its parser keeps its own stack), but copying or dumping a value
+// recurses once per level: 100,000 nested arrays in "extras" overflowed the stack when the loader
+// copied the JSON for tinygltf or the writer dumped it. glTF itself needs fewer than ten levels.
+constexpr int kMaxJsonDepth = 256;
+
+void checkNesting(const std::string& json, const std::string& path)
+{
+    int depth = 0;
+    bool inString = false, escaped = false;
+    for (char c : json) {
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth)
+                fail(ErrorKind::Load, path + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
 }
 
 std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
@@ -158,7 +229,9 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     access.dependencies = &asset.dependencies;
 
     try {
-        asset.doc = Json::parse(asset.glb ? glbJsonChunk(bytes, path) : std::string(bytes.begin(), bytes.end()));
+        std::string json = asset.glb ? glbJsonChunk(bytes, path) : std::string(bytes.begin(), bytes.end());
+        checkNesting(json, path);
+        asset.doc = Json::parse(json);
     } catch (const nlohmann::json::exception& e) {
         fail(ErrorKind::Load, path + ": " + e.what());
     }
@@ -171,6 +244,7 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     Json storage = Json::object();
     for (const char* key : {"asset", "buffers", "bufferViews", "images"})
         if (asset.doc.contains(key)) storage[key] = asset.doc[key];
+    checkImageViews(storage, path);
     std::string storageJson = storage.dump();
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(checkImageSignature, nullptr);
@@ -189,6 +263,13 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
         while (!err.empty() && err.back() == '\n') err.pop_back();
         fail(ErrorKind::Load, path + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
     }
+    // tinygltf treats an external image it cannot read (missing, or refused by readWholeFile:
+    // outside the folder, over the budget) as a warning and loads on; the writer would then copy
+    // that file into the output. Every external image must have been read and checked.
+    for (size_t i = 0; i < model.images.size(); ++i)
+        if (!model.images[i].as_is)
+            fail(ErrorKind::Load, path + ": image " + std::to_string(i) + ": " +
+                                      (access.refusal.empty() ? "cannot read '" + model.images[i].uri + "'" : access.refusal));
     for (auto& buffer : model.buffers) asset.buffers.push_back(std::move(buffer.data));
     if (asset.doc.contains("extensionsRequired"))
         for (const auto& ext : asset.doc["extensionsRequired"]) {

@@ -45,6 +45,15 @@ target_link_libraries(ppom_accuracy_tests PRIVATE ppom::gl ppom::cooker ppom_off
   GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS accuracy)
 
+# Hostile input (tests/malformed/): regression tests for the bugs fuzzing and the sanitizer build
+# found, and the malformed-input corpus run through the CLI (generated from the cooked sample).
+add_executable(ppom_malformed_tests malformed/test_regressions.cpp)
+target_include_directories(ppom_malformed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ppom_malformed_tests PRIVATE ppom::runtime ppom::cooker OpenImageIO::OpenImageIO GTest::gtest_main ppom_warnings)
+gtest_discover_tests(ppom_malformed_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS malformed)
+add_test(NAME malformed_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_corpus.sh $<TARGET_FILE:ppom-cook>)
+set_tests_properties(malformed_corpus PROPERTIES LABELS malformed TIMEOUT 900)
+
 # External reference (tests/external/): the Khronos glTF Sample Viewer (npm @khronosgroup/gltf-viewer) in
 # headless Chromium renders the baked sample; its coverage must match ppom-render's prism POM, and the
 # cooked file must render there exactly like its input. Skipped (77) without chromium or the npm packages.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <functional>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -186,29 +185,45 @@ glm::mat4 localMatrix(const Json& node)
     return glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(r) * glm::scale(glm::mat4(1.0f), s);
 }
 
-// Every (node, mesh) instance of the default scene with its world matrix; meshes with no node
-// when the file has no scenes.
+// Every (node, mesh) instance of the default scene with its world matrix, in depth-first order;
+// meshes with no node when the file has no scenes. glTF 2.0 section 3.5.3: nodes form disjoint
+// strict trees, so a node reached twice (a cycle, a child of two parents, a root listed twice or
+// also a child) is an error. Shared children made the recursive walk exponential (22 nodes took
+// 17 s, 40 would take years) and a 200,000-node chain overflowed the stack: the walk now uses an
+// explicit stack and visits every node at most once.
 std::vector<std::pair<size_t, glm::mat4>> meshInstances(const Json& doc)
 {
     std::vector<std::pair<size_t, glm::mat4>> out;
     size_t nodeCount = arraySize(doc, "nodes"), meshCount = arraySize(doc, "meshes");
-    std::vector<int> visiting(nodeCount, 0);
-    std::function<void(size_t, glm::mat4)> visit = [&](size_t n, glm::mat4 parent) {
-        if (n >= nodeCount || visiting[n]) bad("node graph has a cycle or a bad node index");
-        visiting[n] = 1;
-        const Json& node = doc["nodes"][n];
-        glm::mat4 world = parent * localMatrix(node);
-        const Json& mesh = member(node, "mesh");
-        if (mesh.is_number_integer() && mesh.get<int64_t>() >= 0 && size_t(mesh.get<int64_t>()) < meshCount)
-            out.emplace_back(size_t(mesh.get<int64_t>()), world);
-        for (const Json& child : member(node, "children")) visit(child.is_number_integer() ? child.get<size_t>() : nodeCount, world);
-        visiting[n] = 0;
+    std::vector<uint8_t> reached(nodeCount, 0);
+    std::vector<std::pair<size_t, glm::mat4>> pending;  // node, parent's world matrix
+    // Pushes a list of node indices in reverse, so they come off the stack in their order.
+    auto pushAll = [&](const Json& list, const glm::mat4& parent) {
+        if (list.is_null()) return;
+        if (!list.is_array()) bad("node list is not an array");
+        for (size_t k = list.size(); k-- > 0;) {
+            const Json& n = list[k];
+            size_t i = n.is_number_unsigned() ? n.get<size_t>() : nodeCount;
+            if (i >= nodeCount || reached[i]) bad("node graph has a cycle, a shared node or a bad node index");
+            reached[i] = 1;
+            pending.emplace_back(i, parent);
+        }
     };
     const Json& scenes = member(doc, "scenes");
     if (scenes.is_array() && !scenes.empty()) {
         size_t scene = member(doc, "scene").is_number_integer() ? doc["scene"].get<size_t>() : 0;
         if (scene >= scenes.size()) bad("'scene' out of range");
-        for (const Json& n : member(scenes[scene], "nodes")) visit(n.is_number_integer() ? n.get<size_t>() : nodeCount, glm::mat4(1.0f));
+        pushAll(member(scenes[scene], "nodes"), glm::mat4(1.0f));
+        while (!pending.empty()) {
+            auto [n, parent] = pending.back();
+            pending.pop_back();
+            const Json& node = doc["nodes"][n];
+            glm::mat4 world = parent * localMatrix(node);
+            const Json& mesh = member(node, "mesh");
+            if (mesh.is_number_integer() && mesh.get<int64_t>() >= 0 && size_t(mesh.get<int64_t>()) < meshCount)
+                out.emplace_back(size_t(mesh.get<int64_t>()), world);
+            pushAll(member(node, "children"), world);
+        }
     } else {
         for (size_t m = 0; m < meshCount; ++m) out.emplace_back(m, glm::mat4(1.0f));
     }

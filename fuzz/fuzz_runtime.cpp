@@ -1,0 +1,42 @@
+// fuzz_runtime.cpp - libFuzzer target for the runtime's extension loader: loadCookedScene on
+// arbitrary bytes. It must never throw, never read outside its buffers (ASan), and whatever it
+// accepts must satisfy every invariant runtime.h documents (validateScene, re-checked here
+// together with the array sizes a renderer indexes with).
+#include <cstdint>
+
+#include <ppom/runtime.h>
+
+#include "fuzz_util.h"
+
+namespace {
+
+void check(const ppom::CookedScene& scene)
+{
+    if (!ppom::validateScene(scene).empty()) __builtin_trap();
+    for (const ppom::Primitive& p : scene.primitives) {
+        if (!p.prismTriangles.empty() && p.extrusion.size() != p.positions.size()) __builtin_trap();
+        if (p.material >= int(scene.materials.size())) __builtin_trap();
+    }
+    for (const ppom::Material& m : scene.materials)
+        if (m.heightMap >= int(scene.heightMaps.size())) __builtin_trap();
+    for (const ppom::HeightMap& map : scene.heightMaps) {
+        if (map.levels.empty() || map.levels.back().width != 1 || map.levels.back().height != 1) __builtin_trap();
+        for (const ppom::HeightLevel& level : map.levels)
+            if (level.texels.size() != size_t(level.width) * level.height) __builtin_trap();
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+    const std::string path = ppom::fuzz::scratch().write("scene.gltf", data, size);
+    ppom::LoadResult result = ppom::loadCookedScene(path);  // noexcept in practice: a throw is a finding
+    if (result.ok) {
+        check(result.scene);
+    } else {
+        if (result.error.find(path) == std::string::npos) __builtin_trap();  // errors name the file
+        if (!result.scene.primitives.empty() || !result.scene.heightMaps.empty()) __builtin_trap();
+    }
+    return 0;
+}
