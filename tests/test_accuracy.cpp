@@ -95,3 +95,38 @@ TEST(Accuracy, ReferenceConvergesFarBelowTheBounds)
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 5's hard cases end to end: the numerics suite's worst case that a renderer meets in
+// practice, geometry far from the origin, rendered and compared with the ground truth. The bound
+// states what the current core reaches there (docs/accuracy.md), so a regression shows.
+TEST(Accuracy, FarFromTheOriginEndToEnd)
+{
+    test::TempDir dir;
+    for (float offset : {1e3f, 1e4f}) {
+        test::Scene scene = test::accuracyScenes()[0];  // sphere-bricks
+        scene.mesh = [offset] {
+            samples::Mesh m = samples::uvSphere(25, 11, 1.0f);
+            for (auto& p : m.positions) p += glm::vec3(offset, 0.0f, 0.0f);
+            return m;
+        };
+        LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
+        ASSERT_TRUE(loaded.ok) << loaded.error;
+        CookedScene micro = reference::displacedMicroMesh(loaded.scene, {scene.referenceTexelsPerEdge, 512});
+        Camera camera = test::sampleCamera(loaded.scene, 45, 30, 2.6f);
+        RenderSettings base;
+        base.method = Method::Base;
+        compare::Metrics m = compare::compareRenders(toRender(test::render(micro, camera, base), camera),
+                                                     toRender(test::render(loaded.scene, camera, RenderSettings{}), camera), scene.scale);
+        std::printf("far %-6g ppom: mismatch %zu (%.3f/silhouette px) depth p95 %.4f PSNR %.2f\n", double(offset),
+                    m.coverageMismatch, m.mismatchPerSilhouette, m.depthP95, m.psnr);
+        SCOPED_TRACE(offset);
+        // Measured 0.023 / 0.0197 at 1e3 (as at the origin) and 0.113 / 0.099 at 1e4, where a float's
+        // step (1e-3) is 1.2 % of the height scale; bounds about 2x those.
+        EXPECT_LE(m.mismatchPerSilhouette, offset < 5e3f ? 0.05 : 0.25);
+        EXPECT_LE(m.depthP95, offset < 5e3f ? 0.04 : 0.2);
+    }
+}
+
+}  // namespace
