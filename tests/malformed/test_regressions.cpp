@@ -19,17 +19,8 @@ using cook::Json;
 
 namespace {
 
-std::vector<uint8_t> readBytes(const std::string& path)
-{
-    std::ifstream f(path, std::ios::binary);
-    return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
-}
-
-void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes)
-{
-    std::ofstream f(path, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
+using test::readBytes;
+using test::writeBytes;
 
 uint32_t u32At(const std::vector<uint8_t>& b, size_t at)
 {
