@@ -28,7 +28,9 @@ if(EXISTS ${PPOM_SHADER_DIR}/hlsl/prism.frag.hlsl AND EXISTS ${PROJECT_SOURCE_DI
   file(MAKE_DIRECTORY ${dir})
   # entry, stage, output, extra definitions
   foreach(spec "prism.vert;vert;prism.vert.glsl;" "prism.frag;frag;prism.frag.glsl;" "base.vert;vert;base.vert.glsl;"
-               "base.frag;frag;base.frag.glsl;" "base.frag;frag;base_pom.frag.glsl;-DUSE_POM")
+               "base.frag;frag;base.frag.glsl;" "base.frag;frag;base_pom.frag.glsl;-DUSE_POM"
+               "prism.vert;vert;prism_inside.vert.glsl;-DPPOM_INSIDE_PASS"
+               "prism.frag;frag;prism_inside.frag.glsl;-DPPOM_INSIDE_PASS")
     list(GET spec 0 entry)
     list(GET spec 1 stage)
     list(GET spec 2 out)

@@ -3,6 +3,7 @@
 // prism POM's coverage mismatch far below classic POM's on every curved scene. Also the
 // reference's own convergence: halving the micro-triangles changes it far less than the bounds.
 #include "compare.h"
+#include "cpu_trace.h"
 #include "micromesh.h"
 #include "render_util.h"
 #include "scenes.h"
@@ -63,7 +64,9 @@ TEST(Accuracy, PrismPomAgainstTheDisplacedSurface)
             EXPECT_LE(p.mismatchPerSilhouette, bounds.mismatchPerSilhouette);
             EXPECT_LE(p.depthP95, bounds.depthP95);
             EXPECT_GE(p.psnr, bounds.minPsnr);
-            if (scene.curved) EXPECT_GE(c.coverageMismatch, kPomMismatchFactor * std::max<size_t>(p.coverageMismatch, 1));
+            if (scene.curved) {
+                EXPECT_GE(c.coverageMismatch, kPomMismatchFactor * std::max<size_t>(p.coverageMismatch, 1));
+            }
         }
     }
 }
@@ -126,6 +129,91 @@ TEST(Accuracy, FarFromTheOriginEndToEnd)
         // step (1e-3) is 1.2 % of the height scale; bounds about 2x those.
         EXPECT_LE(m.mismatchPerSilhouette, offset < 5e3f ? 0.05 : 0.25);
         EXPECT_LE(m.depthP95, offset < 5e3f ? 0.04 : 0.2);
+    }
+}
+
+}  // namespace
+
+namespace {
+
+compare::Metrics renderAgainstTheTruth(const CookedScene& scene, const Camera& camera, double heightScale, FrameStats* stats = nullptr)
+{
+    CookedScene micro = reference::displacedMicroMesh(scene, {1.0, 512});
+    RenderSettings base;
+    base.method = Method::Base;
+    test::Image truth = test::render(micro, camera, base), ppom = test::render(scene, camera, RenderSettings{});
+    if (stats) *stats = ppom.stats;
+    return compare::compareRenders(toRender(truth, camera), toRender(ppom, camera), heightScale);
+}
+
+// Issue 5's hard cases end to end, the second: the camera inside the shell, in a prism and above
+// its surface (a player's eye near relief). All of that prism's hull faces are back faces; the
+// renderer draws them in a second pass, and the core starts the ray at the origin with its (b, w)
+// found by inverting P. Before the inside pass, every pixel whose ray met the surface inside the
+// camera's own prism was empty.
+TEST(Accuracy, CameraInsideTheShellEndToEnd)
+{
+    test::TempDir dir;
+    const test::Scene scene = test::accuracyScenes()[4];  // plane-noise-grazing: plane(16), noise, 0.08
+    ASSERT_STREQ(scene.name, "plane-noise-grazing");
+    LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    const Primitive& prim = loaded.scene.primitives[0];
+    const Material& material = loaded.scene.materials[size_t(prim.material)];
+    test::tCurrentMap = &loaded.scene.heightMaps[size_t(material.heightMap)];
+    // The prism whose centre has the most room between the surface and the prism's top: the
+    // camera goes halfway up there.
+    float room = -1.0f;
+    glm::vec3 eye(0.0f);
+    core::PpomPrism around{};
+    for (size_t k = 0; k < prim.prismCount(); ++k) {
+        core::PpomPrism q = test::cpuPrism(loaded.scene, prim, k);
+        glm::vec3 centre(1.0f / 3.0f);
+        float surface = material.heightScale * core::ppomSampleHeight(core::ppomPrismUv(q, centre)) + material.heightOffset;
+        if (q.whi - surface > room) {
+            room = q.whi - surface;
+            eye = core::ppomPrismPoint(q, centre, surface + 0.5f * room);
+            around = q;
+        }
+    }
+    ASSERT_GT(room, 0.1f * float(scene.scale));
+    glm::vec3 bary;
+    float w = 0.0f;
+    ASSERT_TRUE(core::ppomPrismParameters(around, eye, 0.0f, bary, w)) << "the camera must be inside a prism";
+
+    struct Look {
+        const char* name;
+        glm::vec3 toward;
+        double maxMismatch, maxDepthP95, minPsnr;  // measured (docs/accuracy.md) with headroom ~2
+    };
+    const Look looks[] = {
+        {"down", {0.05f, -1.0f, 0.02f}, 0.01, 0.05, 24.0},
+        {"oblique", {0.6f, -0.35f, 0.4f}, 0.01, 0.05, 24.0},
+        {"level", {1.0f, -0.05f, 0.3f}, 0.01, 0.05, 24.0},
+    };
+    for (const Look& look : looks) {
+        Camera camera;
+        for (int i = 0; i < 3; ++i) {
+            camera.eye[i] = eye[i];
+            camera.target[i] = eye[i] + look.toward[i];
+        }
+        camera.up[0] = 0.0f, camera.up[1] = 0.0f, camera.up[2] = 1.0f;
+        if (look.toward.y > -0.9f) camera.up[1] = 1.0f, camera.up[2] = 0.0f;
+        camera.fovYDegrees = 60.0f;
+        camera.nearPlane = 1e-3f;
+        camera.farPlane = 5.0f;
+        FrameStats stats;
+        compare::Metrics m = renderAgainstTheTruth(loaded.scene, camera, scene.scale, &stats);
+        double mismatch = double(m.coverageMismatch) / double(std::max<size_t>(m.referenceCovered, 1));
+        std::printf("inside %-8s ppom: covered %zu of the truth's %zu, mismatch %.4f, depth p95 %.4f, PSNR %.2f, inside passes %llu\n",
+                    look.name, m.testCovered, m.referenceCovered, mismatch, m.depthP95, m.psnr,
+                    static_cast<unsigned long long>(stats.insidePasses));
+        SCOPED_TRACE(look.name);
+        EXPECT_EQ(stats.insidePasses, 1u);
+        EXPECT_GT(m.referenceCovered, 1000u);
+        EXPECT_LE(mismatch, look.maxMismatch);
+        EXPECT_LE(m.depthP95, look.maxDepthP95);
+        EXPECT_GE(m.psnr, look.minPsnr);
     }
 }
 

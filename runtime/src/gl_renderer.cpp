@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include <epoxy/gl.h>
@@ -70,6 +71,9 @@ struct GpuPrimitive {
     GLsizei prismCount = 0, triangleCount = 0, flatCount = 0;
     int material = -1;
     glm::mat4 model{1.0f};
+    // Object-space box of the shell (every prism at its full heights, and the base): a camera in
+    // it may be inside a prism, whose front faces then lie behind it.
+    glm::vec3 shellMin{0.0f}, shellMax{-1.0f};
 };
 
 struct GpuHeightMap {
@@ -196,7 +200,7 @@ public:
     bool render(const Camera& camera, const DirectionalLight& light, const RenderSettings& settings, int width, int height,
                 FrameStats* stats, std::string& error) override
     {
-        GLuint prismProgram = 0, baseProgram = 0;
+        GLuint prismProgram = 0, insideProgram = 0, baseProgram = 0;
         if (settings.method == Method::Ppom &&
             !(prismProgram = program("prism", settings.showHull ? "PPOM_SHOW_HULL" : "", settings.shaders, error)))
             return false;
@@ -234,6 +238,16 @@ public:
                 glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
                 frame.prismsDrawn += uint64_t(p.prismCount);
                 frame.trianglesDrawn += uint64_t(p.prismCount) * 8;
+            }
+            // The camera in the shell: the back faces, for the prism around the camera.
+            if (prismPass && !settings.showHull && cameraInShellBox(p, camera)) {
+                if (!insideProgram && !(insideProgram = program("prism", "PPOM_INSIDE_PASS", settings.shaders, error)))
+                    return false;
+                glUseProgram(insideProgram);
+                glCullFace(GL_FRONT);
+                glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
+                glCullFace(GL_BACK);
+                frame.insidePasses += 1;
             }
             // Base pass: every triangle, or for the prism method those without a prism.
             GLuint list = prismPass ? p.flatTriangles : p.allTriangles;
@@ -293,7 +307,36 @@ private:
         g.flatCount = GLsizei(flat.size());
         g.material = p.material;
         g.model = glm::make_mat4(p.model);
+        shellBox(p, g);
         return g;
+    }
+
+    void shellBox(const Primitive& p, GpuPrimitive& g) const
+    {
+        const Material* m = p.material >= 0 ? &materials_[size_t(p.material)] : nullptr;
+        float scale = m ? m->heightScale : 0.0f, offset = m ? m->heightOffset : 0.0f;
+        g.shellMin = glm::vec3(std::numeric_limits<float>::max());
+        g.shellMax = glm::vec3(-std::numeric_limits<float>::max());
+        for (size_t k = 0; k < p.prismCount(); ++k) {
+            uint32_t b = p.bounds[k];
+            // As the shader turns texels into units; w = 0 for a faded-out height.
+            float ws[3] = {scale * float(b & 0xFFFFu) / 65535.0f + offset, scale * float(b >> 16) / 65535.0f + offset, 0.0f};
+            for (int c = 0; c < 3; ++c) {
+                uint32_t v = p.indices[p.prismTriangles[k] * 3 + uint32_t(c)];
+                glm::vec3 pos = glm::make_vec3(&p.positions[v * 3]), dir = glm::make_vec3(&p.extrusion[v * 3]);
+                for (float w : ws) {
+                    g.shellMin = glm::min(g.shellMin, pos + w * dir);
+                    g.shellMax = glm::max(g.shellMax, pos + w * dir);
+                }
+            }
+        }
+    }
+
+    static bool cameraInShellBox(const GpuPrimitive& p, const Camera& camera)
+    {
+        glm::vec3 eye = glm::vec3(glm::inverse(p.model) * glm::vec4(glm::make_vec3(camera.eye), 1.0f));
+        glm::vec3 pad = 1e-3f * (p.shellMax - p.shellMin);
+        return glm::all(glm::greaterThanEqual(eye, p.shellMin - pad)) && glm::all(glm::lessThanEqual(eye, p.shellMax + pad));
     }
 
     void bindPrimitive(const GpuPrimitive& p)

@@ -86,13 +86,14 @@ bool shaderProgramSources(const std::string& name, const std::string& define, bo
 {
     if (hlsl) {
         // Cross-compiled ahead of time, one file per variant (defines are baked in).
-        if (!define.empty() && define != "USE_POM") {
+        std::string suffix = define == "USE_POM" ? "_pom" : define == "PPOM_INSIDE_PASS" ? "_inside" : "";
+        if (!define.empty() && suffix.empty()) {
             error = "no HLSL build of the " + define + " variant";
             return false;
         }
-        std::string variant = name + (define == "USE_POM" ? "_pom" : "");
-        return resolveShader("hlsl-glsl/" + name + ".vert.glsl", "", vertex, error) &&
-               resolveShader("hlsl-glsl/" + variant + ".frag.glsl", "", fragment, error);
+        std::string vertexVariant = name + (define == "PPOM_INSIDE_PASS" ? suffix : "");
+        return resolveShader("hlsl-glsl/" + vertexVariant + ".vert.glsl", "", vertex, error) &&
+               resolveShader("hlsl-glsl/" + name + suffix + ".frag.glsl", "", fragment, error);
     }
     return resolveShader("glsl/" + name + ".vert", define, vertex, error) &&
            resolveShader("glsl/" + name + ".frag", define, fragment, error);

@@ -94,10 +94,12 @@ PPOM_INLINE vec3 ppomCornerBary(int k)
 
 // ---- ray / triangle and ray / bilinear patch ----------------------------------------------------
 
-// Double-sided ray/triangle test (Moller-Trumbore). hit = (t, b1, b2) with b0 = 1 - b1 - b2.
-PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit)
+// Double-sided ray/triangle test (Moller-Trumbore). hit = (t, b1, b2) with b0 = 1 - b1 - b2;
+// margin: the smallest barycentric before clamping (negative: accepted by the tolerance).
+PPOM_INLINE bool rayTriangleMargin(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit, PPOM_OUT(float) margin)
 {
     hit = PPOM_VEC3(0.0f);
+    margin = -1.0f;
     vec3 e1 = p1 - p0;
     vec3 e2 = p2 - p0;
     vec3 pv = cross(d, e2);
@@ -114,18 +116,29 @@ PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT
     // least one of the faces that meet there (the rasterizer sent it here because it does).
     const float eps = 1e-5f;
     if (b1 < -eps || b2 < -eps || b1 + b2 > 1.0f + eps) return false;
+    margin = min(min(b1, b2), 1.0f - b1 - b2);
     b1 = clamp(b1, 0.0f, 1.0f);
     b2 = clamp(b2, 0.0f, 1.0f - b1);
     hit = vec3(dot(e2, qv) * inv, b1, b2);
     return true;
 }
 
+PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit)
+{
+    float margin;
+    return rayTriangleMargin(o, d, p0, p1, p2, hit, margin);
+}
+
 // Where the ray meets the ruling of the patch at parameter u, if it does within the patch:
 // hit = (t, u, v). The ruling runs from bottom(u) to top(u); closest points of two lines.
-PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float u, PPOM_OUT(vec3) hit)
+// margin: the smallest of u, 1 - u, v, 1 - v before clamping.
+PPOM_INLINE bool rayRulingMargin(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float u, PPOM_OUT(vec3) hit,
+                                 PPOM_OUT(float) margin)
 {
     hit = PPOM_VEC3(0.0f);
+    margin = -1.0f;
     if (!(u >= -1e-5f && u <= 1.0f + 1e-5f)) return false;
+    float uMargin = min(u, 1.0f - u);
     u = clamp(u, 0.0f, 1.0f);
     vec3 base = mix(p00, p10, u);
     vec3 ruling = mix(p01, p11, u) - base;
@@ -146,18 +159,31 @@ PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p1
     float t = dot(n, cross(ruling, w0)) / denom;
     float v = dot(n, cross(d, w0)) / denom;
     if (!(v >= -1e-5f && v <= 1.0f + 1e-5f)) return false;
+    margin = min(uMargin, min(v, 1.0f - v));
     hit = vec3(t, u, clamp(v, 0.0f, 1.0f));
     return true;
+}
+
+PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float u, PPOM_OUT(vec3) hit)
+{
+    float margin;
+    return rayRulingMargin(o, d, p00, p10, p01, p11, u, hit, margin);
 }
 
 // Ray / bilinear patch P(u, v) = mix(mix(p00, p10, u), mix(p01, p11, u), v) [2]: the ray meets the
 // ruling at u when bottom(u) - o, the ruling and d are coplanar, a quadratic A u^2 + B u + C = 0.
 // Solved in the cancellation-free form, so the planar patches of spheres and cylinders (where A
 // or even B vanish) lose no precision: with A = 0 the second root is -C / B, the linear solution.
-// Returns the number of hits (0, 1 or 2), nearest first.
-PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, PPOM_OUT(vec3) h0,
-                                 PPOM_OUT(vec3) h1)
+// Returns the number of hits (0, 1 or 2), nearest first. `touch`: the one hit is a double root, a
+// ray tangent to the patch (or within rounding of it) that touches it without crossing. m0, m1:
+// the hits' margins (rayRulingMargin).
+PPOM_INLINE int rayBilinearPatchTouch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, PPOM_OUT(vec3) h0,
+                                      PPOM_OUT(vec3) h1, PPOM_OUT(bool) touch, PPOM_OUT(float) m0, PPOM_OUT(float) m1)
 {
+    touch = false;
+    m0 = -1.0f;
+    m1 = -1.0f;
+    float m;
     h0 = PPOM_VEC3(0.0f);
     h1 = PPOM_VEC3(0.0f);
     vec3 q0 = p00 - o;
@@ -171,23 +197,38 @@ PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, v
     // A tangent ray (double root) may come out slightly negative after rounding.
     if (disc < 0.0f && disc > -1e-6f * (B * B + abs(4.0f * A * C))) disc = 0.0f;
     if (disc < 0.0f) return 0;
+    // A double root, or two roots closer than about 3e-3 of the patch: the ray touches the patch
+    // (or passes in and out within a stretch the faces' tolerance covers). One point, which
+    // rounding cannot put on the wrong side of the other, at the mean root.
+    vec3 hit;
+    if (A != 0.0f && disc <= 1e-5f * (B * B + abs(4.0f * A * C))) {
+        if (!rayRulingMargin(o, d, p00, p10, p01, p11, -0.5f * B / A, hit, m)) return 0;
+        touch = true;
+        h0 = hit;
+        m0 = m;
+        return 1;
+    }
     float q = -0.5f * (B + (B < 0.0f ? -sqrt(disc) : sqrt(disc)));
     int count = 0;
-    vec3 hit;
-    if (q != 0.0f && rayRuling(o, d, p00, p10, p01, p11, C / q, hit)) {
+    if (q != 0.0f && rayRulingMargin(o, d, p00, p10, p01, p11, C / q, hit, m)) {
         h0 = hit;
+        m0 = m;
         count = 1;
     }
-    if (A != 0.0f && rayRuling(o, d, p00, p10, p01, p11, q / A, hit)) {
+    if (A != 0.0f && rayRulingMargin(o, d, p00, p10, p01, p11, q / A, hit, m)) {
         if (count == 0) {
             h0 = hit;
+            m0 = m;
             count = 1;
         } else if (abs(hit.x - h0.x) > 1e-7f * (abs(hit.x) + abs(h0.x))) {
             if (hit.x < h0.x) {
                 h1 = h0;
+                m1 = m0;
                 h0 = hit;
+                m0 = m;
             } else {
                 h1 = hit;
+                m1 = m;
             }
             count = 2;
         }
@@ -195,69 +236,243 @@ PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, v
     return count;
 }
 
+PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, PPOM_OUT(vec3) h0,
+                                 PPOM_OUT(vec3) h1)
+{
+    bool touch;
+    float m0;
+    float m1;
+    return rayBilinearPatchTouch(o, d, p00, p10, p01, p11, h0, h1, touch, m0, m1);
+}
+
 // ---- the ray's segment inside the prism ---------------------------------------------------------
 
-PPOM_INLINE void ppomTakeHit(float t, float tTol, vec3 bary, float w, int face, PPOM_INOUT(PpomPoint) entry,
-                             PPOM_INOUT(PpomPoint) exit)
+// Where P(b, w) = x, by Newton on (b1, b2, w) from the prism's centre: the parameters of a point
+// inside the prism (a camera in the shell). Returns false when it does not converge or x is not
+// inside the prism within `tol` (barycentrics; heights: tol of the height range).
+PPOM_INLINE bool ppomPrismParameters(PpomPrism p, vec3 x, float tol, PPOM_OUT(vec3) bary, PPOM_OUT(float) w)
 {
-    // Only what lies ahead of the origin; a crossing within tTol behind it is the face the ray
-    // starts on (rounding puts it on either side), taken at t = 0.
-    if (!(t > -tTol)) return;
-    t = max(t, 0.0f);
-    if (t < entry.t) {
-        entry.t = t;
-        entry.bary = bary;
-        entry.w = w;
-        entry.face = face;
+    float b1 = 1.0f / 3.0f;
+    float b2 = 1.0f / 3.0f;
+    w = 0.5f * (p.wlo + p.whi);
+    // Offsets from the first corner: coordinates of the prism's size, not of its distance.
+    vec3 X = x - p.v[0];
+    vec3 e1 = p.v[1] - p.v[0];
+    vec3 e2 = p.v[2] - p.v[0];
+    for (int it = 0; it < 8; ++it) {
+        vec3 c1 = e1 + w * (p.n[1] - p.n[0]);
+        vec3 c2 = e2 + w * (p.n[2] - p.n[0]);
+        vec3 c3 = (1.0f - b1 - b2) * p.n[0] + b1 * p.n[1] + b2 * p.n[2];
+        vec3 F = b1 * c1 + b2 * c2 + w * p.n[0] - X;  // P(b, w) - x
+        vec3 c23 = cross(c2, c3);
+        float det = dot(c1, c23);
+        if (!(abs(det) > 0.0f)) break;
+        // Cramer's rule for [c1 c2 c3] s = F.
+        b1 -= dot(F, c23) / det;
+        b2 -= dot(c1, cross(F, c3)) / det;
+        w -= dot(c1, cross(c2, F)) / det;
     }
-    if (t > exit.t) {
-        exit.t = t;
-        exit.bary = bary;
-        exit.w = w;
-        exit.face = face;
+    bary = vec3(1.0f - b1 - b2, b1, b2);
+    vec3 residual = b1 * (e1 + w * (p.n[1] - p.n[0])) + b2 * (e2 + w * (p.n[2] - p.n[0])) + w * p.n[0] - X;
+    float size = length(e1) + length(e2) + abs(p.whi - p.wlo) * length(p.n[0]);
+    float lo = min(p.wlo, p.whi);
+    float hi = max(p.wlo, p.whi);
+    float wTol = tol * (hi - lo);
+    return dot(residual, residual) <= 1e-8f * size * size && min(bary.x, min(bary.y, bary.z)) >= -tol &&
+           w >= lo - wTol && w <= hi + wTol;
+}
+
+// The crossings of a ray with the prism's faces, and the side each crosses to.
+struct PpomCrossings {
+    PpomPoint at[8];
+    float facing[8];  // d . outward normal: < 0 entering, > 0 leaving, 0 tangent (neither)
+    float margin[8];  // how far inside its face (rayTriangleMargin, rayRulingMargin)
+    int count;
+};
+
+// Keep a crossing that lies ahead of the origin; one within tTol behind it is the face the ray
+// starts on (rounding puts it on either side), taken at t = 0.
+PPOM_INLINE void ppomAddCrossing(float t, float tTol, vec3 bary, float w, int face, float facing, float margin,
+                                 PPOM_INOUT(PpomCrossings) c)
+{
+    if (!(t > -tTol) || c.count >= 8) return;
+    c.at[c.count].t = max(t, 0.0f);
+    c.at[c.count].bary = bary;
+    c.at[c.count].w = w;
+    c.at[c.count].face = face;
+    c.facing[c.count] = facing;
+    c.margin[c.count] = margin;
+    c.count += 1;
+}
+
+// Index of the entering (side < 0) or leaving (side > 0) crossing with the smallest (pick < 0) or
+// largest (pick > 0) t within [lo, hi]; -1 if none.
+PPOM_INLINE int ppomPickCrossing(PpomCrossings c, float side, float pick, float lo, float hi)
+{
+    int best = -1;
+    for (int i = 0; i < c.count; ++i) {
+        float t = c.at[i].t;
+        if (!(c.facing[i] * side > 0.0f) || t < lo || t > hi) continue;
+        if (best < 0 || (pick < 0.0f ? t < c.at[best].t : t > c.at[best].t)) best = i;
     }
+    return best;
+}
+
+// True when the origin is inside the prism, given that the nearest crossing leaves it; then
+// entry is the origin, at t = 0 (a camera in the shell).
+PPOM_INLINE bool ppomOriginInside(PpomPrism p, vec3 o, PPOM_INOUT(PpomPoint) entry)
+{
+    vec3 bary;
+    float w;
+    if (!ppomPrismParameters(p, o, 1e-4f, bary, w)) return false;
+    entry.t = 0.0f;
+    entry.bary = bary;
+    entry.w = w;
+    entry.face = -1;
+    return true;
+}
+
+// The segment from the crossings. Those well inside their faces (margin >= minMargin, and not
+// touching) are trusted: the nearest and the furthest of them bound the segment, as the true
+// prism's first entry and last exit. Crossings near face edges, which rounding and the faces'
+// tolerances may put on either side, only close ends the trusted ones leave open: an entry for a
+// nearest trusted crossing that leaves (the last entering crossing before it, or the origin when
+// it is inside the prism), an exit for a furthest one that enters (the first leaving crossing
+// after it). So a near-edge crossing just before the true entry or just behind the true exit (a
+// grazing ray leaving through a twisted slab and passing just outside a cap edge or a vertex)
+// cannot stretch the segment into the neighbour's. With no trusted crossing, the segment runs
+// from the last entering crossing before the first leaving one to the first leaving one after
+// the last entering one; where nothing pairs up (degenerate prisms), nearest to furthest.
+PPOM_INLINE bool ppomSegmentOfCrossings(PpomPrism p, vec3 o, float tTol, PpomCrossings c, float minMargin,
+                                        PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
+{
+    entry.t = 0.0f;
+    entry.bary = PPOM_VEC3(0.0f);
+    entry.w = 0.0f;
+    entry.face = -1;
+    exit = entry;
+    if (c.count == 0) return false;
+    const float inf = 3.0e38f;
+    int nearest = 0;
+    int furthest = 0;
+    int near_ = -1;  // nearest and furthest trusted crossings
+    int far_ = -1;
+    for (int i = 0; i < c.count; ++i) {
+        float t = c.at[i].t;
+        if (t < c.at[nearest].t) nearest = i;
+        if (t > c.at[furthest].t) furthest = i;
+        if (c.facing[i] == 0.0f || c.margin[i] < minMargin) continue;
+        if (near_ < 0 || t < c.at[near_].t) near_ = i;
+        if (far_ < 0 || t > c.at[far_].t) far_ = i;
+    }
+    int in_ = ppomPickCrossing(c, -1.0f, -1.0f, -inf, inf);
+    int out_ = ppomPickCrossing(c, 1.0f, -1.0f, -inf, inf);
+    if (in_ < 0 && out_ < 0) return false;  // only touching rays
+    if (near_ < 0) {
+        int firstIn = ppomPickCrossing(c, -1.0f, -1.0f, -inf, inf);
+        int firstOut = ppomPickCrossing(c, 1.0f, -1.0f, firstIn >= 0 ? c.at[firstIn].t - tTol : -inf, inf);
+        if (firstOut >= 0 && firstIn >= 0)
+            in_ = ppomPickCrossing(c, -1.0f, 1.0f, -inf, max(c.at[firstOut].t + tTol, c.at[firstIn].t));
+        near_ = firstOut >= 0 && (firstIn < 0 || c.at[firstOut].t < c.at[firstIn].t - tTol) ? firstOut : in_;
+        int lastIn = ppomPickCrossing(c, -1.0f, 1.0f, -inf, inf);
+        far_ = lastIn >= 0 ? lastIn : firstOut;
+        if (near_ < 0 || far_ < 0) {
+            near_ = nearest;
+            far_ = furthest;
+        }
+    }
+    // The entry.
+    if (c.facing[near_] < 0.0f) {
+        entry = c.at[near_];
+    } else if (c.facing[near_] > 0.0f && ppomOriginInside(p, o, entry)) {
+    } else {
+        in_ = ppomPickCrossing(c, -1.0f, 1.0f, -inf, c.at[near_].t + tTol);
+        entry = c.at[in_ >= 0 ? in_ : nearest];
+    }
+    // The exit.
+    if (c.facing[far_] > 0.0f && far_ != near_) {
+        out_ = far_;
+    } else {
+        out_ = ppomPickCrossing(c, 1.0f, -1.0f, max(c.at[far_].t - tTol, entry.t - tTol), inf);
+        if (out_ < 0) out_ = furthest;
+    }
+    exit = c.at[out_];
+    exit.t = max(exit.t, entry.t);
+    return true;
 }
 
 // Entry and exit of the ray o + t d (t > 0) through the true prism: top and bottom triangles and
 // the three bilinear slabs. Returns false when the ray misses it. A ray that leaves and re-enters
-// a twisted prism is taken from its first entry to its last exit.
-PPOM_INLINE bool ppomPrismSegment(PpomPrism p, vec3 o, vec3 d, PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
+// a twisted prism is taken from its first entry to its last exit; an origin inside the prism (a
+// camera in the shell) is the entry, at t = 0.
+//
+// Each crossing is classified as entering or leaving by its face's outward normal, and the exit
+// is the first leaving crossing after the last entering one. The faces' tolerances (which keep
+// rays through shared edges from slipping between neighbours) accept crossings just outside a
+// face; without the classification such a crossing behind the true exit (a grazing ray that
+// leaves through a twisted slab and passes just outside a cap edge) stretched the segment into
+// the neighbour's, which then claimed the same stretch.
+PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
 {
-    entry.t = 3.0e38f;
-    entry.bary = PPOM_VEC3(0.0f);
-    entry.w = 0.0f;
-    entry.face = -1;
-    exit.t = -3.0e38f;
-    exit.bary = PPOM_VEC3(0.0f);
-    exit.w = 0.0f;
-    exit.face = -1;
-    vec3 hit;
-    vec3 hit2;
-    // Move the origin along the ray to the point nearest the base triangle's first corner: the face
-    // tests then work with offsets of the prism's size instead of the camera distance, whose
-    // rounding would otherwise push roots at shared edges and vertices past the tolerance.
-    float t0 = dot(p.v[0] - o, d) / dot(d, d);
-    o = o + t0 * d;
+    // Work in coordinates relative to the base triangle's first corner, with the origin moved along
+    // the ray to the point nearest it: the face tests then see offsets of the prism's size instead
+    // of its distance from the object's origin and from the camera, whose rounding would otherwise
+    // push roots at shared edges and vertices past the tolerance (1e-3 of an edge at 1e4 units).
+    // The corners' differences are exact where they are within a factor of two of each other.
+    PpomPrism p = prism;
+    p.v[0] = PPOM_VEC3(0.0f);
+    p.v[1] = prism.v[1] - prism.v[0];
+    p.v[2] = prism.v[2] - prism.v[0];
+    vec3 ol = o - prism.v[0];
+    float t0 = -dot(ol, d) / dot(d, d);
+    vec3 os = ol + t0 * d;
     float tTol = 1e-5f * (length(p.v[1] - p.v[0]) + length(p.v[2] - p.v[0]) + abs(p.whi - p.wlo) * length(p.n[0])) /
                  length(d);
+    // Outward is away from the opposite side: along +n at the top (w = whi), -n at the bottom, for
+    // either winding and either order of wlo and whi; a slab's away from the opposite corner.
+    vec3 nsum = p.n[0] + p.n[1] + p.n[2];
+    float up = p.whi >= p.wlo ? 1.0f : -1.0f;
+    PpomCrossings c;
+    c.count = 0;
+    vec3 hit;
+    vec3 hit2;
     for (int cap = 0; cap < 2; ++cap) {
         float w = cap == 0 ? p.wlo : p.whi;
-        if (rayTriangle(o, d, p.v[0] + w * p.n[0], p.v[1] + w * p.n[1], p.v[2] + w * p.n[2], hit))
-            ppomTakeHit(t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, entry, exit);
+        vec3 c0 = p.v[0] + w * p.n[0];
+        vec3 c1 = p.v[1] + w * p.n[1];
+        vec3 c2 = p.v[2] + w * p.n[2];
+        float margin;
+        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin)) {
+            vec3 nc = cross(c1 - c0, c2 - c0);
+            float out_ = (cap == 0 ? -up : up) * (dot(nc, nsum) >= 0.0f ? 1.0f : -1.0f);
+            ppomAddCrossing(t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, out_ * dot(d, nc), margin, c);
+        }
     }
     for (int k = 0; k < 3; ++k) {
         int k1 = k == 2 ? 0 : k + 1;
+        int k2 = k == 0 ? 2 : k - 1;
         vec3 a0 = p.v[k] + p.wlo * p.n[k];
         vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
         vec3 a1 = p.v[k] + p.whi * p.n[k];
         vec3 b1 = p.v[k1] + p.whi * p.n[k1];
-        int hits = rayBilinearPatch(o, d, a0, b0, a1, b1, hit, hit2);
+        bool touch;
+        float m0;
+        float m1;
+        int hits = rayBilinearPatchTouch(os, d, a0, b0, a1, b1, hit, hit2, touch, m0, m1);
         vec3 ba = ppomCornerBary(k);
         vec3 bb = ppomCornerBary(k1);
-        if (hits > 0) ppomTakeHit(t0 + hit.x, tTol, mix(ba, bb, hit.y), mix(p.wlo, p.whi, hit.z), 2 + k, entry, exit);
-        if (hits > 1) ppomTakeHit(t0 + hit2.x, tTol, mix(ba, bb, hit2.y), mix(p.wlo, p.whi, hit2.z), 2 + k, entry, exit);
+        for (int h = 0; h < hits; ++h) {
+            vec3 r = h == 0 ? hit : hit2;
+            float w = mix(p.wlo, p.whi, r.z);
+            vec3 nrm = cross(mix(b0 - a0, b1 - a1, r.z), mix(a1 - a0, b1 - b0, r.y));
+            vec3 inward = (p.v[k2] + w * p.n[k2]) - mix(mix(a0, b0, r.y), mix(a1, b1, r.y), r.z);
+            float out_ = touch ? 0.0f : (dot(nrm, inward) <= 0.0f ? 1.0f : -1.0f);
+            ppomAddCrossing(t0 + r.x, tTol, mix(ba, bb, r.y), w, 2 + k, out_ * dot(d, nrm), h == 0 ? m0 : m1, c);
+        }
     }
-    return entry.t <= exit.t;  // equal: a zero-thickness prism, hit once at its cap
+    // Crossings near their faces' edges (rounding may put them on either side) pair up only
+    // where the crossings well inside their faces leave an end open.
+    return ppomSegmentOfCrossings(p, ol, tTol, c, 1e-3f, entry, exit);
 }
 
 // ---- marching the height field ------------------------------------------------------------------

@@ -8,9 +8,12 @@
 layout(location = 0) in vec3 vObj;
 layout(location = 1) flat in uint vPrism;
 layout(location = 0) out vec4 oColor;
+#ifndef PPOM_INSIDE_PASS
 // The hull contains the prism, so the true hit is never in front of the rasterized hull: the
 // written depth only grows, which keeps early depth rejection of hidden hull fragments valid.
+// (Not in the inside pass, which rasterizes back faces: the hit lies in front of them.)
 layout(depth_greater) out float gl_FragDepth;
+#endif
 
 // The ray's segment through prism `prism` and its march; s < 0: no crossing in this prism.
 bool ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, out PpomPrism p, out PpomPoint entry,
@@ -36,6 +39,14 @@ void main()
 #endif
     vec3 o = uCameraObj.xyz;
     vec3 d = normalize(vObj - o);
+#ifdef PPOM_INSIDE_PASS
+    // The camera is in the shell: the renderer draws the hulls' back faces too, and this pass
+    // shades only the prism around the camera (its front faces lie behind the camera). The prisms
+    // further along the ray are drawn by their front faces in the ordinary pass.
+    vec3 startBary;
+    float startW;
+    if (!ppomPrismParameters(ppomLoadPrism(vPrism), o, 1e-4, startBary, startW)) discard;
+#endif
     PpomMarchParams m = ppomMarchParams(ppomFade(vObj));
     int steps = 0;
     uint current = vPrism;
@@ -61,6 +72,10 @@ void main()
     }
     atomicAdd(bMarchSteps, uint(steps));
     if (!inside || s < 0.0) discard;
+#ifdef PPOM_INSIDE_PASS
+    // A camera below the surface sees it from behind, which a single-sided material does not show.
+    if (s == 0.0 && entry.face < 0) discard;
+#endif
     vec2 uv0 = ppomPrismUv(p, entry.bary), uv1 = ppomPrismUv(p, exit_.bary);
     vec3 bary = mix(entry.bary, exit_.bary, s);
     float w = mix(entry.w, exit_.w, s);

@@ -44,6 +44,12 @@ PrismFragment main(PrismVaryings i)
 #endif
     float3 o = uCameraObj.xyz;
     float3 d = normalize(i.vObj - o);
+#ifdef PPOM_INSIDE_PASS
+    // The camera is in the shell: only the prism around it is shaded from its back faces.
+    float3 startBary;
+    float startW;
+    if (!ppomPrismParameters(ppomLoadPrism(i.vPrism), o, 1e-4f, startBary, startW)) discard;
+#endif
     PpomMarchParams m = ppomMarchParams(ppomFade(i.vObj));
     int steps = 0;
     uint current = i.vPrism;
@@ -68,6 +74,10 @@ PrismFragment main(PrismVaryings i)
     }
     InterlockedAdd(bCounters[PPOM_COUNTER_MARCH_STEPS], uint(steps));
     if (!inside || s < 0.0f) discard;
+#ifdef PPOM_INSIDE_PASS
+    // A camera below the surface sees it from behind (single-sided material).
+    if (s == 0.0f && entry.face < 0) discard;
+#endif
     float2 uv0 = ppomPrismUv(p, entry.bary), uv1 = ppomPrismUv(p, exit_.bary);
     float3 bary = lerp(entry.bary, exit_.bary, s);
     float w = lerp(entry.w, exit_.w, s);

@@ -29,10 +29,17 @@ PrismVaryings main(int vertexId : SV_VertexID)
     PpomPrism p = ppomLoadPrism(prism);
     float3 pos;
     if (face == 0) {
+#ifdef PPOM_INSIDE_PASS
+        // From a camera inside the prism every face is a back face, the bottom too: wound outward
+        // (0 2 1) like the others.
+        int c = corner == 0 ? 0 : 3 - corner;
+        pos = p.v[c] + p.wlo * p.n[c];
+#else
         // The bottom faces into the object: a ray through it sees the surface from behind, which
         // a single-sided glTF material does not show. Not rasterized (a degenerate triangle);
         // the ray test still uses the bottom as an exit.
         pos = p.v[0] + p.wlo * p.n[0];
+#endif
     } else if (face == 1) {
         pos = p.v[corner] + p.whi * p.n[corner];
     } else {

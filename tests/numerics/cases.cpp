@@ -337,7 +337,10 @@ void judgePrism(const CoreApi& api, const PrismQuery& q, const Judge& j, CaseRes
                 be = std::max({be, std::abs(double(e.w) - ref.in.w) / wScale, std::abs(double(x.w) - ref.out.w) / wScale});
                 res.paramErr.add(be);
             }
-            if (!ambiguous && te > wrongLimit(j, std::min(ref.in.sinAngle, ref.out.sinAngle))) ++res.wrong;
+            // With the origin inside, the entry's (b, w) must be the origin's: P(b, w) = o.
+            bool wrongStart = ref.originInside && glm::length(refPrismPoint(q.p, dv(e.bary), e.w) - o) > mDist;
+            if (ref.originInside) res.paramErr.add(glm::length(refPrismPoint(q.p, dv(e.bary), e.w) - o) / j.L);
+            if (!ambiguous && (wrongStart || te > wrongLimit(j, std::min(ref.in.sinAngle, ref.out.sinAngle)))) ++res.wrong;
         }
         if (ambiguous) return;
         ++res.judged;

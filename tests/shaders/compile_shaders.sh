@@ -37,8 +37,8 @@ report() {  # report NAME STATUS [LOG]
 }
 
 # entry stage define: the variants the renderer builds.
-variants=("prism.vert vert -" "prism.frag frag -" "prism.frag frag -DPPOM_SHOW_HULL" "base.vert vert -" "base.frag frag -"
-  "base.frag frag -DUSE_POM")
+variants=("prism.vert vert -" "prism.frag frag -" "prism.frag frag -DPPOM_SHOW_HULL" "prism.vert vert -DPPOM_INSIDE_PASS"
+  "prism.frag frag -DPPOM_INSIDE_PASS" "base.vert vert -" "base.frag frag -" "base.frag frag -DUSE_POM")
 key() { echo "$1${3#-}"; }  # file-name key of a variant: base.frag-DUSE_POM -> base.fragDUSE_POM
 
 for v in "${variants[@]}"; do

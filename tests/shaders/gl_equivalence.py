@@ -196,12 +196,22 @@ class Scene:
         gl.TextureParameteri(tex.value, 0x2801, 0x2701)  # LINEAR_MIPMAP_NEAREST
         gl.TextureParameteri(tex.value, 0x2800, 0x2601)  # LINEAR
         gl.BindTextureUnit(0, tex.value)
-        gl.BindBufferBase(0x8A11, 0, self.buffer(self.frame([0.9, -2.2, 1.3], len(levels))))
+        self.levels = len(levels)
+        self.frame_buffer = self.buffer(self.frame(self.OUTSIDE, self.levels))
+        gl.BindBufferBase(0x8A11, 0, self.frame_buffer)
         vao = C.c_uint()
         gl.CreateVertexArrays(1, C.byref(vao))
         gl.BindVertexArray(vao.value)
         gl.Viewport(0, 0, W, H)
         gl.Enable(0x0B71)  # depth test
+
+    OUTSIDE = [0.9, -2.2, 1.3]
+    # Inside prism 0 (object (0.4, -0.4) at w = 0.12, above the surface there): the inside pass.
+    INSIDE = [0.5, -0.45, 0.12]
+
+    def look_from(self, eye):
+        raw = self.frame(eye, self.levels)
+        self.gl.NamedBufferSubData(self.frame_buffer, 0, len(raw), raw)
 
     def buffer(self, raw):
         b = C.c_uint()
@@ -257,29 +267,34 @@ def main(argv):
         print("gl_equivalence: skipped, no OSMesa (%s)" % e)
         return 77
     print("gl_equivalence: %s | %s" % (gl.GetString(0x1F02).decode(), gl.GetString(0x1F01).decode()))
-    # program, define, vertex entry, fragment entry, vertices drawn
-    programs = [("prism", None, "prism.vert", "prism.frag", 2 * 24), ("base", None, "base.vert", "base.frag", 6),
-                ("base -DUSE_POM", "USE_POM", "base.vert", "base.frag", 6)]
+    # program, define, vertex entry, fragment entry, vertices drawn, the define applies to the vertex
+    # entry too, camera
+    programs = [("prism", None, "prism.vert", "prism.frag", 2 * 24, False, Scene.OUTSIDE),
+                ("prism -DPPOM_INSIDE_PASS", "PPOM_INSIDE_PASS", "prism.vert", "prism.frag", 2 * 24, True, Scene.INSIDE),
+                ("base", None, "base.vert", "base.frag", 6, False, Scene.OUTSIDE),
+                ("base -DUSE_POM", "USE_POM", "base.vert", "base.frag", 6, False, Scene.OUTSIDE)]
     failed = 0
     with tempfile.TemporaryDirectory(prefix="gl_equivalence.") as tmp:
         scene = Scene(gl)
-        for label, define, vert, frag, vertices in programs:
+        for label, define, vert, frag, vertices, vertex_define, eye in programs:
             try:
                 cross_src = []
                 for entry, stage in ((vert, "vert"), (frag, "frag")):
                     out = os.path.join(tmp, "%s.%s.glsl" % (label.replace(" ", ""), stage))
                     cmd = ["bash", os.path.join(root, "scripts/hlsl-to-glsl.sh"),
                            os.path.join(root, "shaders/hlsl", entry + ".hlsl"), stage, out]
-                    if define and stage == "frag":
+                    if define and (stage == "frag" or vertex_define):
                         cmd.append("-D" + define)
                     r = subprocess.run(cmd, capture_output=True, text=True)
                     if r.returncode:
                         raise RuntimeError(r.stderr.strip())
                     cross_src.append(open(out).read())
                 glsl = os.path.join(root, "shaders/glsl")
-                native = gl.program(resolve(os.path.join(glsl, vert), define), resolve(os.path.join(glsl, frag), define))
+                native = gl.program(resolve(os.path.join(glsl, vert), define if vertex_define else None),
+                                    resolve(os.path.join(glsl, frag), define))
                 hlsl = gl.program(*cross_src)
                 (ni, _), (hi, hsamplers) = gl.interface(native), gl.interface(hlsl)
+                scene.look_from(eye)
                 a, b = scene.draw(native, vertices), scene.draw(hlsl, vertices)
             except RuntimeError as e:
                 print("FAIL %s: %s" % (label, e))

@@ -55,6 +55,7 @@ struct FrameStats {
     uint64_t shadedFragments = 0;      // fragments that hit the surface and were shaded
     uint64_t prismsDrawn = 0;
     uint64_t trianglesDrawn = 0;       // base triangles (Pom/Base) or hull triangles (Ppom)
+    uint64_t insidePasses = 0;         // primitives also drawn by their back faces (camera in the shell box)
     double gpuMilliseconds = 0.0;      // GL_TIME_ELAPSED (llvmpipe: does not cover its deferred rasterization)
     double wallMilliseconds = 0.0;     // CPU wall time of the draws up to glFinish: the figure for software GL
 };
