@@ -56,11 +56,39 @@ void checkExrHeader(const std::string& path)
     }
 }
 
+// libpng (through OpenImageIO) allocates a text or other ancillary chunk at its declared length
+// before reading it, with no limit in Debian's build: a 642-byte PNG whose tEXt chunk claims
+// 1.7 GB allocated 1.7 GB (found by fuzz_heightmap). Every chunk's length is checked against the
+// bytes left in the file first. Layout (PNG spec, section 5.3): signature, then chunks of
+// length (4 bytes, big endian, < 2^31), type (4), data, CRC (4), up to IEND.
+void checkPngChunks(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    char signature[8];
+    if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0) return;  // not PNG
+    std::error_code ec;
+    uint64_t fileSize = std::filesystem::file_size(path, ec);
+    if (ec) return;  // OpenImageIO reports it
+    for (uint64_t at = 8;;) {
+        unsigned char head[8];
+        if (!in.read(reinterpret_cast<char*>(head), 8)) fail(Status::Load, path + ": malformed PNG: cut off before IEND");
+        uint64_t length = uint64_t(head[0]) << 24 | uint64_t(head[1]) << 16 | uint64_t(head[2]) << 8 | head[3];
+        std::string type(reinterpret_cast<const char*>(head + 4), 4);
+        if (length > 0x7FFFFFFFu || length + 12 > fileSize - at)
+            fail(Status::Load, path + ": malformed PNG: chunk '" + type + "' claims " + std::to_string(length) +
+                                   " bytes, more than the file holds");
+        if (type == "IEND") return;
+        at += length + 12;
+        in.seekg(std::streamoff(at));
+    }
+}
+
 }  // namespace
 
 HeightImage loadHeightImage(const std::string& path, int channel, const Settings& settings)
 {
     checkExrHeader(path);
+    checkPngChunks(path);
     auto input = OIIO::ImageInput::open(path);
     if (!input) {
         std::string why = OIIO::geterror();

@@ -218,3 +218,48 @@ TEST(Accuracy, CameraInsideTheShellEndToEnd)
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 5's hard cases end to end, the third: the cooked shell whose shared slabs the numerics
+// suite found worst before the crossing classification (watertight/plane-twisted: 0.32 % of the
+// rays through shared edges were claimed twice, up to 1.4e-2 L outside a prism). A plane whose
+// extrusion directions are tilted by up to ~0.3 rad per position makes every slab twisted; seen at
+// grazing and oblique angles, every pixel row crosses dozens of shared slabs.
+TEST(Accuracy, TwistedShellEndToEnd)
+{
+    test::TempDir dir;
+    test::Scene scene = test::accuracyScenes()[4];  // plane-noise-grazing: plane(16), noise, 0.08
+    ASSERT_STREQ(scene.name, "plane-noise-grazing");
+    scene.name = "plane-twisted";
+    scene.mesh = [] {
+        samples::Mesh m = samples::plane(16, 1.0f);
+        for (size_t v = 0; v < m.positions.size(); ++v) {
+            // Per position (the weld keeps one direction there), deterministic.
+            glm::vec3 p = m.positions[v];
+            glm::vec3 tilt(std::sin(37.0f * p.x + 11.0f * p.z), 0.0f, std::cos(23.0f * p.z - 13.0f * p.x));
+            m.normals[v] = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) + 0.3f * tilt);
+        }
+        return m;
+    };
+    LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    struct Look {
+        test::View view;
+        double maxMismatchPerSilhouette, maxDepthP95, minPsnr;  // measured (docs/accuracy.md) with headroom ~2
+    };
+    const Look looks[] = {{{"grazing", 30, 8, 2.2f}, 0.2, 0.02, 26.0}, {{"45deg", 30, 45, 2.2f}, 0.1, 0.01, 30.0}};
+    for (const Look& look : looks) {
+        Camera camera = test::sampleCamera(loaded.scene, look.view.yaw, look.view.pitch, look.view.distance);
+        compare::Metrics m = renderAgainstTheTruth(loaded.scene, camera, scene.scale);
+        std::printf("twisted %-8s ppom: mismatch %zu (%.3f/silhouette px) of %zu covered, depth p95 %.4f PSNR %.2f\n",
+                    look.view.name, m.coverageMismatch, m.mismatchPerSilhouette, m.referenceCovered, m.depthP95, m.psnr);
+        SCOPED_TRACE(look.view.name);
+        EXPECT_GT(m.referenceCovered, 5000u);
+        EXPECT_LE(m.mismatchPerSilhouette, look.maxMismatchPerSilhouette);
+        EXPECT_LE(m.depthP95, look.maxDepthP95);
+        EXPECT_GE(m.psnr, look.minPsnr);
+    }
+}
+
+}  // namespace

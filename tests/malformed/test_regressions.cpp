@@ -322,4 +322,46 @@ TEST(Regression, ExrHeaderAttributeLargerThanTheFile)
     EXPECT_EQ(image.texels[5], 65535);
 }
 
+// libpng allocated an ancillary chunk at its declared length: a 642-byte PNG whose third tEXt
+// chunk claimed 1,761,607,811 bytes allocated 1.7 GB (fuzz_heightmap, libFuzzer out-of-memory).
+// Now refused before decoding, named .png or .exr (OpenImageIO falls back by content).
+TEST(Regression, PngChunkLargerThanTheFile)
+{
+    test::TempDir dir;
+    auto out = OIIO::ImageOutput::create(dir.file("ok.png"));
+    std::vector<uint8_t> texels(16 * 16, 100);
+    ASSERT_TRUE(out && out->open(dir.file("ok.png"), OIIO::ImageSpec(16, 16, 1, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+    std::vector<uint8_t> good = readBytes(dir.file("ok.png"));
+    // A tEXt chunk claiming 1,761,607,811 bytes after IHDR (8 + 25 bytes), then the rest.
+    const uint8_t chunk[] = {0x69, 0x00, 0x00, 0x83, 't', 'E', 'X', 't', 'S', 'o', 'f', 't'};
+    std::vector<uint8_t> bad;
+    bad.reserve(good.size() + sizeof chunk);
+    for (size_t i = 0; i < good.size(); ++i) {
+        if (i == 33) bad.insert(bad.end(), std::begin(chunk), std::end(chunk));
+        bad.push_back(good[i]);
+    }
+    for (const char* name : {"h.png", "h.exr"}) {
+        cook::Settings s = planeInput(dir);
+        writeBytes(dir.file(name), bad);
+        s.heights = {{"", dir.file(name)}};
+        cook::CookResult r = cook::cook(s);
+        EXPECT_EQ(r.status, cook::Status::Load);
+        EXPECT_NE(r.message.find(dir.file(name) + ": malformed PNG: chunk 'tEXt' claims 1761607811 bytes"), std::string::npos)
+            << r.message;
+        EXPECT_FALSE(fs::exists(s.output));
+    }
+    // The well-formed PNG still loads; one cut short before IEND is refused with its name.
+    cook::HeightImage image = cook::loadHeightImage(dir.file("ok.png"), 0, cook::Settings{});
+    EXPECT_EQ(image.width, 16);
+    EXPECT_EQ(image.texels[7], 100 * 257);
+    writeBytes(dir.file("cut.png"), std::vector<uint8_t>(good.begin(), good.end() - 12));
+    try {
+        cook::loadHeightImage(dir.file("cut.png"), 0, cook::Settings{});
+        ADD_FAILURE() << "a PNG without IEND loaded";
+    } catch (const cook::CookError& e) {
+        EXPECT_NE(e.message.find(dir.file("cut.png") + ": malformed PNG: cut off before IEND"), std::string::npos) << e.message;
+    }
+}
+
 }  // namespace

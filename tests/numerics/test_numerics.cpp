@@ -5,16 +5,11 @@
 // What is asserted, per case:
 //  - the contract: no NaN or infinity; among the judged queries (those whose answer does not
 //    depend on rounding, see cases.cpp) no miss, no false hit, no t error beyond 1e-2 L and
-//    rounding; for the cooked shells no gap and no double hit. Where a case is below the float
-//    grid (shells 1e4 from the origin) the rates are bounds at the measured figure instead.
+//    rounding; for the cooked shells no gap and no double hit. The one exception, a stated rate
+//    bound with its reason, is the folded prism (kFoldLine), which the cooker never emits.
 //  - regression bounds on the error distribution: p99 and max of the t error (units of L) and of
-//    the parameter error, at 4x the worst figure measured over both builds (the current core where
-//    it meets the contract, the recommended core patch where it does not), so the bounds stay
-//    meaningful once the patch lands.
+//    the parameter error, at about 4x the worst figure measured over both builds.
 //  - enough judged queries for the case to measure something.
-// A case where the current core misses the contract and the fix is in shaders/ (which this suite
-// does not edit) is skipped with the measured figures and the fix named; docs/numerics.md has the
-// patch. The skip is conditional: once the core meets the contract the case asserts it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -28,25 +23,6 @@ using namespace ppom_numerics;
 
 namespace {
 
-// Why the current core fails a contract, and where the fix is (docs/numerics.md, "Recommended
-// core patch", parts 1 to 5).
-const char* const kRuling =
-    "rayRuling computes |d|^2 |r|^2 - (d.r)^2, which cancels to rounding noise when the ray is (nearly) parallel to the "
-    "ruling at a spurious root u, and accepts the closest points of skew lines as a hit (patch part 1: Lagrange form "
-    "|d x r|^2 and a miss-distance check)";
-const char* const kRelocate =
-    "the face tests work with offsets as large as the camera distance D, so roots at shared edges and vertices are off by "
-    "~2^-24 D / L, beyond the 1e-5 slop: both faces at a shared edge or corner reject and a prism loses its entry, a gap "
-    "(patch part 2: move the origin along the ray next to the prism)";
-const char* const kStartOnFace =
-    "ppomTakeHit drops the crossing of the face the ray starts on whenever rounding puts it at t <= 0, so the segment "
-    "collapses to its exit (patch part 3: accept t > -tTol and take it at t = 0)";
-const char* const kZeroAreaTriangle =
-    "rayTriangle tests det == 0 only; on a zero-area triangle det is rounding noise and the barycentrics garbage (patch "
-    "part 4: a relative threshold on det)";
-const char* const kSliverGradients =
-    "ppomUvGradients solves the 2x2 Gram system, whose determinant and numerators cancel on slivers (patch part 5: the dual "
-    "basis (e2 x n, n x e1) / |n|^2)";
 // A folded prism (directions meeting inside the height range) is no solid: its slabs cross
 // themselves, and a ray through a fold line meets two sheets at one point. The cooker never emits
 // one (cooker/shell.cpp clamps the range below the fold); the core keeps its answer sane.
@@ -55,7 +31,6 @@ const char* const kFoldLine = "ray through a fold line of a folded prism (two sh
 struct Expect {
     uint64_t minJudged;
     double tP99, tMax, pP99, pMax;  // regression bounds (0: nothing to measure; < 0: not asserted)
-    std::vector<const char*> knownFailure;  // non-empty: the current core misses the contract here
     // Non-contract rate bounds (cases below the float grid), fractions; < 0: the contract (0).
     double gapRate = -1.0, doubleRate = -1.0;
     // A non-contract bound on the wrong rate (fraction) and why; < 0: the contract (0).
@@ -67,87 +42,87 @@ const std::map<std::string, Expect>& expectations()
 {
     static const std::map<std::string, Expect> e = {
         // ray / triangle
-        {"triangle/regular", {7999, 4e-05, 9e-03, 5e-05, 3e-03, {}}},
-        {"triangle/grazing", {7819, 8e-03, 2e-02, 8e-03, 2e-02, {}}},
-        {"triangle/sliver-1e-3", {7180, 2e-02, 2e+00, 3e-02, 6e-01, {}}},
+        {"triangle/regular", {7999, 4e-05, 9e-03, 5e-05, 3e-03}},
+        {"triangle/grazing", {7819, 8e-03, 2e-02, 8e-03, 2e-02}},
+        {"triangle/sliver-1e-3", {7180, 2e-02, 2e+00, 3e-02, 6e-01}},
         // Below float resolution (the triangle is ~3 roundings wide): nearly nothing is judged.
-        {"triangle/sliver-1e-6", {0, 4e+00, 4e+01, 4e+00, 1e+02, {}}},
-        {"triangle/zero-area", {8000, 0, 0, 0, 0, {kZeroAreaTriangle}}},
-        {"triangle/tiny-1e-4", {7996, 5e-05, 3e-03, 5e-05, 2e-03, {}}},
-        {"triangle/large-1e6", {7997, 4e-05, 9e-04, 4e-05, 1e-03, {}}},
-        {"triangle/far-1e4", {6069, 3e-02, 5e-01, 4e-02, 5e-01, {}}},
-        {"triangle/far-1e6", {6005, 4e-02, 8e-01, 5e-02, 6e-01, {}}},
+        {"triangle/sliver-1e-6", {0, 4e+00, 4e+01, 4e+00, 1e+02}},
+        {"triangle/zero-area", {8000, 0, 0, 0, 0}},
+        {"triangle/tiny-1e-4", {7996, 5e-05, 3e-03, 5e-05, 2e-03}},
+        {"triangle/large-1e6", {7997, 4e-05, 9e-04, 4e-05, 1e-03}},
+        {"triangle/far-1e4", {6069, 3e-02, 5e-01, 4e-02, 5e-01}},
+        {"triangle/far-1e6", {6005, 4e-02, 8e-01, 5e-02, 6e-01}},
         // ray / bilinear patch
-        {"patch/planar-trapezoid", {7986, 2e-04, 6e-02, 4e-04, 2e-01, {}}},
-        {"patch/parallelogram", {7989, 2e-04, 8e-03, 3e-04, 2e-02, {}}},
-        {"patch/nearly-planar", {7995, 2e-04, 3e-02, 4e-04, 2e-01, {}}},
-        {"patch/twisted", {7919, 2e-04, 9e-03, 2e-04, 9e-03, {}}},
-        {"patch/parallel-to-ruling", {7936, 3e-03, 2e-01, 3e-03, 2e-01, {kRuling}}},
-        {"patch/parallel-off-plane", {8000, 0, 0, 0, 0, {kRuling}}},
-        {"patch/tangent", {3926, 2e-02, 2e-01, 2e-02, 9e-02, {}}},
-        {"patch/near-tangent", {6502, 4e-04, 8e-03, 3e-04, 8e-03, {}}},
-        {"patch/start-on-slab", {7902, 5e-05, 2e-02, 4e-05, 2e-02, {}}},
-        {"patch/roots-at-edges", {4232, 2e-04, 2e-01, 2e-04, 7e-02, {}}},
-        {"patch/roots-at-edges-planar", {4228, 4e-05, 1e-02, 6e-05, 3e-02, {kRuling}}},
-        {"patch/zero-height", {7997, 0, 0, 0, 0, {}}},
-        {"patch/zero-direction-corner", {5554, 2e-04, 2e-02, 6e-04, 2e-01, {}}},
-        {"patch/tiny-1e-4", {7920, 2e-04, 2e-01, 3e-04, 2e-01, {}}},
-        {"patch/huge-height", {4274, 5e-01, 5e+01, 5e-04, 2e-01, {}}},
-        {"patch/huge-height-twisted", {4259, 4e-01, 2e+01, 4e-03, 2e-01, {}}},
-        {"patch/far-1e4", {6539, 6e-03, 4e-02, 8e-03, 5e-02, {}}},
-        {"patch/far-1e6", {6539, 6e-03, 5e-02, 8e-03, 7e-02, {}}},
-        {"patch/far-1e6-planar", {6585, 5e-03, 5e-02, 2e-02, 2e-01, {}}},
+        {"patch/planar-trapezoid", {7986, 2e-04, 6e-02, 4e-04, 2e-01}},
+        {"patch/parallelogram", {7989, 2e-04, 8e-03, 3e-04, 2e-02}},
+        {"patch/nearly-planar", {7995, 2e-04, 3e-02, 4e-04, 2e-01}},
+        {"patch/twisted", {7919, 2e-04, 9e-03, 2e-04, 9e-03}},
+        {"patch/parallel-to-ruling", {7936, 3e-03, 2e-01, 3e-03, 2e-01}},
+        {"patch/parallel-off-plane", {8000, 0, 0, 0, 0}},
+        {"patch/tangent", {3926, 2e-02, 2e-01, 2e-02, 9e-02}},
+        {"patch/near-tangent", {6502, 4e-04, 8e-03, 3e-04, 8e-03}},
+        {"patch/start-on-slab", {7902, 5e-05, 2e-02, 4e-05, 2e-02}},
+        {"patch/roots-at-edges", {4232, 2e-04, 2e-01, 2e-04, 7e-02}},
+        {"patch/roots-at-edges-planar", {4228, 4e-05, 1e-02, 6e-05, 3e-02}},
+        {"patch/zero-height", {7997, 0, 0, 0, 0}},
+        {"patch/zero-direction-corner", {5554, 2e-04, 2e-02, 6e-04, 2e-01}},
+        {"patch/tiny-1e-4", {7920, 2e-04, 2e-01, 3e-04, 2e-01}},
+        {"patch/huge-height", {4274, 5e-01, 5e+01, 5e-04, 2e-01}},
+        {"patch/huge-height-twisted", {4259, 4e-01, 2e+01, 4e-03, 2e-01}},
+        {"patch/far-1e4", {6539, 6e-03, 4e-02, 8e-03, 5e-02}},
+        {"patch/far-1e6", {6539, 6e-03, 5e-02, 8e-03, 7e-02}},
+        {"patch/far-1e6-planar", {6585, 5e-03, 5e-02, 2e-02, 2e-01}},
         // the prism's segment
-        {"prism/sphere", {6399, 2e-05, 2e-04, 3e-05, 8e-04, {}}},
-        {"prism/sphere-along-directions", {5604, 2e-06, 3e-06, 2e-06, 2e-06, {kRuling}}},
-        {"prism/cylinder", {6400, 1e-05, 2e-04, 3e-05, 6e-04, {}}},
-        {"prism/cylinder-along-directions", {5597, 2e-06, 3e-06, 2e-06, 3e-06, {kRuling}}},
-        {"prism/nearly-planar", {6020, 3e-06, 2e-05, 4e-06, 5e-05, {kRuling}}},
-        {"prism/twisted", {6003, 4e-06, 4e-05, 3e-06, 1.5e-04, {kRuling}}},
-        {"prism/grazing", {6399, 3e-05, 5e-03, 3e-05, 5e-03, {}}},
-        {"prism/start-on-slab", {3261, 1e-05, 4e+00, 2e-05, 4e+00, {kStartOnFace}}},
+        {"prism/sphere", {6399, 2e-05, 2e-04, 3e-05, 8e-04}},
+        {"prism/sphere-along-directions", {5604, 2e-06, 3e-06, 2e-06, 2e-06}},
+        {"prism/cylinder", {6400, 1e-05, 2e-04, 3e-05, 6e-04}},
+        {"prism/cylinder-along-directions", {5597, 2e-06, 3e-06, 2e-06, 3e-06}},
+        {"prism/nearly-planar", {6020, 3e-06, 2e-05, 4e-06, 5e-05}},
+        {"prism/twisted", {6003, 4e-06, 4e-05, 3e-06, 1.5e-04}},
+        {"prism/grazing", {6399, 3e-05, 5e-03, 3e-05, 5e-03}},
+        {"prism/start-on-slab", {3261, 1e-05, 4e+00, 2e-05, 4e+00}},
         // The origin's (b, w) against P(b, w) = o, in units of L: the parameter column.
-        {"prism/origin-inside", {6400, -1, -1, 1e-05, 1e-04, {}}},
-        {"prism/zero-height", {6392, 6e-04, 2e-03, 5e-04, 2e-03, {}}},
+        {"prism/origin-inside", {6400, -1, -1, 1e-05, 1e-04}},
+        {"prism/zero-height", {6392, 6e-04, 2e-03, 5e-04, 2e-03}},
         // A folded prism's (b, w) is not unique: only its t is compared.
         // t max: an unjudged ray through a fold line (measured 0.65 L).
-        {"prism/folded", {6348, 2e-04, 3e+00, -1, -1, {}, -1, -1, 5e-4, kFoldLine}},
-        {"prism/inverted", {6400, 3e-05, 5e-04, 3e-05, 3e-04, {}}},
-        {"prism/non-unit-directions", {6400, 7e-05, 9e-04, 5e-05, 8e-04, {}}},
-        {"prism/zero-direction", {6400, 3e-05, 8e-04, 5e-05, 2e-03, {}}},
-        {"prism/zero-area", {6400, 2e-04, 2e-02, 2e-04, 8e-03, {}}},
+        {"prism/folded", {6348, 2e-04, 3e+00, -1, -1, -1, -1, 5e-4, kFoldLine}},
+        {"prism/inverted", {6400, 3e-05, 5e-04, 3e-05, 3e-04}},
+        {"prism/non-unit-directions", {6400, 7e-05, 9e-04, 5e-05, 8e-04}},
+        {"prism/zero-direction", {6400, 3e-05, 8e-04, 5e-05, 2e-03}},
+        {"prism/zero-area", {6400, 2e-04, 2e-02, 2e-04, 8e-03}},
         // t max: an unjudged ray within rounding of the sliver's edges (measured 0.073 L).
-        {"prism/sliver", {6161, 9e-05, 3e-01, 2e-04, 5e-01, {}}},
-        {"prism/tiny-1e-4", {6399, 3e-05, 3e-04, 3e-05, 6e-04, {}}},
-        {"prism/large-1e6", {6400, 2e-05, 2e-04, 4e-05, 5e-04, {}}},
+        {"prism/sliver", {6161, 9e-05, 3e-01, 2e-04, 5e-01}},
+        {"prism/tiny-1e-4", {6399, 3e-05, 3e-04, 3e-05, 6e-04}},
+        {"prism/large-1e6", {6400, 2e-05, 2e-04, 4e-05, 5e-04}},
         // Far from the origin the face tests work relative to the prism's first corner: as at the origin.
-        {"prism/far-1e4", {5716, 4e-06, 3e-04, 6e-06, 2e-04, {}}},
-        {"prism/far-1e6", {5699, 5e-06, 1e-04, 6e-06, 2e-04, {}}},
+        {"prism/far-1e4", {5716, 4e-06, 3e-04, 6e-06, 2e-04}},
+        {"prism/far-1e6", {5699, 5e-06, 1e-04, 6e-06, 2e-04}},
         // Height 0.1 at 1e6, where floats are 0.0625 apart: the prism's own corners are exact.
-        {"prism/far-1e6-unit", {2165, 5e-06, 7e-05, 1e-05, 5e-05, {}}},
-        {"prism/huge-height", {4312, 5e-01, 6e+01, 4e-04, 9e-03, {}}},
-        {"prism/huge-height-twisted", {4280, 4e-01, 7e+00, 2e-03, 5e-02, {}}},
+        {"prism/far-1e6-unit", {2165, 5e-06, 7e-05, 1e-05, 5e-05}},
+        {"prism/huge-height", {4312, 5e-01, 6e+01, 4e-04, 9e-03}},
+        {"prism/huge-height-twisted", {4280, 4e-01, 7e+00, 2e-03, 5e-02}},
         // uv gradients (relative error)
-        {"gradients/regular", {3200, 0, 0, 2e-06, 3e-06, {}}},
-        {"gradients/sliver-1e-2", {3200, 0, 0, 4e-03, 8e-03, {}}},
-        {"gradients/sliver-1e-3", {3200, 0, 0, 2e-04, 3e-04, {kSliverGradients}}},
-        {"gradients/sliver-1e-4", {3200, 0, 0, 2e-03, 2e-03, {kSliverGradients}}},
-        {"gradients/far-1e4", {3200, 0, 0, 9e-07, 2e-06, {}}},
-        {"gradients/zero-area-uv", {3200, 0, 0, 2e-06, 2e-06, {}}},
-        {"gradients/zero-area", {3200, 0, 0, 0, 0, {}}},
+        {"gradients/regular", {3200, 0, 0, 2e-06, 3e-06}},
+        {"gradients/sliver-1e-2", {3200, 0, 0, 4e-03, 8e-03}},
+        {"gradients/sliver-1e-3", {3200, 0, 0, 2e-04, 3e-04}},
+        {"gradients/sliver-1e-4", {3200, 0, 0, 2e-03, 2e-03}},
+        {"gradients/far-1e4", {3200, 0, 0, 9e-07, 2e-06}},
+        {"gradients/zero-area-uv", {3200, 0, 0, 2e-06, 2e-06}},
+        {"gradients/zero-area", {3200, 0, 0, 0, 0}},
         // slab twist: bit-identical on both sides of an edge, sign right where it is clear
-        {"twist/random", {16000, 0, 0, 7e-06, 6e-04, {}}},
-        {"twist/nearly-planar-far", {16000, 0, 0, 6e-07, 8e-07, {}}},
+        {"twist/random", {16000, 0, 0, 7e-06, 6e-04}},
+        {"twist/nearly-planar-far", {16000, 0, 0, 6e-07, 8e-07}},
         // watertightness (t error p99 only: the max is a ray through a vertex, where the reference's
         // own segment is a point and either neighbour may take it)
-        {"watertight/sphere", {20000, 2e-04, -1, -1, -1, {kRelocate}}},
-        {"watertight/cylinder", {15000, 2e-04, -1, -1, -1, {kRelocate}}},
-        {"watertight/plane-twisted", {12000, 2e-04, -1, -1, -1, {kRelocate}}},
-        {"watertight/cube", {4600, 4e-05, -1, -1, -1, {kRelocate}}},
-        {"watertight/sphere-grazing", {15000, 4e-04, -1, -1, -1, {kRelocate}}},
+        {"watertight/sphere", {20000, 2e-04, -1, -1, -1}},
+        {"watertight/cylinder", {15000, 2e-04, -1, -1, -1}},
+        {"watertight/plane-twisted", {12000, 2e-04, -1, -1, -1}},
+        {"watertight/cube", {4600, 4e-05, -1, -1, -1}},
+        {"watertight/sphere-grazing", {15000, 4e-04, -1, -1, -1}},
         // 1e4 from the origin (edges of 0.45, float grid 2e-3 L): closed since the face tests
         // work relative to each prism's first corner (was 2.5 % gaps).
-        {"watertight/sphere-far-1e4", {20000, 5e-02, -1, -1, -1, {kRelocate}}},
+        {"watertight/sphere-far-1e4", {20000, 5e-02, -1, -1, -1}},
     };
     return e;
 }
@@ -197,14 +172,6 @@ TEST_P(NumericsCase, AgainstDoubleReference)
 
     bool shell = def.kind == Kind::Watertight;
     bool wrongBounded = e.wrongRate >= 0;
-    bool contract = r.misses == 0 && r.falseHits == 0 && (wrongBounded || r.wrong == 0);
-    if (shell && e.gapRate < 0) contract = contract && r.gaps == 0 && r.doubleHits == 0;
-    if (!contract && !e.knownFailure.empty()) {
-        std::string why;
-        for (const char* k : e.knownFailure) why += std::string(why.empty() ? "" : "; and ") + k;
-        GTEST_SKIP() << "known failure of the current core, fix in shaders/core/ppom_core.h (docs/numerics.md): " << why
-                     << ". Measured: " << figures(r) << "; the contract is 0.";
-    }
     EXPECT_EQ(r.misses, 0u) << figures(r);
     EXPECT_EQ(r.falseHits, 0u) << figures(r);
     if (wrongBounded) {
