@@ -4,15 +4,14 @@
 # Builds nothing: it runs build/bin/numerics_report (override with NUMERICS_REPORT=path), which
 # measures the shared core in float, with and without FMA contraction, against a double reference
 # over the hard cases of DESIGN section 4 (tests/numerics/). With CANDIDATE_REPORT, the path of a
-# numerics_report built against a patched core (see "Measuring a candidate core" in the output),
-# its tables are added as "With the recommended patch".
+# numerics_report built against a modified core (see "Measuring a candidate core" in the output),
+# its tables are added as "Candidate core".
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${NUMERICS_REPORT:-$root/build/bin/numerics_report}
 candidate=${1:-}
 out=$root/docs/numerics.md
-patch_file=$root/tests/numerics/ppom_core-numerics.patch
 
 if [ ! -x "$bin" ]; then
   echo "numerics-report: $bin not found; build it first: cmake --build build --target numerics_report" >&2
@@ -70,64 +69,58 @@ EOF
   echo "## Reading"
   echo
   cat <<'EOF'
+- **Every case meets the contract** in both builds but one: no judged miss, false hit or wrong
+  `t`; no NaN or infinity; cooked shells without a gap or a double hit, 1e4 from the origin too.
+  The exception is `prism/folded` (1 ray of 7,935 through a fold line, where two sheets of a
+  folded slab meet; a stated rate bound): the cooker never emits a folded prism (it clamps the
+  range to 90 % of the fold height, `schemas/PPOM_prism_shell/README.md`, "Bad prisms").
 - **Ordinary cases are at the float floor.** Regular triangles, planar trapezoids (sphere),
   parallelograms (cylinder), twisted and nearly planar slabs, zero-height prisms, inverted
-  windings, non-unit and zero directions, tiny (1e-4) and huge (1e6) scales: no judged miss,
-  p99 `t` errors of 1e-6 to 2e-4 L (the larger ones from grazing rays). The planar slabs of spheres and cylinders, where the
-  quadratic's leading (and linear) coefficient vanishes, are no worse than twisted ones: the
-  cancellation-free root form does its job. No case produces NaN or infinity.
-- **Rays parallel to a ruling** (`patch/parallel-*`, `prism/*-along-directions`,
-  `prism/nearly-planar`, `prism/twisted`): where these show false hits and `t` errors of about
-  one prism, the cause is `rayRuling`: `|d|^2 |r|^2 - (d.r)^2` cancels to rounding noise when the
-  ray is parallel to the ruling at a spurious root of the quadratic (a ray parallel to ruling `u`
-  always makes `u` a root), the noise passes the `1e-12` test, and the closest points of the two
-  skew lines are taken as a hit. Looking straight down the extrusion direction is the common
-  case. Patch part 1.
-- **Shared edges and vertices** (`watertight/*`): gaps, where shown, are prisms that lose their
-  entry: at camera distance `D` the roots of a ray through a shared edge or vertex ruling are off
-  by ~`2^-24 D / L`, beyond the `1e-5` slop, so both faces that meet there reject it and the
-  segment collapses to its exit (a pinhole that the shader's neighbour fallback does not catch,
-  since the prism is not missed entirely). Patch part 2 moves the origin next to the prism first.
-- **Rays starting on a face** (`prism/start-on-slab`): the crossing at `t ~ 0` lands behind the
-  origin half the time and is dropped. Patch part 3.
-- **Zero-area triangles and slivers**: `rayTriangle` tests `det == 0` only (patch part 4; the
-  cooker never emits zero-area triangles, it refuses or skips them), and `ppomUvGradients` loses
-  all digits below a height/edge ratio of ~1e-3 (patch part 5; the cooker flags such slivers).
-- **Not fixed by the patch**: a camera *inside* a prism (`prism/origin-inside`: the core returns
-  `[exit, exit]`; the entry would need the inverse of `P`, and the renderer only rasterizes front
-  faces anyway); *corner touches* (`watertight/cylinder`, `watertight/plane-twisted`: after a
-  ray leaves a twisted prism, a touch within the slop of its own corner extends its segment
-  across the neighbour, at most ~1e-2 L outside); and coordinates far from the origin
-  (`*/far-*`, `watertight/sphere-far-1e4`): errors follow the `float floor` column, and at 1e4
-  with 0.45-unit edges the 1e-5 slop cannot close the shell. Keep mesh-local coordinates near the
-  origin, or scale the slop with `2^-24 |v| / L`.
+  windings, non-unit and zero directions, tiny (1e-4) and huge (1e6) scales: p99 `t` errors of
+  1e-7 to 1e-5 L for prisms (the larger ones from grazing rays). The planar slabs of spheres and
+  cylinders, where the quadratic's leading (and linear) coefficient vanishes, are no worse than
+  twisted ones: the cancellation-free root form does its job.
+- **How the segment is found** (`ppomPrismSegment`). Each crossing of the five faces is
+  classified as entering or leaving by its face's outward normal (away from the opposite corner
+  at the crossing's height, for either winding and either order of the bounds) and carries its
+  margin, how far inside its face it lies. Crossings at least 1e-3 inside their faces are trusted:
+  the nearest and furthest of them bound the segment (the true prism's first entry and last
+  exit). Crossings near face edges, which rounding and the 1e-5 tolerance may put on either side,
+  only close an end the trusted ones leave open. Before this, such a crossing just behind the
+  true exit (a grazing ray leaving through a twisted slab and passing just outside a cap edge or
+  a vertex) stretched the segment across the neighbour's: 0.15 % (cylinder) and 0.32 %
+  (jittered plane) of the rays through shared edges were claimed twice, up to 1.4e-2 L outside a
+  prism. Double roots and root pairs closer than ~3e-3 of the patch are one touching point,
+  neither entry nor exit.
+- **Origin inside the prism** (`prism/origin-inside`, a camera in the shell): when the nearest
+  crossing leaves, the core inverts `P(b, w) = o` by Newton (8 steps from the prism's centre);
+  inside, the origin is the entry at `t = 0`. The parameter column is `|P(b, w) - o| / L`.
+  Before: `[exit, exit]` for every such ray.
+- **Far from the origin** (`prism/far-*`, `watertight/sphere-far-1e4`): the face tests work in
+  coordinates relative to the prism's first corner (corner differences are exact where the
+  coordinates are within a factor of two of each other), so prisms 1e4 and 1e6 from the origin
+  are as accurate as at the origin (p99 5e-7 L, was 3e-3 L) and the shell 1e4 away is closed
+  (was 2.5 % gaps). The raw `triangle/far-*` and `patch/far-*` cases still follow the `float
+  floor` column: they measure the primitives on absolute coordinates, as a caller passes them.
+- **Rays parallel to a ruling** (`patch/parallel-*`, `prism/*-along-directions`): `rayRuling`
+  uses Lagrange's form `|d x r|^2` and a miss-distance check, so the closest points of two skew
+  lines are not taken as a hit. **Rays starting on a face** keep that crossing at `t = 0` when it
+  rounds to within `tTol` behind the origin. **Zero-area triangles**: a relative threshold on the
+  determinant. **Slivers**: `ppomUvGradients` by the dual basis.
 - **Huge height scales** (`*/huge-height*`): prisms 5000 times taller than wide, seen from 4000
-  units: `t` errors of ~1e-1 L at p99 (5e-3 to 8e-3 L with the patch's origin move), against a
-  floor of 3e-3 L; no judged miss.
-- **FMA contraction** changes individual roundings, not the picture: the same failure classes
-  appear in both builds, with different counts (most visibly zero-area triangles, whose
-  determinant is pure rounding); the generated summary lists the differences. The slab twist
-  (diagonal bits) stays bit-identical on both sides of every edge with and without FMA.
+  units: `t` errors of a few 1e-3 L at p99 against a floor of 3e-3 L; no judged miss.
+- **FMA contraction** changes individual roundings, not the picture: the same cases pass in
+  both builds. The slab twist (diagonal bits) stays bit-identical on both sides of every edge
+  with and without FMA.
 EOF
-  echo
-  echo "## Recommended core patch"
-  echo
-  echo "The numerics suite may not edit \`shaders/\`; this patch (\`${patch_file#"$root"/}\`) is the"
-  echo "fix the figures above call for. Parts: 1 \`rayRuling\` in Lagrange form with a miss-distance check;"
-  echo "2 origin moved next to the prism in \`ppomPrismSegment\`; 3 \`ppomTakeHit\` keeps a crossing"
-  echo "within \`tTol\` behind the origin at \`t = 0\`; 4 relative \`det\` threshold in \`rayTriangle\`;"
-  echo "5 \`ppomUvGradients\` by the dual basis. It compiles for every GLSL and HLSL entry point"
-  echo "(\`tests/shaders/compile_shaders.sh\`)."
-  echo
-  echo '```diff'
-  cat "$patch_file"
-  echo '```'
   echo
   echo "### Measuring a candidate core"
   echo
   cat <<'EOF'
+Point the suite at a modified copy of the core and compare its report with this one:
+
 ```sh
-mkdir -p /tmp/core && cp shaders/core/*.h /tmp/core/ && patch -d /tmp/core -p3 < tests/numerics/ppom_core-numerics.patch
+mkdir -p /tmp/core && cp shaders/core/*.h /tmp/core/   # then edit /tmp/core/ppom_core.h
 cmake -S . -B build-candidate -DPPOM_NUMERICS_CORE_HEADER=/tmp/core/ppom_core.h
 cmake --build build-candidate --target numerics_report ppom_numerics_tests ppom_numerics_tests_nofma
 scripts/numerics-report.sh build-candidate/bin/numerics_report
@@ -135,9 +128,9 @@ scripts/numerics-report.sh build-candidate/bin/numerics_report
 EOF
   if [ -n "$candidate" ]; then
     echo
-    echo "## With the recommended patch"
+    echo "## Candidate core"
     echo
-    echo "The same cases, run by \`$candidate\` (the core with the patch above)."
+    echo "The same cases, run by \`$candidate\`."
     echo
     "$candidate" | sed 's/^## /### /; s/^### Core/#### Core/; s/^### Generated/#### Generated/'
   fi

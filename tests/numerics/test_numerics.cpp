@@ -25,7 +25,7 @@ namespace {
 
 // A folded prism (directions meeting inside the height range) is no solid: its slabs cross
 // themselves, and a ray through a fold line meets two sheets at one point. The cooker never emits
-// one (cooker/shell.cpp clamps the range below the fold); the core keeps its answer sane.
+// one (cooker/shell.cpp clamps the range to 90 % of the fold height); the core keeps its answer sane.
 const char* const kFoldLine = "ray through a fold line of a folded prism (two sheets at one point)";
 
 struct Expect {
