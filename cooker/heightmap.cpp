@@ -69,13 +69,14 @@ void checkPngChunks(const std::string& path)
     std::error_code ec;
     uint64_t fileSize = std::filesystem::file_size(path, ec);
     if (ec) return;  // OpenImageIO reports it
+    const std::string malformed = path + ": cannot read height map: malformed PNG";
     for (uint64_t at = 8;;) {
         unsigned char head[8];
-        if (!in.read(reinterpret_cast<char*>(head), 8)) fail(Status::Load, path + ": malformed PNG: cut off before IEND");
+        if (!in.read(reinterpret_cast<char*>(head), 8)) fail(Status::Load, malformed + ": cut off before IEND");
         uint64_t length = uint64_t(head[0]) << 24 | uint64_t(head[1]) << 16 | uint64_t(head[2]) << 8 | head[3];
         std::string type(reinterpret_cast<const char*>(head + 4), 4);
         if (length > 0x7FFFFFFFu || length + 12 > fileSize - at)
-            fail(Status::Load, path + ": malformed PNG: chunk '" + type + "' claims " + std::to_string(length) +
+            fail(Status::Load, malformed + ": chunk '" + type + "' claims " + std::to_string(length) +
                                    " bytes, more than the file holds");
         if (type == "IEND") return;
         at += length + 12;

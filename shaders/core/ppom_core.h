@@ -200,22 +200,16 @@ PPOM_INLINE int rayBilinearPatchTouch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p
     // A double root, or two roots closer than about 3e-3 of the patch: the ray touches the patch
     // (or passes in and out within a stretch the faces' tolerance covers). One point, which
     // rounding cannot put on the wrong side of the other, at the mean root.
-    vec3 hit;
-    if (A != 0.0f && disc <= 1e-5f * (B * B + abs(4.0f * A * C))) {
-        if (!rayRulingMargin(o, d, p00, p10, p01, p11, -0.5f * B / A, hit, m)) return 0;
-        touch = true;
-        h0 = hit;
-        m0 = m;
-        return 1;
-    }
+    touch = A != 0.0f && disc <= 1e-5f * (B * B + abs(4.0f * A * C));
     float q = -0.5f * (B + (B < 0.0f ? -sqrt(disc) : sqrt(disc)));
+    vec3 hit;
     int count = 0;
-    if (q != 0.0f && rayRulingMargin(o, d, p00, p10, p01, p11, C / q, hit, m)) {
+    if ((touch || q != 0.0f) && rayRulingMargin(o, d, p00, p10, p01, p11, touch ? -0.5f * B / A : C / q, hit, m)) {
         h0 = hit;
         m0 = m;
         count = 1;
     }
-    if (A != 0.0f && rayRulingMargin(o, d, p00, p10, p01, p11, q / A, hit, m)) {
+    if (!touch && A != 0.0f && rayRulingMargin(o, d, p00, p10, p01, p11, q / A, hit, m)) {
         if (count == 0) {
             h0 = hit;
             m0 = m;
@@ -233,6 +227,7 @@ PPOM_INLINE int rayBilinearPatchTouch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p
             count = 2;
         }
     }
+    touch = touch && count == 1;
     return count;
 }
 
@@ -282,40 +277,163 @@ PPOM_INLINE bool ppomPrismParameters(PpomPrism p, vec3 x, float tol, PPOM_OUT(ve
            w >= lo - wTol && w <= hi + wTol;
 }
 
-// The crossings of a ray with the prism's faces, and the side each crosses to.
-struct PpomCrossings {
-    PpomPoint at[8];
-    float facing[8];  // d . outward normal: < 0 entering, > 0 leaving, 0 tangent (neither)
-    float margin[8];  // how far inside its face (rayTriangleMargin, rayRulingMargin)
-    int count;
+// A crossing of the ray with one of the prism's faces, classified by the side it crosses to.
+struct PpomPick {
+    PpomPoint at;
+    float facing;  // d . outward normal: < 0 entering, > 0 leaving, 0 touching (neither)
+    bool found;
 };
 
-// Keep a crossing that lies ahead of the origin; one within tTol behind it is the face the ray
-// starts on (rounding puts it on either side), taken at t = 0.
-PPOM_INLINE void ppomAddCrossing(float t, float tTol, vec3 bary, float w, int face, float facing, float margin,
-                                 PPOM_INOUT(PpomCrossings) c)
+// One scan over the prism's faces: the ends of all crossings and of the trusted ones (margin >=
+// minMargin: well inside their faces; and not touching), the first and last entering and the
+// first leaving crossing, and two queries: the entering (side < 0) or leaving (side > 0)
+// crossing with the smallest (pick < 0) or largest (pick > 0) t within [lo, hi] (side 0: none).
+// Everything is kept as the faces are tested: no list of crossings, which shader compilers keep
+// in memory (3.5x the frame time on llvmpipe).
+struct PpomScan {
+    PpomPick nearest;
+    PpomPick furthest;
+    PpomPick near_;  // trusted
+    PpomPick far_;
+    PpomPick firstIn;
+    PpomPick lastIn;
+    PpomPick firstOut;
+    bool crosses;  // some crossing enters or leaves
+    vec4 query0;  // side, pick, lo, hi
+    vec4 query1;
+    PpomPick answer0;
+    PpomPick answer1;
+};
+
+PPOM_INLINE PpomPick ppomNoPick()
 {
-    if (!(t > -tTol) || c.count >= 8) return;
-    c.at[c.count].t = max(t, 0.0f);
-    c.at[c.count].bary = bary;
-    c.at[c.count].w = w;
-    c.at[c.count].face = face;
-    c.facing[c.count] = facing;
-    c.margin[c.count] = margin;
-    c.count += 1;
+    PpomPick none;
+    none.at.t = 0.0f;
+    none.at.bary = PPOM_VEC3(0.0f);
+    none.at.w = 0.0f;
+    none.at.face = -1;
+    none.facing = 0.0f;
+    none.found = false;
+    return none;
 }
 
-// Index of the entering (side < 0) or leaving (side > 0) crossing with the smallest (pick < 0) or
-// largest (pick > 0) t within [lo, hi]; -1 if none.
-PPOM_INLINE int ppomPickCrossing(PpomCrossings c, float side, float pick, float lo, float hi)
+PPOM_INLINE PpomScan ppomNewScan(vec4 query0, vec4 query1)
 {
-    int best = -1;
-    for (int i = 0; i < c.count; ++i) {
-        float t = c.at[i].t;
-        if (!(c.facing[i] * side > 0.0f) || t < lo || t > hi) continue;
-        if (best < 0 || (pick < 0.0f ? t < c.at[best].t : t > c.at[best].t)) best = i;
+    PpomScan s;
+    s.nearest = ppomNoPick();
+    s.furthest = s.nearest;
+    s.near_ = s.nearest;
+    s.far_ = s.nearest;
+    s.firstIn = s.nearest;
+    s.lastIn = s.nearest;
+    s.firstOut = s.nearest;
+    s.crosses = false;
+    s.query0 = query0;
+    s.query1 = query1;
+    s.answer0 = s.nearest;
+    s.answer1 = s.nearest;
+    return s;
+}
+
+// x replaces best if it is the smaller (pick < 0) or larger (pick > 0) t.
+PPOM_INLINE void ppomKeep(PpomPick x, float pick, PPOM_INOUT(PpomPick) best)
+{
+    if (!best.found || (pick < 0.0f ? x.at.t < best.at.t : x.at.t > best.at.t)) best = x;
+}
+
+// d . the outward normal of the face at crossing x: along +n at the top (w = whi), -n at the
+// bottom, for either winding and either order of wlo and whi; a slab's away from the opposite
+// corner at the crossing's height. < 0: entering, > 0: leaving.
+PPOM_INLINE float ppomFacing(PpomPrism p, vec3 d, PpomPoint x)
+{
+    if (x.face < 2) {
+        vec3 c0 = p.v[0] + x.w * p.n[0];
+        vec3 nc = cross((p.v[1] + x.w * p.n[1]) - c0, (p.v[2] + x.w * p.n[2]) - c0);
+        float up = (p.whi >= p.wlo) == (x.face == 1) ? 1.0f : -1.0f;
+        return (dot(nc, p.n[0] + p.n[1] + p.n[2]) >= 0.0f ? up : -up) * dot(d, nc);
     }
-    return best;
+    int k = x.face - 2;
+    int k1 = k == 2 ? 0 : k + 1;
+    int k2 = k == 0 ? 2 : k - 1;
+    vec3 a0 = p.v[k] + p.wlo * p.n[k];
+    vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
+    vec3 a1 = p.v[k] + p.whi * p.n[k];
+    vec3 b1 = p.v[k1] + p.whi * p.n[k1];
+    float u = dot(x.bary, ppomCornerBary(k1));
+    float v = p.whi != p.wlo ? (x.w - p.wlo) / (p.whi - p.wlo) : 0.0f;
+    vec3 nrm = cross(mix(b0 - a0, b1 - a1, v), mix(a1 - a0, b1 - b0, u));
+    vec3 inward = (p.v[k2] + x.w * p.n[k2]) - mix(mix(a0, b0, u), mix(a1, b1, u), v);
+    return (dot(nrm, inward) <= 0.0f ? 1.0f : -1.0f) * dot(d, nrm);
+}
+
+// A crossing into the scan. The first scan classifies none (facing 1: a crossing, not touching)
+// and its trusted ends afterwards; the full scans classify each.
+PPOM_INLINE void ppomNoteCrossing(PpomPrism p, vec3 d, float t, float tTol, vec3 bary, float w, int face, bool touch,
+                                  float margin, float minMargin, bool full, PPOM_INOUT(PpomScan) s)
+{
+    if (!(t > -tTol)) return;  // behind the origin (within tTol: the face the ray starts on)
+    PpomPick x;
+    x.at.t = max(t, 0.0f);
+    x.at.bary = bary;
+    x.at.w = w;
+    x.at.face = face;
+    x.facing = touch ? 0.0f : (full ? ppomFacing(p, d, x.at) : 1.0f);
+    x.found = true;
+    float facing = x.facing;
+    s.crosses = s.crosses || facing != 0.0f;
+    if (facing != 0.0f && margin >= minMargin) {
+        ppomKeep(x, -1.0f, s.near_);
+        ppomKeep(x, 1.0f, s.far_);
+    }
+    if (!full) return;
+    ppomKeep(x, -1.0f, s.nearest);
+    ppomKeep(x, 1.0f, s.furthest);
+    if (facing < 0.0f) {
+        ppomKeep(x, -1.0f, s.firstIn);
+        ppomKeep(x, 1.0f, s.lastIn);
+    }
+    if (facing > 0.0f) ppomKeep(x, -1.0f, s.firstOut);
+    vec4 q = s.query0;
+    if (facing * q.x > 0.0f && x.at.t >= q.z && x.at.t <= q.w) ppomKeep(x, q.y, s.answer0);
+    q = s.query1;
+    if (facing * q.x > 0.0f && x.at.t >= q.z && x.at.t <= q.w) ppomKeep(x, q.y, s.answer1);
+}
+
+// Every crossing of the ray os + t d with the prism's five faces (t0 + t along the caller's ray).
+PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTol, float minMargin, bool full,
+                               PPOM_INOUT(PpomScan) s)
+{
+    vec3 hit;
+    vec3 hit2;
+    for (int cap = 0; cap < 2; ++cap) {
+        float w = cap == 0 ? p.wlo : p.whi;
+        vec3 c0 = p.v[0] + w * p.n[0];
+        vec3 c1 = p.v[1] + w * p.n[1];
+        vec3 c2 = p.v[2] + w * p.n[2];
+        float margin;
+        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin))
+            ppomNoteCrossing(p, d, t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, false, margin, minMargin,
+                             full, s);
+    }
+    for (int k = 0; k < 3; ++k) {
+        int k1 = k == 2 ? 0 : k + 1;
+        vec3 a0 = p.v[k] + p.wlo * p.n[k];
+        vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
+        vec3 a1 = p.v[k] + p.whi * p.n[k];
+        vec3 b1 = p.v[k1] + p.whi * p.n[k1];
+        bool touch;
+        float m0;
+        float m1;
+        int hits = rayBilinearPatchTouch(os, d, a0, b0, a1, b1, hit, hit2, touch, m0, m1);
+        vec3 ba = ppomCornerBary(k);
+        vec3 bb = ppomCornerBary(k1);
+        for (int h = 0; h < 2; ++h) {
+            if (h >= hits) continue;
+            vec3 r = h == 0 ? hit : hit2;
+            ppomNoteCrossing(p, d, t0 + r.x, tTol, mix(ba, bb, r.y), mix(p.wlo, p.whi, r.z), 2 + k, touch, h == 0 ? m0 : m1,
+                             minMargin, full, s);
+        }
+    }
 }
 
 // True when the origin is inside the prism, given that the nearest crossing leaves it; then
@@ -332,86 +450,23 @@ PPOM_INLINE bool ppomOriginInside(PpomPrism p, vec3 o, PPOM_INOUT(PpomPoint) ent
     return true;
 }
 
-// The segment from the crossings. Those well inside their faces (margin >= minMargin, and not
-// touching) are trusted: the nearest and the furthest of them bound the segment, as the true
-// prism's first entry and last exit. Crossings near face edges, which rounding and the faces'
-// tolerances may put on either side, only close ends the trusted ones leave open: an entry for a
-// nearest trusted crossing that leaves (the last entering crossing before it, or the origin when
-// it is inside the prism), an exit for a furthest one that enters (the first leaving crossing
-// after it). So a near-edge crossing just before the true entry or just behind the true exit (a
-// grazing ray leaving through a twisted slab and passing just outside a cap edge or a vertex)
-// cannot stretch the segment into the neighbour's. With no trusted crossing, the segment runs
-// from the last entering crossing before the first leaving one to the first leaving one after
-// the last entering one; where nothing pairs up (degenerate prisms), nearest to furthest.
-PPOM_INLINE bool ppomSegmentOfCrossings(PpomPrism p, vec3 o, float tTol, PpomCrossings c, float minMargin,
-                                        PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
-{
-    entry.t = 0.0f;
-    entry.bary = PPOM_VEC3(0.0f);
-    entry.w = 0.0f;
-    entry.face = -1;
-    exit = entry;
-    if (c.count == 0) return false;
-    const float inf = 3.0e38f;
-    int nearest = 0;
-    int furthest = 0;
-    int near_ = -1;  // nearest and furthest trusted crossings
-    int far_ = -1;
-    for (int i = 0; i < c.count; ++i) {
-        float t = c.at[i].t;
-        if (t < c.at[nearest].t) nearest = i;
-        if (t > c.at[furthest].t) furthest = i;
-        if (c.facing[i] == 0.0f || c.margin[i] < minMargin) continue;
-        if (near_ < 0 || t < c.at[near_].t) near_ = i;
-        if (far_ < 0 || t > c.at[far_].t) far_ = i;
-    }
-    int in_ = ppomPickCrossing(c, -1.0f, -1.0f, -inf, inf);
-    int out_ = ppomPickCrossing(c, 1.0f, -1.0f, -inf, inf);
-    if (in_ < 0 && out_ < 0) return false;  // only touching rays
-    if (near_ < 0) {
-        int firstIn = ppomPickCrossing(c, -1.0f, -1.0f, -inf, inf);
-        int firstOut = ppomPickCrossing(c, 1.0f, -1.0f, firstIn >= 0 ? c.at[firstIn].t - tTol : -inf, inf);
-        if (firstOut >= 0 && firstIn >= 0)
-            in_ = ppomPickCrossing(c, -1.0f, 1.0f, -inf, max(c.at[firstOut].t + tTol, c.at[firstIn].t));
-        near_ = firstOut >= 0 && (firstIn < 0 || c.at[firstOut].t < c.at[firstIn].t - tTol) ? firstOut : in_;
-        int lastIn = ppomPickCrossing(c, -1.0f, 1.0f, -inf, inf);
-        far_ = lastIn >= 0 ? lastIn : firstOut;
-        if (near_ < 0 || far_ < 0) {
-            near_ = nearest;
-            far_ = furthest;
-        }
-    }
-    // The entry.
-    if (c.facing[near_] < 0.0f) {
-        entry = c.at[near_];
-    } else if (c.facing[near_] > 0.0f && ppomOriginInside(p, o, entry)) {
-    } else {
-        in_ = ppomPickCrossing(c, -1.0f, 1.0f, -inf, c.at[near_].t + tTol);
-        entry = c.at[in_ >= 0 ? in_ : nearest];
-    }
-    // The exit.
-    if (c.facing[far_] > 0.0f && far_ != near_) {
-        out_ = far_;
-    } else {
-        out_ = ppomPickCrossing(c, 1.0f, -1.0f, max(c.at[far_].t - tTol, entry.t - tTol), inf);
-        if (out_ < 0) out_ = furthest;
-    }
-    exit = c.at[out_];
-    exit.t = max(exit.t, entry.t);
-    return true;
-}
-
 // Entry and exit of the ray o + t d (t > 0) through the true prism: top and bottom triangles and
 // the three bilinear slabs. Returns false when the ray misses it. A ray that leaves and re-enters
 // a twisted prism is taken from its first entry to its last exit; an origin inside the prism (a
 // camera in the shell) is the entry, at t = 0.
 //
-// Each crossing is classified as entering or leaving by its face's outward normal, and the exit
-// is the first leaving crossing after the last entering one. The faces' tolerances (which keep
-// rays through shared edges from slipping between neighbours) accept crossings just outside a
-// face; without the classification such a crossing behind the true exit (a grazing ray that
-// leaves through a twisted slab and passes just outside a cap edge) stretched the segment into
-// the neighbour's, which then claimed the same stretch.
+// Crossings well inside their faces are trusted: the nearest and the furthest of them bound the
+// segment, as the true prism's first entry and last exit. Crossings near face edges, which
+// rounding and the faces' tolerances may put on either side, only close ends the trusted ones
+// leave open: an entry for a nearest trusted crossing that leaves (the last entering crossing
+// before it, or the origin when it is inside the prism), an exit for a furthest one that enters
+// (the first leaving crossing after it). So a near-edge crossing just before the true entry or
+// just behind the true exit (a grazing ray leaving through a twisted slab and passing just
+// outside a cap edge or a vertex) cannot stretch the segment into the neighbour's. With no
+// trusted crossing, the ends are the first entering crossing (or a leaving one before it) and the
+// last entering one (closed as above); where nothing pairs up, the nearest and the furthest.
+// Open ends take more scans of the faces (about 1 % of a sphere's fragments, 16 % of a
+// 7,000-triangle cylinder's at 512^2).
 PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
 {
     // Work in coordinates relative to the base triangle's first corner, with the origin moved along
@@ -428,51 +483,73 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(Ppom
     vec3 os = ol + t0 * d;
     float tTol = 1e-5f * (length(p.v[1] - p.v[0]) + length(p.v[2] - p.v[0]) + abs(p.whi - p.wlo) * length(p.n[0])) /
                  length(d);
-    // Outward is away from the opposite side: along +n at the top (w = whi), -n at the bottom, for
-    // either winding and either order of wlo and whi; a slab's away from the opposite corner.
-    vec3 nsum = p.n[0] + p.n[1] + p.n[2];
-    float up = p.whi >= p.wlo ? 1.0f : -1.0f;
-    PpomCrossings c;
-    c.count = 0;
-    vec3 hit;
-    vec3 hit2;
-    for (int cap = 0; cap < 2; ++cap) {
-        float w = cap == 0 ? p.wlo : p.whi;
-        vec3 c0 = p.v[0] + w * p.n[0];
-        vec3 c1 = p.v[1] + w * p.n[1];
-        vec3 c2 = p.v[2] + w * p.n[2];
-        float margin;
-        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin)) {
-            vec3 nc = cross(c1 - c0, c2 - c0);
-            float out_ = (cap == 0 ? -up : up) * (dot(nc, nsum) >= 0.0f ? 1.0f : -1.0f);
-            ppomAddCrossing(t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, out_ * dot(d, nc), margin, c);
+    const float minMargin = 1e-3f;
+    const float inf = 3.0e38f;
+    const vec4 none = PPOM_VEC4(0.0f);
+    PpomPick near_;
+    PpomPick far_;
+    {
+        // The common case, compiled on its own: the trusted ends, one entering and one leaving.
+        PpomScan q = ppomNewScan(none, none);
+        ppomScanPrism(p, os, d, t0, tTol, minMargin, false, q);
+        entry = q.near_.at;
+        exit = q.far_.at;
+        if (!q.crosses) return false;  // no crossing, or only touching ones
+        if (q.near_.found) {
+            q.near_.facing = ppomFacing(p, d, q.near_.at);
+            q.far_.facing = ppomFacing(p, d, q.far_.at);
         }
-    }
-    for (int k = 0; k < 3; ++k) {
-        int k1 = k == 2 ? 0 : k + 1;
-        int k2 = k == 0 ? 2 : k - 1;
-        vec3 a0 = p.v[k] + p.wlo * p.n[k];
-        vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
-        vec3 a1 = p.v[k] + p.whi * p.n[k];
-        vec3 b1 = p.v[k1] + p.whi * p.n[k1];
-        bool touch;
-        float m0;
-        float m1;
-        int hits = rayBilinearPatchTouch(os, d, a0, b0, a1, b1, hit, hit2, touch, m0, m1);
-        vec3 ba = ppomCornerBary(k);
-        vec3 bb = ppomCornerBary(k1);
-        for (int h = 0; h < hits; ++h) {
-            vec3 r = h == 0 ? hit : hit2;
-            float w = mix(p.wlo, p.whi, r.z);
-            vec3 nrm = cross(mix(b0 - a0, b1 - a1, r.z), mix(a1 - a0, b1 - b0, r.y));
-            vec3 inward = (p.v[k2] + w * p.n[k2]) - mix(mix(a0, b0, r.y), mix(a1, b1, r.y), r.z);
-            float out_ = touch ? 0.0f : (dot(nrm, inward) <= 0.0f ? 1.0f : -1.0f);
-            ppomAddCrossing(t0 + r.x, tTol, mix(ba, bb, r.y), w, 2 + k, out_ * dot(d, nrm), h == 0 ? m0 : m1, c);
+        if (q.near_.found && q.near_.facing < 0.0f && q.far_.facing > 0.0f) {
+            exit.t = max(exit.t, entry.t);
+            return true;
         }
+        near_ = q.near_;
+        far_ = q.far_;
     }
-    // Crossings near their faces' edges (rounding may put them on either side) pair up only
-    // where the crossings well inside their faces leave an end open.
-    return ppomSegmentOfCrossings(p, ol, tTol, c, 1e-3f, entry, exit);
+    // Near-edge crossings decide an end (rare). At most two more scans, in one loop so the face
+    // tests are compiled once more, not once per scan: all crossings (only when none is trusted),
+    // then the crossings that close the open ends.
+    bool closeEnds = near_.found;
+    bool entered = false;
+    bool leaves = false;
+    vec4 query0 = none;
+    vec4 query1 = none;
+    for (int pass = 0; pass < 2; ++pass) {
+        if (closeEnds) {
+            entered = near_.facing < 0.0f;
+            if (entered) {
+                entry = near_.at;
+            } else if (near_.facing > 0.0f) {
+                entered = ppomOriginInside(p, ol, entry);
+            }
+            leaves = far_.facing > 0.0f;
+            if (leaves) exit = far_.at;
+            if (entered && leaves) break;
+            // One scan answers both: the last entering crossing before near_, the first leaving
+            // one after far_.
+            query0 = entered ? none : vec4(-1.0f, 1.0f, -inf, near_.at.t + tTol);
+            query1 = leaves ? none : vec4(1.0f, -1.0f, (entered ? max(far_.at.t, entry.t) : far_.at.t) - tTol, inf);
+        }
+        PpomScan q = ppomNewScan(query0, query1);
+        ppomScanPrism(p, os, d, t0, tTol, minMargin, true, q);
+        if (closeEnds) {
+            if (!entered) entry = q.answer0.found ? q.answer0.at : q.nearest.at;
+            if (!leaves) exit = q.answer1.found && q.answer1.at.t >= entry.t - tTol ? q.answer1.at : q.furthest.at;
+            break;
+        }
+        // Only near-edge crossings: near_ is the first entering crossing (or a leaving one before
+        // it), far_ the last entering one (or the first leaving one).
+        PpomPick firstOut = q.firstOut;
+        near_ = firstOut.found && (!q.firstIn.found || firstOut.at.t < q.firstIn.at.t - tTol) ? firstOut : q.firstIn;
+        far_ = q.lastIn.found ? q.lastIn : firstOut;
+        if (!near_.found || !far_.found) {  // nothing pairs up (degenerate prisms)
+            near_ = q.nearest;
+            far_ = q.furthest;
+        }
+        closeEnds = true;
+    }
+    exit.t = max(exit.t, entry.t);
+    return true;
 }
 
 // ---- marching the height field ------------------------------------------------------------------

@@ -2,7 +2,7 @@
 // ppom_core.h is written once (the bgfx idea, reduced to what the core uses).
 //
 // The core uses GLSL names (vec3, mix, fract, inversesqrt); HLSL maps them here. Out parameters
-// are written PPOM_OUT(type) name; vector constructors from one scalar are PPOM_VEC3(x).
+// are written PPOM_OUT(type) name; vector constructors from one scalar are PPOM_VEC3(x), PPOM_VEC4(x).
 #ifndef PPOM_LANG_H
 #define PPOM_LANG_H
 
@@ -43,6 +43,7 @@ using uint = unsigned int;
 #define PPOM_INOUT(T) T&
 #define PPOM_VEC2(x) vec2(x)
 #define PPOM_VEC3(x) vec3(x)
+#define PPOM_VEC4(x) vec4(x)
 #elif defined(PPOM_HLSL)
 #define vec2 float2
 #define vec3 float3
@@ -58,6 +59,7 @@ using uint = unsigned int;
 #define PPOM_INOUT(T) inout T
 #define PPOM_VEC2(x) float2((x), (x))
 #define PPOM_VEC3(x) float3((x), (x), (x))
+#define PPOM_VEC4(x) float4((x), (x), (x), (x))
 #else  // GLSL
 #define PPOM_CORE_BEGIN
 #define PPOM_CORE_END
@@ -66,6 +68,7 @@ using uint = unsigned int;
 #define PPOM_INOUT(T) inout T
 #define PPOM_VEC2(x) vec2(x)
 #define PPOM_VEC3(x) vec3(x)
+#define PPOM_VEC4(x) vec4(x)
 #endif
 
 #endif

@@ -347,8 +347,8 @@ TEST(Regression, PngChunkLargerThanTheFile)
         s.heights = {{"", dir.file(name)}};
         cook::CookResult r = cook::cook(s);
         EXPECT_EQ(r.status, cook::Status::Load);
-        EXPECT_NE(r.message.find(dir.file(name) + ": malformed PNG: chunk 'tEXt' claims 1761607811 bytes"), std::string::npos)
-            << r.message;
+        const std::string expected = ": cannot read height map: malformed PNG: chunk 'tEXt' claims 1761607811 bytes";
+        EXPECT_NE(r.message.find(dir.file(name) + expected), std::string::npos) << r.message;
         EXPECT_FALSE(fs::exists(s.output));
     }
     // The well-formed PNG still loads; one cut short before IEND is refused with its name.
@@ -360,7 +360,8 @@ TEST(Regression, PngChunkLargerThanTheFile)
         cook::loadHeightImage(dir.file("cut.png"), 0, cook::Settings{});
         ADD_FAILURE() << "a PNG without IEND loaded";
     } catch (const cook::CookError& e) {
-        EXPECT_NE(e.message.find(dir.file("cut.png") + ": malformed PNG: cut off before IEND"), std::string::npos) << e.message;
+        const std::string expected = ": cannot read height map: malformed PNG: cut off before IEND";
+        EXPECT_NE(e.message.find(dir.file("cut.png") + expected), std::string::npos) << e.message;
     }
 }
 
