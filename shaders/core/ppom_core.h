@@ -341,35 +341,42 @@ PPOM_INLINE void ppomKeep(PpomPick x, float pick, PPOM_INOUT(PpomPick) best)
     if (!best.found || (pick < 0.0f ? x.at.t < best.at.t : x.at.t > best.at.t)) best = x;
 }
 
-// d . the outward normal of the face at crossing x: along +n at the top (w = whi), -n at the
-// bottom, for either winding and either order of wlo and whi; a slab's away from the opposite
-// corner at the crossing's height. < 0: entering, > 0: leaving.
-PPOM_INLINE float ppomFacing(PpomPrism p, vec3 d, PpomPoint x)
+// d . the outward normal of a face at a crossing: < 0 entering, > 0 leaving. Outward is along +n at
+// the top (w = whi), -n at the bottom, for either winding and either order of wlo and whi.
+PPOM_INLINE float ppomCapFacing(PpomPrism p, vec3 d, int cap, float w)
 {
-    if (x.face < 2) {
-        vec3 c0 = p.v[0] + x.w * p.n[0];
-        vec3 nc = cross((p.v[1] + x.w * p.n[1]) - c0, (p.v[2] + x.w * p.n[2]) - c0);
-        float up = (p.whi >= p.wlo) == (x.face == 1) ? 1.0f : -1.0f;
-        return (dot(nc, p.n[0] + p.n[1] + p.n[2]) >= 0.0f ? up : -up) * dot(d, nc);
-    }
-    int k = x.face - 2;
+    vec3 c0 = p.v[0] + w * p.n[0];
+    vec3 nc = cross((p.v[1] + w * p.n[1]) - c0, (p.v[2] + w * p.n[2]) - c0);
+    float up = (p.whi >= p.wlo) == (cap == 1) ? 1.0f : -1.0f;
+    return (dot(nc, p.n[0] + p.n[1] + p.n[2]) >= 0.0f ? up : -up) * dot(d, nc);
+}
+
+// A slab's outward normal at (u, v) points away from the opposite corner at that height.
+PPOM_INLINE float ppomSlabFacing(PpomPrism p, vec3 d, int k, float u, float v)
+{
     int k1 = k == 2 ? 0 : k + 1;
     int k2 = k == 0 ? 2 : k - 1;
     vec3 a0 = p.v[k] + p.wlo * p.n[k];
     vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
     vec3 a1 = p.v[k] + p.whi * p.n[k];
     vec3 b1 = p.v[k1] + p.whi * p.n[k1];
-    float u = dot(x.bary, ppomCornerBary(k1));
-    float v = p.whi != p.wlo ? (x.w - p.wlo) / (p.whi - p.wlo) : 0.0f;
     vec3 nrm = cross(mix(b0 - a0, b1 - a1, v), mix(a1 - a0, b1 - b0, u));
-    vec3 inward = (p.v[k2] + x.w * p.n[k2]) - mix(mix(a0, b0, u), mix(a1, b1, u), v);
+    vec3 inward = (p.v[k2] + mix(p.wlo, p.whi, v) * p.n[k2]) - mix(mix(a0, b0, u), mix(a1, b1, u), v);
     return (dot(nrm, inward) <= 0.0f ? 1.0f : -1.0f) * dot(d, nrm);
 }
 
-// A crossing into the scan. The first scan classifies none (facing 1: a crossing, not touching)
-// and its trusted ends afterwards; the full scans classify each.
-PPOM_INLINE void ppomNoteCrossing(PpomPrism p, vec3 d, float t, float tTol, vec3 bary, float w, int face, bool touch,
-                                  float margin, float minMargin, bool full, PPOM_INOUT(PpomScan) s)
+PPOM_INLINE float ppomFacing(PpomPrism p, vec3 d, PpomPoint x)
+{
+    if (x.face < 2) return ppomCapFacing(p, d, x.face, x.w);
+    int k = x.face - 2;
+    float u = dot(x.bary, ppomCornerBary(k == 2 ? 0 : k + 1));
+    return ppomSlabFacing(p, d, k, u, p.whi != p.wlo ? (x.w - p.wlo) / (p.whi - p.wlo) : 0.0f);
+}
+
+// A crossing into the scan. The first scan classifies none (facing 1: a crossing, not touching),
+// only its trusted ends afterwards; the full scans classify each.
+PPOM_INLINE void ppomNoteCrossing(float t, float tTol, vec3 bary, float w, int face, float facing, float margin,
+                                  float minMargin, bool full, PPOM_INOUT(PpomScan) s)
 {
     if (!(t > -tTol)) return;  // behind the origin (within tTol: the face the ray starts on)
     PpomPick x;
@@ -377,9 +384,8 @@ PPOM_INLINE void ppomNoteCrossing(PpomPrism p, vec3 d, float t, float tTol, vec3
     x.at.bary = bary;
     x.at.w = w;
     x.at.face = face;
-    x.facing = touch ? 0.0f : (full ? ppomFacing(p, d, x.at) : 1.0f);
+    x.facing = facing;
     x.found = true;
-    float facing = x.facing;
     s.crosses = s.crosses || facing != 0.0f;
     if (facing != 0.0f && margin >= minMargin) {
         ppomKeep(x, -1.0f, s.near_);
@@ -411,9 +417,10 @@ PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTo
         vec3 c1 = p.v[1] + w * p.n[1];
         vec3 c2 = p.v[2] + w * p.n[2];
         float margin;
-        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin))
-            ppomNoteCrossing(p, d, t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, false, margin, minMargin,
-                             full, s);
+        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin)) {
+            float facing = full ? ppomCapFacing(p, d, cap, w) : 1.0f;
+            ppomNoteCrossing(t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, facing, margin, minMargin, full, s);
+        }
     }
     for (int k = 0; k < 3; ++k) {
         int k1 = k == 2 ? 0 : k + 1;
@@ -430,8 +437,9 @@ PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTo
         for (int h = 0; h < 2; ++h) {
             if (h >= hits) continue;
             vec3 r = h == 0 ? hit : hit2;
-            ppomNoteCrossing(p, d, t0 + r.x, tTol, mix(ba, bb, r.y), mix(p.wlo, p.whi, r.z), 2 + k, touch, h == 0 ? m0 : m1,
-                             minMargin, full, s);
+            float facing = touch ? 0.0f : (full ? ppomSlabFacing(p, d, k, r.y, r.z) : 1.0f);
+            ppomNoteCrossing(t0 + r.x, tTol, mix(ba, bb, r.y), mix(p.wlo, p.whi, r.z), 2 + k, facing, h == 0 ? m0 : m1, minMargin,
+                             full, s);
         }
     }
 }
