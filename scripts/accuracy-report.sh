@@ -33,5 +33,25 @@ PY
   echo "Reference convergence (halving the micro-triangles; asserted below a third of each bound):"
   echo
   grep '^reference ' "$log" | sed 's/^/    /'
+  echo
+  echo "## Numerical hard cases end to end"
+  echo
+  cat <<'EOF'
+The cases the numerics suite (`docs/numerics.md`) found worst, rendered and compared with the ground truth
+by `Accuracy.FarFromTheOriginEndToEnd`, `Accuracy.CameraInsideTheShellEndToEnd` and `Accuracy.TwistedShellEndToEnd`
+(in-process: the renderer and micro-mesh reference that `ppom-render` and `ppom-reference` wrap), each with
+bounds at about twice the measured figures:
+
+- **far**: the sphere-bricks scene moved 1e3 and 1e4 units from the origin, 45-degree view. At 1e4 a float's
+  step (1e-3) is 1.2 % of the height scale: the cooked positions themselves are that coarse.
+- **inside**: the camera inside a prism of the plane-noise scene, halfway between the surface and the prism's
+  top, looking down, oblique and level (60-degree field of view, near plane 1e-3). Mismatch here is per
+  covered reference pixel (there is hardly a silhouette). Without the renderer's inside pass, the same views
+  measured mismatch 1.0 (down: nothing drawn), 0.71 and 0.47.
+- **twisted**: the plane-noise scene with every extrusion direction tilted by up to 0.3 rad per position, so
+  every slab is twisted; grazing and 45-degree views cross dozens of shared slabs per pixel row.
+
+EOF
+  grep -E '^(far|inside|twisted) ' "$log" | sed 's/^/    /'
 } >"$root/docs/accuracy.md"
 echo "wrote docs/accuracy.md"
