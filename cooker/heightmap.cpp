@@ -13,6 +13,18 @@ namespace ppom::cook {
 
 namespace {
 
+// Opens `path` positioned after its first 8 bytes when they start with `magic` (its first `n`
+// bytes), with the file's size; false for any other file (OpenImageIO reports what it cannot read).
+bool openWithMagic(const std::string& path, const char* magic, size_t n, std::ifstream& in, char (&start)[8],
+                   uint64_t& fileSize)
+{
+    in.open(path, std::ios::binary);
+    if (!in.read(start, 8) || std::memcmp(start, magic, n) != 0) return false;
+    std::error_code ec;
+    fileSize = std::filesystem::file_size(path, ec);
+    return !ec;
+}
+
 // OpenEXR 3.1 allocates every header attribute at the size the file declares before reading it:
 // a 2 KB file claiming a 2 GB string attribute cost 2 GB whatever --memory-budget said. So the
 // attribute sizes of anything OpenImageIO would read as OpenEXR (the magic decides, not the
@@ -21,12 +33,10 @@ namespace {
 // header, and in a multi-part file an empty header ends the list.
 void checkExrHeader(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in;
     char start[8];
-    if (!in.read(start, 8) || std::memcmp(start, "\x76\x2f\x31\x01", 4) != 0) return;  // not OpenEXR
-    std::error_code ec;
-    uint64_t fileSize = std::filesystem::file_size(path, ec);
-    if (ec) return;  // OpenImageIO reports it
+    uint64_t fileSize = 0;
+    if (!openWithMagic(path, "\x76\x2f\x31\x01", 4, in, start, fileSize)) return;  // not OpenEXR
     uint32_t version;
     std::memcpy(&version, start + 4, 4);
     const bool multipart = (version & 0x1000u) != 0;
@@ -63,12 +73,10 @@ void checkExrHeader(const std::string& path)
 // length (4 bytes, big endian, < 2^31), type (4), data, CRC (4), up to IEND.
 void checkPngChunks(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in;
     char signature[8];
-    if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0) return;  // not PNG
-    std::error_code ec;
-    uint64_t fileSize = std::filesystem::file_size(path, ec);
-    if (ec) return;  // OpenImageIO reports it
+    uint64_t fileSize = 0;
+    if (!openWithMagic(path, "\x89PNG\r\n\x1a\n", 8, in, signature, fileSize)) return;  // not PNG
     const std::string malformed = path + ": cannot read height map: malformed PNG";
     for (uint64_t at = 8;;) {
         unsigned char head[8];

@@ -289,7 +289,7 @@ struct PpomPick {
 // first leaving crossing, and two queries: the entering (side < 0) or leaving (side > 0)
 // crossing with the smallest (pick < 0) or largest (pick > 0) t within [lo, hi] (side 0: none).
 // Everything is kept as the faces are tested: no list of crossings, which shader compilers keep
-// in memory (3.5x the frame time on llvmpipe).
+// in memory (3.7x the frame time on llvmpipe).
 struct PpomScan {
     PpomPick nearest;
     PpomPick furthest;

@@ -49,7 +49,7 @@ ppom::Camera orbitCamera(const ppom::CookedScene& scene, float yaw, float pitch,
 int runRenderApp(int argc, char** argv, bool reference)
 {
     std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light;
-    float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f;
+    float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f, nearPlane = 0.0f, farPlane = 0.0f;
     int frames = 1;
     bool hlsl = false;
     double texelsPerEdge = 1.0;
@@ -72,6 +72,9 @@ int runRenderApp(int argc, char** argv, bool reference)
     app.add_option("--eye", eye, "look-at camera position x,y,z (overrides the orbit)");
     app.add_option("--target", target, "look-at target x,y,z (with --eye; default the scene centre)");
     app.add_option("--fov", fov, "vertical field of view, degrees (default 40)");
+    app.add_option("--near", nearPlane, "near clip plane, world units (default: fits the scene; set it for a camera in the shell)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--far", farPlane, "far clip plane, world units (default: fits the scene)")->check(CLI::PositiveNumber);
     app.add_option("--light", light, "direction toward the light x,y,z (default 0.4,0.8,0.45)");
     app.add_option("--min-steps", s.minSteps, "minimum march steps (default 8)");
     app.add_option("--max-steps", s.maxSteps, "maximum march steps (default 64)");
@@ -121,6 +124,12 @@ int runRenderApp(int argc, char** argv, bool reference)
             std::fprintf(stderr, "Error: --eye/--target take x,y,z\n");
             return 1;
         }
+    }
+    if (nearPlane > 0.0f) camera.nearPlane = nearPlane;
+    if (farPlane > 0.0f) camera.farPlane = farPlane;
+    if (!(camera.nearPlane < camera.farPlane)) {
+        std::fprintf(stderr, "Error: --near %g must be below --far %g\n", double(camera.nearPlane), double(camera.farPlane));
+        return 1;
     }
     ppom::DirectionalLight sun;
     if (!light.empty() && !parseVec3(light, sun.towardLight)) {
