@@ -95,11 +95,14 @@ PPOM_INLINE vec3 ppomCornerBary(int k)
 // ---- ray / triangle and ray / bilinear patch ----------------------------------------------------
 
 // Double-sided ray/triangle test (Moller-Trumbore). hit = (t, b1, b2) with b0 = 1 - b1 - b2;
-// margin: the smallest barycentric before clamping (negative: accepted by the tolerance).
-PPOM_INLINE bool rayTriangleMargin(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit, PPOM_OUT(float) margin)
+// margin: the smallest barycentric before clamping (negative: accepted by the tolerance); side:
+// d . ((p1 - p0) x (p2 - p0)), the side the ray crosses to (the determinant, negated).
+PPOM_INLINE bool rayTriangleMargin(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit, PPOM_OUT(float) margin,
+                                   PPOM_OUT(float) side)
 {
     hit = PPOM_VEC3(0.0f);
     margin = -1.0f;
+    side = 0.0f;
     vec3 e1 = p1 - p0;
     vec3 e2 = p2 - p0;
     vec3 pv = cross(d, e2);
@@ -117,6 +120,7 @@ PPOM_INLINE bool rayTriangleMargin(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PP
     const float eps = 1e-5f;
     if (b1 < -eps || b2 < -eps || b1 + b2 > 1.0f + eps) return false;
     margin = min(min(b1, b2), 1.0f - b1 - b2);
+    side = -det;
     b1 = clamp(b1, 0.0f, 1.0f);
     b2 = clamp(b2, 0.0f, 1.0f - b1);
     hit = vec3(dot(e2, qv) * inv, b1, b2);
@@ -126,7 +130,8 @@ PPOM_INLINE bool rayTriangleMargin(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PP
 PPOM_INLINE bool rayTriangle(vec3 o, vec3 d, vec3 p0, vec3 p1, vec3 p2, PPOM_OUT(vec3) hit)
 {
     float margin;
-    return rayTriangleMargin(o, d, p0, p1, p2, hit, margin);
+    float side;
+    return rayTriangleMargin(o, d, p0, p1, p2, hit, margin, side);
 }
 
 // Where the ray meets the ruling of the patch at parameter u, if it does within the patch:
@@ -176,13 +181,18 @@ PPOM_INLINE bool rayRuling(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p1
 // or even B vanish) lose no precision: with A = 0 the second root is -C / B, the linear solution.
 // Returns the number of hits (0, 1 or 2), nearest first. `touch`: the one hit is a double root, a
 // ray tangent to the patch (or within rounding of it) that touches it without crossing. m0, m1:
-// the hits' margins (rayRulingMargin).
+// the hits' margins (rayRulingMargin). s0, s1: the side each hit crosses to, d . (Pu x Pv): the
+// quadratic's derivative at the root (the triple product it is made of differentiates to it),
+// +-sqrt(disc), so no normal needs computing.
 PPOM_INLINE int rayBilinearPatchTouch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, vec3 p11, PPOM_OUT(vec3) h0,
-                                      PPOM_OUT(vec3) h1, PPOM_OUT(bool) touch, PPOM_OUT(float) m0, PPOM_OUT(float) m1)
+                                      PPOM_OUT(vec3) h1, PPOM_OUT(bool) touch, PPOM_OUT(float) m0, PPOM_OUT(float) m1,
+                                      PPOM_OUT(float) s0, PPOM_OUT(float) s1)
 {
     touch = false;
     m0 = -1.0f;
     m1 = -1.0f;
+    s0 = 0.0f;
+    s1 = 0.0f;
     float m;
     h0 = PPOM_VEC3(0.0f);
     h1 = PPOM_VEC3(0.0f);
@@ -201,28 +211,35 @@ PPOM_INLINE int rayBilinearPatchTouch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p
     // (or passes in and out within a stretch the faces' tolerance covers). One point, which
     // rounding cannot put on the wrong side of the other, at the mean root.
     touch = A != 0.0f && disc <= 1e-5f * (B * B + abs(4.0f * A * C));
-    float q = -0.5f * (B + (B < 0.0f ? -sqrt(disc) : sqrt(disc)));
+    float root = B < 0.0f ? -sqrt(disc) : sqrt(disc);
+    float q = -0.5f * (B + root);
     vec3 hit;
     int count = 0;
+    // The derivative 2 A u + B is root at u = C / q and -root at u = q / A (B at A = 0).
     if ((touch || q != 0.0f) && rayRulingMargin(o, d, p00, p10, p01, p11, touch ? -0.5f * B / A : C / q, hit, m)) {
         h0 = hit;
         m0 = m;
+        s0 = touch ? 0.0f : root;
         count = 1;
     }
     if (!touch && A != 0.0f && rayRulingMargin(o, d, p00, p10, p01, p11, q / A, hit, m)) {
         if (count == 0) {
             h0 = hit;
             m0 = m;
+            s0 = -root;
             count = 1;
         } else if (abs(hit.x - h0.x) > 1e-7f * (abs(hit.x) + abs(h0.x))) {
             if (hit.x < h0.x) {
                 h1 = h0;
                 m1 = m0;
+                s1 = s0;
                 h0 = hit;
                 m0 = m;
+                s0 = -root;
             } else {
                 h1 = hit;
                 m1 = m;
+                s1 = -root;
             }
             count = 2;
         }
@@ -237,7 +254,9 @@ PPOM_INLINE int rayBilinearPatch(vec3 o, vec3 d, vec3 p00, vec3 p10, vec3 p01, v
     bool touch;
     float m0;
     float m1;
-    return rayBilinearPatchTouch(o, d, p00, p10, p01, p11, h0, h1, touch, m0, m1);
+    float s0;
+    float s1;
+    return rayBilinearPatchTouch(o, d, p00, p10, p01, p11, h0, h1, touch, m0, m1, s0, s1);
 }
 
 // ---- the ray's segment inside the prism ---------------------------------------------------------
@@ -341,18 +360,27 @@ PPOM_INLINE void ppomKeep(PpomPick x, float pick, PPOM_INOUT(PpomPick) best)
     if (!best.found || (pick < 0.0f ? x.at.t < best.at.t : x.at.t > best.at.t)) best = x;
 }
 
-// d . the outward normal of a face at a crossing: < 0 entering, > 0 leaving. Outward is along +n at
-// the top (w = whi), -n at the bottom, for either winding and either order of wlo and whi.
-PPOM_INLINE float ppomCapFacing(PpomPrism p, vec3 d, int cap, float w)
+// The sign of the cross-section at height w, N(w) = e1(w) x e2(w), against the directions: +1
+// where it winds counter-clockwise about them. It tells which way the faces at that height point:
+// a cap's N is outward at the top (w = whi; the bottom's is inward), a slab's Pu x Pv =
+// (whi - wlo) e x n is outward where (whi - wlo) and N . n agree (e x N points out of the
+// cross-section). Taken at each crossing's own height: a prism whose base has no area (a wall)
+// turns over at w = 0. 0 where the cross-section is too thin for its sign to mean anything (below
+// 1e-4 of its size along the directions: slivers, a wall near w = 0).
+PPOM_INLINE float ppomCrossSectionSign(PpomPrism p, float w)
 {
     vec3 c0 = p.v[0] + w * p.n[0];
-    vec3 nc = cross((p.v[1] + w * p.n[1]) - c0, (p.v[2] + w * p.n[2]) - c0);
-    float up = (p.whi >= p.wlo) == (cap == 1) ? 1.0f : -1.0f;
-    return (dot(nc, p.n[0] + p.n[1] + p.n[2]) >= 0.0f ? up : -up) * dot(d, nc);
+    vec3 e1 = (p.v[1] + w * p.n[1]) - c0;
+    vec3 e2 = (p.v[2] + w * p.n[2]) - c0;
+    vec3 nsum = p.n[0] + p.n[1] + p.n[2];
+    float side = dot(cross(e1, e2), nsum);
+    if (!(abs(side) > 1e-4f * (dot(e1, e1) + dot(e2, e2)) * length(nsum))) return 0.0f;
+    return side > 0.0f ? 1.0f : -1.0f;
 }
 
-// A slab's outward normal at (u, v) points away from the opposite corner at that height.
-PPOM_INLINE float ppomSlabFacing(PpomPrism p, vec3 d, int k, float u, float v)
+// Which way slab k's Pu x Pv points at (u, v), where the cross-section cannot tell: +1 outward
+// (away from the opposite corner at that height), -1 inward.
+PPOM_INLINE float ppomSlabOrientationAt(PpomPrism p, int k, float u, float v)
 {
     int k1 = k == 2 ? 0 : k + 1;
     int k2 = k == 0 ? 2 : k - 1;
@@ -362,19 +390,10 @@ PPOM_INLINE float ppomSlabFacing(PpomPrism p, vec3 d, int k, float u, float v)
     vec3 b1 = p.v[k1] + p.whi * p.n[k1];
     vec3 nrm = cross(mix(b0 - a0, b1 - a1, v), mix(a1 - a0, b1 - b0, u));
     vec3 inward = (p.v[k2] + mix(p.wlo, p.whi, v) * p.n[k2]) - mix(mix(a0, b0, u), mix(a1, b1, u), v);
-    return (dot(nrm, inward) <= 0.0f ? 1.0f : -1.0f) * dot(d, nrm);
+    return dot(nrm, inward) <= 0.0f ? 1.0f : -1.0f;
 }
 
-PPOM_INLINE float ppomFacing(PpomPrism p, vec3 d, PpomPoint x)
-{
-    if (x.face < 2) return ppomCapFacing(p, d, x.face, x.w);
-    int k = x.face - 2;
-    float u = dot(x.bary, ppomCornerBary(k == 2 ? 0 : k + 1));
-    return ppomSlabFacing(p, d, k, u, p.whi != p.wlo ? (x.w - p.wlo) / (p.whi - p.wlo) : 0.0f);
-}
-
-// A crossing into the scan. The first scan classifies none (facing 1: a crossing, not touching),
-// only its trusted ends afterwards; the full scans classify each.
+// A crossing into the scan.
 PPOM_INLINE void ppomNoteCrossing(float t, float tTol, vec3 bary, float w, int face, float facing, float margin,
                                   float minMargin, bool full, PPOM_INOUT(PpomScan) s)
 {
@@ -409,6 +428,7 @@ PPOM_INLINE void ppomNoteCrossing(float t, float tTol, vec3 bary, float w, int f
 PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTol, float minMargin, bool full,
                                PPOM_INOUT(PpomScan) s)
 {
+    float up = p.whi >= p.wlo ? 1.0f : -1.0f;
     vec3 hit;
     vec3 hit2;
     for (int cap = 0; cap < 2; ++cap) {
@@ -417,8 +437,10 @@ PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTo
         vec3 c1 = p.v[1] + w * p.n[1];
         vec3 c2 = p.v[2] + w * p.n[2];
         float margin;
-        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin)) {
-            float facing = full ? ppomCapFacing(p, d, cap, w) : 1.0f;
+        float side;
+        if (rayTriangleMargin(os, d, c0, c1, c2, hit, margin, side)) {
+            float sign_ = ppomCrossSectionSign(p, w);
+            float facing = (cap == 1 ? up : -up) * (sign_ != 0.0f ? sign_ : 1.0f) * side;
             ppomNoteCrossing(t0 + hit.x, tTol, vec3(1.0f - hit.y - hit.z, hit.y, hit.z), w, cap, facing, margin, minMargin, full, s);
         }
     }
@@ -431,13 +453,18 @@ PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTo
         bool touch;
         float m0;
         float m1;
-        int hits = rayBilinearPatchTouch(os, d, a0, b0, a1, b1, hit, hit2, touch, m0, m1);
+        float s0;
+        float s1;
+        int hits = rayBilinearPatchTouch(os, d, a0, b0, a1, b1, hit, hit2, touch, m0, m1, s0, s1);
+        if (hits == 0) continue;
         vec3 ba = ppomCornerBary(k);
         vec3 bb = ppomCornerBary(k1);
         for (int h = 0; h < 2; ++h) {
             if (h >= hits) continue;
             vec3 r = h == 0 ? hit : hit2;
-            float facing = touch ? 0.0f : (full ? ppomSlabFacing(p, d, k, r.y, r.z) : 1.0f);
+            float sign_ = up * ppomCrossSectionSign(p, mix(p.wlo, p.whi, r.z));
+            if (sign_ == 0.0f) sign_ = ppomSlabOrientationAt(p, k, r.y, r.z);
+            float facing = sign_ * (h == 0 ? s0 : s1);
             ppomNoteCrossing(t0 + r.x, tTol, mix(ba, bb, r.y), mix(p.wlo, p.whi, r.z), 2 + k, facing, h == 0 ? m0 : m1, minMargin,
                              full, s);
         }
@@ -503,10 +530,6 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(Ppom
         entry = q.near_.at;
         exit = q.far_.at;
         if (!q.crosses) return false;  // no crossing, or only touching ones
-        if (q.near_.found) {
-            q.near_.facing = ppomFacing(p, d, q.near_.at);
-            q.far_.facing = ppomFacing(p, d, q.far_.at);
-        }
         if (q.near_.found && q.near_.facing < 0.0f && q.far_.facing > 0.0f) {
             exit.t = max(exit.t, entry.t);
             return true;
