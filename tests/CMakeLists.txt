@@ -31,6 +31,13 @@ add_test(NAME shaders_gl_equivalence COMMAND python3 ${PROJECT_SOURCE_DIR}/tests
 set_tests_properties(shaders_compile shaders_gl_equivalence PROPERTIES LABELS shaders)
 set_tests_properties(shaders_gl_equivalence PROPERTIES SKIP_RETURN_CODE 77)
 
+# A camera inside the prism shell through the command-line tools: ppom-render (GLSL and HLSL)
+# against ppom-reference, judged by ppom-compare (issue 5's hard cases end to end).
+if(TARGET ppom-render AND TARGET ppom-reference AND TARGET ppom-compare)
+  add_test(NAME camera_inside_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera_inside_test.sh $<TARGET_FILE_DIR:ppom-render>)
+  set_tests_properties(camera_inside_cli PROPERTIES LABELS accuracy)
+endif()
+
 add_executable(ppom_runtime_tests test_runtime.cpp)
 target_link_libraries(ppom_runtime_tests PRIVATE ppom::runtime ppom::cooker GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
