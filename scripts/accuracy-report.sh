@@ -59,7 +59,21 @@ The camera inside the shell is also run through the binaries (`tests/cli/camera_
 built-in sphere, `ppom-render` with GLSL and with HLSL shaders against `ppom-reference`, judged by `ppom-compare`):
 looking down from 1.01 (the shell spans 0.96 to 1.04) it measured mismatch 0, depth p95 0.011, PSNR 41.4
 (without the inside pass: 31,836 of 65,536 pixels mismatched, PSNR 10.8); oblique from 1.006, 0.368 per
-silhouette pixel, 0.0082, 30.4; HLSL identical to GLSL byte for byte.
+silhouette pixel, 0.0082, 30.4; HLSL identical to GLSL byte for byte. The other two run through the binaries
+too (`tests/cli/hard_cases_test.sh`, same sphere, orbit camera, 256x256; figures are mismatch per silhouette
+pixel, depth p95, PSNR; 0.027, 0.019, 35.4 at the origin):
+
+- far: the cooked file's node translated 1e3 and 1e4 along x (an engine's usual way to place an object far
+  away; the renderer casts rays in mesh-local coordinates, so only the eye's float step reaches the core):
+  0.029, 0.019, 35.3 at 1e3; 0.046, 0.025, 34.3 at 1e4; 0.21, 0.165, 28.5 at 1e5 (not asserted).
+- twisted: the sphere's input normals tilted by up to 0.3 rad (16.8 degrees measured) as a function of
+  position and cooked again: 0.032, 0.023, 34.7 (pitch 20) and 0.096, 0.023, 31.5 (pitch 60).
+
+These two image-level tests bound the end-to-end error; they do not separate the current core from the one
+before the crossing classification (8b60a4d): built side by side it rendered the same figures, with and
+without `--traverse 4`. Its failures (double hits for 0.15-0.32 % of rays aimed at shared edges and corners,
+shell gaps for 2.5 % in raw coordinates 1e4 from the origin; see `docs/numerics.md`) are below what these
+256x256 views resolve, and the node-translated file never puts raw far coordinates in front of the core.
 EOF
 } >"$root/docs/accuracy.md"
 echo "wrote docs/accuracy.md"

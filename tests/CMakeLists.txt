@@ -36,6 +36,8 @@ set_tests_properties(shaders_gl_equivalence PROPERTIES SKIP_RETURN_CODE 77)
 if(TARGET ppom-render AND TARGET ppom-reference AND TARGET ppom-compare)
   add_test(NAME camera_inside_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera_inside_test.sh $<TARGET_FILE_DIR:ppom-render>)
   set_tests_properties(camera_inside_cli PROPERTIES LABELS accuracy)
+  add_test(NAME hard_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hard_cases_test.sh $<TARGET_FILE_DIR:ppom-render>)
+  set_tests_properties(hard_cases_cli PROPERTIES LABELS accuracy)
 endif()
 
 add_executable(ppom_runtime_tests test_runtime.cpp)

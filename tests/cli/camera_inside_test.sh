@@ -8,6 +8,7 @@
 # Usage: camera_inside_test.sh BIN_DIR
 set -eu
 bin=$1
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
@@ -25,19 +26,7 @@ for view in "${views[@]}"; do
   json=$("$bin/ppom-compare" --reference "$work/ref.png" --reference-depth "$work/ref.exr" --test "$work/ppom.png" \
     --test-depth "$work/ppom.exr" --height-scale 0.08 --json)
   echo "camera inside the shell, $name: $json"
-  python3 - "$json" "$maxMismatch" "$maxDepth" "$minPsnr" <<'PY' || fail=1
-import json, sys
-m = json.loads(sys.argv[1])
-max_mismatch, max_depth, min_psnr = map(float, sys.argv[2:5])
-bad = []
-if not m["bothCovered"] > 30000: bad.append("covers %d pixels with the reference, expected > 30000" % m["bothCovered"])
-if not m["mismatchPerSilhouette"] <= max_mismatch:
-    bad.append("mismatch %.3f per silhouette pixel > %g" % (m["mismatchPerSilhouette"], max_mismatch))
-if not m["depthP95"] <= max_depth: bad.append("depth p95 %.4f height scales > %g" % (m["depthP95"], max_depth))
-if not m["psnr"] >= min_psnr: bad.append("PSNR %.2f dB < %g" % (m["psnr"], min_psnr))
-for b in bad: print("FAIL: " + b)
-sys.exit(1 if bad else 0)
-PY
+  python3 "$here/judge_render.py" "$json" 30000 "$maxMismatch" "$maxDepth" "$minPsnr" || fail=1
   cmp -s "$work/ppom.png" "$work/hlsl.png" || { echo "FAIL: $name: the HLSL shaders render it differently"; fail=1; }
 done
 if "$bin/ppom-render" -i "$work/sphere.glb" -o "$work/x.png" --near 5 --far 1 2>"$work/err"; then
