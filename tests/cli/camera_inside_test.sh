@@ -6,28 +6,15 @@
 # camera lies in the camera's own prism: without the renderer's inside pass that view measured
 # 31,836 mismatched pixels of 65,536 and PSNR 10.8 dB. Also: --near must lie below --far.
 # Usage: camera_inside_test.sh BIN_DIR
-set -eu
-bin=$1
-here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-"$bin/ppom-cook" -o "$work"
+. "$(dirname "$0")/render_check.sh" "$1"
 # name | eye | target | field of view | bounds: mismatch per silhouette px, depth p95, PSNR (measured: 0, 0.0112,
 # 41.4 down; 0.368, 0.0082, 30.4 oblique)
 views=("down|0.60607,0.70708,0.39092|0.59006,0.68007,0.39834|60|0.1|0.025|36"
        "oblique|0.3,0.955,0.1|1,0.5,1|40|0.75|0.02|27")
 for view in "${views[@]}"; do
   IFS='|' read -r name eye target fov maxMismatch maxDepth minPsnr <<<"$view"
-  camera=(--eye "$eye" --target "$target" --fov "$fov" --near 0.001 --far 10 --size 256x256)
-  "$bin/ppom-render" -i "$work/sphere.glb" -o "$work/ppom.png" --depth "$work/ppom.exr" "${camera[@]}" >/dev/null
-  "$bin/ppom-render" -i "$work/sphere.glb" -o "$work/hlsl.png" "${camera[@]}" --hlsl >/dev/null
-  "$bin/ppom-reference" -i "$work/sphere.glb" -o "$work/ref.png" --depth "$work/ref.exr" "${camera[@]}" >/dev/null
-  json=$("$bin/ppom-compare" --reference "$work/ref.png" --reference-depth "$work/ref.exr" --test "$work/ppom.png" \
-    --test-depth "$work/ppom.exr" --height-scale 0.08 --json)
-  echo "camera inside the shell, $name: $json"
-  python3 "$here/judge_render.py" "$json" 30000 "$maxMismatch" "$maxDepth" "$minPsnr" || fail=1
-  cmp -s "$work/ppom.png" "$work/hlsl.png" || { echo "FAIL: $name: the HLSL shaders render it differently"; fail=1; }
+  check_render "camera inside the shell, $name" "$work/sphere.glb" 30000 "$maxMismatch" "$maxDepth" "$minPsnr" \
+    --eye "$eye" --target "$target" --fov "$fov" --near 0.001 --far 10 --size 256x256
 done
 if "$bin/ppom-render" -i "$work/sphere.glb" -o "$work/x.png" --near 5 --far 1 2>"$work/err"; then
   echo "FAIL: --near 5 --far 1 was accepted"; fail=1

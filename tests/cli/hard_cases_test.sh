@@ -12,13 +12,7 @@
 # follows the scene), compared by ppom-compare. At the origin, untwisted, the same camera measured
 # 0.027 mismatch per silhouette px, depth p95 0.019 height scales, PSNR 35.4.
 # Usage: hard_cases_test.sh BIN_DIR
-set -eu
-bin=$1
-here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-"$bin/ppom-cook" -o "$work"
+. "$(dirname "$0")/render_check.sh" "$1"
 python3 "$here/translate_glb.py" "$work/sphere.glb" "$work/far1e3.glb" 1000,0,0
 python3 "$here/translate_glb.py" "$work/sphere.glb" "$work/far1e4.glb" 10000,0,0
 python3 "$here/tilt_normals.py" "$work/sphere.source.glb" "$work/twisted.source.glb" 0.3
@@ -34,14 +28,7 @@ cases=("far1e3|30|20|0.06|0.04|32"
        "twisted|30|60|0.2|0.045|28")
 for c in "${cases[@]}"; do
   IFS='|' read -r asset yaw pitch maxMismatch maxDepth minPsnr <<<"$c"
-  camera=(--orbit-yaw "$yaw" --orbit-pitch "$pitch" --size 256x256)
-  "$bin/ppom-render" -i "$work/$asset.glb" -o "$work/ppom.png" --depth "$work/ppom.exr" "${camera[@]}" >/dev/null
-  "$bin/ppom-render" -i "$work/$asset.glb" -o "$work/hlsl.png" "${camera[@]}" --hlsl >/dev/null
-  "$bin/ppom-reference" -i "$work/$asset.glb" -o "$work/ref.png" --depth "$work/ref.exr" "${camera[@]}" >/dev/null
-  json=$("$bin/ppom-compare" --reference "$work/ref.png" --reference-depth "$work/ref.exr" --test "$work/ppom.png" \
-    --test-depth "$work/ppom.exr" --height-scale 0.08 --json)
-  echo "$asset, yaw $yaw pitch $pitch: $json"
-  python3 "$here/judge_render.py" "$json" 10000 "$maxMismatch" "$maxDepth" "$minPsnr" || fail=1
-  cmp -s "$work/ppom.png" "$work/hlsl.png" || { echo "FAIL: $asset: the HLSL shaders render it differently"; fail=1; }
+  check_render "$asset, yaw $yaw pitch $pitch" "$work/$asset.glb" 10000 "$maxMismatch" "$maxDepth" "$minPsnr" \
+    --orbit-yaw "$yaw" --orbit-pitch "$pitch" --size 256x256
 done
 [ $fail = 0 ] && echo "1 passed, 0 failed" || exit 1
