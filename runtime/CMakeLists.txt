@@ -18,37 +18,42 @@ target_link_libraries(ppom_runtime PUBLIC ppom_format PRIVATE ppom_gltf glm::glm
 # OpenGL 4.5 backend with the shader pack embedded.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET GLOBAL epoxy)
-# HLSL entry points -> SPIR-V (glslang) -> GLSL 450 (SPIRV-Cross), one file per variant.
+# Every variant of ppom_variants.txt: the GLSL compiled by glslang at build time (a shader error
+# fails the build, naming its file and line), the HLSL cross-compiled to GLSL 450 (HLSL -> SPIR-V
+# -> GLSL, scripts/hlsl-to-glsl.sh) and embedded beside the GLSL sources.
+find_program(PPOM_GLSLANG glslangValidator REQUIRED)
+find_program(PPOM_SPIRV_CROSS spirv-cross REQUIRED)
+include(PpomShaderVariants)
+ppom_shader_variants(variants)
+set(hlsl_dir ${CMAKE_CURRENT_BINARY_DIR}/hlsl-glsl)
+set(check_dir ${CMAKE_CURRENT_BINARY_DIR}/glsl-check)
+file(MAKE_DIRECTORY ${hlsl_dir} ${check_dir})
 set(PPOM_HLSL_GLSL "")
-find_program(PPOM_GLSLANG glslangValidator)
-find_program(PPOM_SPIRV_CROSS spirv-cross)
-if(EXISTS ${PPOM_SHADER_DIR}/hlsl/prism.frag.hlsl AND EXISTS ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh
-   AND PPOM_GLSLANG AND PPOM_SPIRV_CROSS)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/hlsl-glsl)
-  file(MAKE_DIRECTORY ${dir})
-  # entry, stage, output, extra definitions
-  foreach(spec "prism.vert;vert;prism.vert.glsl;" "prism.frag;frag;prism.frag.glsl;" "base.vert;vert;base.vert.glsl;"
-               "base.frag;frag;base.frag.glsl;" "base.frag;frag;base_pom.frag.glsl;-DUSE_POM"
-               "prism.vert;vert;prism_inside.vert.glsl;-DPPOM_INSIDE_PASS"
-               "prism.frag;frag;prism_inside.frag.glsl;-DPPOM_INSIDE_PASS")
-    list(GET spec 0 entry)
-    list(GET spec 1 stage)
-    list(GET spec 2 out)
-    list(LENGTH spec n)
-    set(defs "")
-    if(n GREATER 3)
-      list(GET spec 3 defs)
-    endif()
-    add_custom_command(
-      OUTPUT ${dir}/${out}
-      COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh ${PPOM_SHADER_DIR}/hlsl/${entry}.hlsl ${stage} ${dir}/${out} ${defs}
-      DEPENDS ${PPOM_HLSL_SOURCES} ${PPOM_SHADER_DIR}/core/ppom_core.h ${PPOM_SHADER_DIR}/core/ppom_lang.h
-              ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh
-      COMMENT "HLSL -> SPIR-V -> GLSL: ${entry} ${defs}"
-      VERBATIM)
-    list(APPEND PPOM_HLSL_GLSL ${dir}/${out})
-  endforeach()
-endif()
+set(PPOM_GLSL_CHECKS "")
+foreach(variant IN LISTS variants)
+  string(REPLACE "|" ";" fields "${variant}")
+  list(GET fields 0 program)
+  list(GET fields 1 stage)
+  list(GET fields 4 name)
+  ppom_shader_variant_defines(defines "${variant}")
+  add_custom_command(
+    OUTPUT ${check_dir}/${name}.spv
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-glsl.sh ${PPOM_SHADER_DIR}/glsl/${program}.${stage} ${stage}
+            ${check_dir}/${name}.spv ${defines}
+    DEPENDS ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/check-glsl.sh
+    COMMENT "GLSL: ${program}.${stage} ${defines}"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${hlsl_dir}/${name}.glsl
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh ${PPOM_SHADER_DIR}/hlsl/${program}.${stage}.hlsl ${stage}
+            ${hlsl_dir}/${name}.glsl ${defines}
+    DEPENDS ${PPOM_HLSL_SOURCES} ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh
+    COMMENT "HLSL -> SPIR-V -> GLSL: ${program}.${stage} ${defines}"
+    VERBATIM)
+  list(APPEND PPOM_GLSL_CHECKS ${check_dir}/${name}.spv)
+  list(APPEND PPOM_HLSL_GLSL ${hlsl_dir}/${name}.glsl)
+endforeach()
+add_custom_target(ppom_glsl_check ALL DEPENDS ${PPOM_GLSL_CHECKS})
 set(embed ${CMAKE_CURRENT_BINARY_DIR}/shader_embed.cpp)
 set(PPOM_EMBEDDED_SHADERS ${PPOM_SHADER_SOURCES} ${PPOM_HLSL_GLSL})
 add_custom_command(
@@ -58,9 +63,11 @@ add_custom_command(
   DEPENDS ${PPOM_EMBEDDED_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "Embedding the shader pack"
   VERBATIM)
-add_library(ppom_gl STATIC src/gl_renderer.cpp src/shader_sources.cpp ${embed})
+add_library(ppom_gl STATIC src/gl_renderer.cpp src/frame_block.cpp src/shader_sources.cpp ${embed})
 add_library(ppom::gl ALIAS ppom_gl)
 target_include_directories(ppom_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ppom_gl PRIVATE $<BUILD_INTERFACE:ppom_core>)  # ppom_bindings.h, ppom_resources.h (the frame block)
+add_dependencies(ppom_gl ppom_glsl_check)
 target_link_libraries(ppom_gl PUBLIC ppom_runtime PRIVATE PkgConfig::EPOXY glm::glm $<BUILD_INTERFACE:ppom_warnings>)
 
 install(TARGETS ppom_format ppom_runtime ppom_gl ppom_gltf EXPORT ppomTargets
@@ -73,8 +80,9 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ppomConfig.cmake.in ${
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ppomConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/PpomCook.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/core ${PROJECT_SOURCE_DIR}/shaders/glsl ${PROJECT_SOURCE_DIR}/shaders/hlsl
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/ppom/shaders OPTIONAL)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/core ${PROJECT_SOURCE_DIR}/shaders/frame ${PROJECT_SOURCE_DIR}/shaders/glsl
+  ${PROJECT_SOURCE_DIR}/shaders/hlsl DESTINATION ${CMAKE_INSTALL_DATADIR}/ppom/shaders OPTIONAL)
+install(FILES ${PROJECT_SOURCE_DIR}/shaders/ppom_variants.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/ppom/shaders)
 # Installed names match the in-tree aliases: ppom::runtime, ppom::gl, ppom::format.
 set_target_properties(ppom_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(ppom_gl PROPERTIES EXPORT_NAME gl)

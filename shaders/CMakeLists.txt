@@ -1,17 +1,20 @@
-# The portable core: header-only math shared by GLSL/HLSL entry points and C++ (cooker, tests).
+# The portable core: header-only math (core/) and frame layer (frame/) shared by the GLSL and HLSL
+# entry points and C++ (cooker, renderer, tests).
 add_library(ppom_core INTERFACE)
 add_library(ppom::core ALIAS ppom_core)
 target_include_directories(ppom_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/frame>
   $<INSTALL_INTERFACE:include/ppom/shaders/core>)
 target_link_libraries(ppom_core INTERFACE glm::glm)
 
 # The files the OpenGL backend embeds (runtime/CMakeLists.txt): GLSL entry points and includes as
 # they are, and the HLSL entry points cross-compiled at build time.
 file(GLOB PPOM_SHADER_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.h ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.h ${CMAKE_CURRENT_SOURCE_DIR}/frame/*.h
   ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.frag)
-file(GLOB PPOM_HLSL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hlsl/*.hlsl ${CMAKE_CURRENT_SOURCE_DIR}/hlsl/*.hlsli)
+list(APPEND PPOM_SHADER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ppom_variants.txt)
+file(GLOB PPOM_HLSL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hlsl/*.hlsl)
 set(PPOM_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 set(PPOM_SHADER_SOURCES ${PPOM_SHADER_SOURCES} CACHE INTERNAL "GLSL and core files embedded by the GL backend")
 set(PPOM_HLSL_SOURCES ${PPOM_HLSL_SOURCES} CACHE INTERNAL "HLSL files cross-compiled by the GL backend's build")

@@ -13,7 +13,8 @@ set_tests_properties(cook_pipeline PROPERTIES LABELS cooker)
 
 # Rendering through the OpenGL backend on llvmpipe (EGL surfaceless): needs no display.
 add_executable(ppom_render_tests test_render.cpp test_core_gpu_agreement.cpp)
-target_include_directories(ppom_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The CPU tracer (cpu_trace.h) fills the frame block as the renderer does: runtime/src/frame_block.h.
+target_include_directories(ppom_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/src)
 target_link_libraries(ppom_render_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
 
@@ -49,7 +50,7 @@ set_tests_properties(find_package_consumer PROPERTIES LABELS runtime)
 
 # Accuracy against the ground truth (micro-tessellated displaced surface).
 add_executable(ppom_accuracy_tests test_accuracy.cpp)
-target_include_directories(ppom_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ppom_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/src)
 target_link_libraries(ppom_accuracy_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen ppom_micromesh ppom_compare
   GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS accuracy)

@@ -160,14 +160,14 @@ TEST(Accuracy, CameraInsideTheShellEndToEnd)
     ASSERT_TRUE(loaded.ok) << loaded.error;
     const Primitive& prim = loaded.scene.primitives[0];
     const Material& material = loaded.scene.materials[size_t(prim.material)];
-    test::tCurrentMap = &loaded.scene.heightMaps[size_t(material.heightMap)];
+    test::bindPrimitive(loaded.scene, prim, RenderSettings{});
     // The prism whose centre has the most room between the surface and the prism's top: the
     // camera goes halfway up there.
     float room = -1.0f;
     glm::vec3 eye(0.0f);
     core::PpomPrism around{};
     for (size_t k = 0; k < prim.prismCount(); ++k) {
-        core::PpomPrism q = test::cpuPrism(loaded.scene, prim, k);
+        core::PpomPrism q = core::ppomLoadPrism(uint32_t(k));
         glm::vec3 centre(1.0f / 3.0f);
         float surface = material.heightScale * core::ppomSampleHeight(core::ppomPrismUv(q, centre)) + material.heightOffset;
         if (q.whi - surface > room) {

@@ -8,7 +8,7 @@
 
 #include <ppom/format.h>
 
-#include "../shaders/core/ppom_core.h"
+#include <ppom_core.h>
 #include "sample.h"
 #include "test_util.h"
 

@@ -12,41 +12,19 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <ppom_bindings.h>
+#include <ppom_resources.h>
+
+#include "frame_block.h"
 #include "shader_sources.h"
 
 namespace ppom {
 namespace {
 
-// Binding points shared with shaders/glsl/ppom_frame.glsl and shaders/hlsl/ppom_frame.hlsli.
-enum Binding : GLuint {
-    kFrame = 0,
-    kPositions = 1,
-    kExtrusion = 2,
-    kUvs = 3,
-    kIndices = 4,
-    kPrisms = 5,
-    kBounds = 6,
-    kDiagonals = 7,
-    kCounters = 8,
-    kTriangleList = 9,
-    kNeighbors = 10,
-};
-
-// std140 image of PpomFrame: only mat4 and 16-byte vectors, so the C++ layout matches.
-struct FrameBlock {
-    glm::mat4 model;
-    glm::mat4 viewProj;
-    glm::vec4 cameraObj;
-    glm::vec4 lightObj;
-    glm::vec4 baseColor;
-    glm::vec4 height;      // scale, offset, width, height
-    glm::vec4 uvOffsetRot;
-    glm::vec4 uvScale;
-    glm::ivec4 steps;      // min, max, refine, levels
-    glm::ivec4 switches;   // shadows, ao, ao directions, max-mip skipping
-    glm::vec4 tuning;      // steps per texel, fade distance, softness, horizon samples
-    glm::ivec4 wrap;       // wrapS, wrapT, neighbor traversal hops, unused
-};
+// The frame block as the shaders declare it (shaders/frame/ppom_resources.h): only mat4 and
+// 16-byte vectors, so the C++ struct is the std140 image.
+using FrameBlock = core::PpomFrame;
+static_assert(sizeof(FrameBlock) == 2 * 64 + 10 * 16, "PpomFrame must stay std140-compatible");
 
 GLuint makeBuffer(const void* data, size_t bytes)
 {
@@ -78,8 +56,7 @@ struct GpuPrimitive {
 
 struct GpuHeightMap {
     GLuint texture = 0;
-    int width = 0, height = 0, levels = 0;
-    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+    HeightMapShape shape;
 };
 
 GLenum glWrap(Wrap w)
@@ -90,15 +67,11 @@ GLenum glWrap(Wrap w)
 GpuHeightMap uploadHeightMap(const HeightMap& map)
 {
     GpuHeightMap gpu;
-    gpu.width = int(map.levels[0].width);
-    gpu.height = int(map.levels[0].height);
-    gpu.levels = int(map.levels.size());
-    gpu.wrapS = map.wrapS;
-    gpu.wrapT = map.wrapT;
+    gpu.shape = shapeOf(map);
     glCreateTextures(GL_TEXTURE_2D, 1, &gpu.texture);
-    glTextureStorage2D(gpu.texture, gpu.levels, GL_R16, gpu.width, gpu.height);
+    glTextureStorage2D(gpu.texture, gpu.shape.levels, GL_R16, gpu.shape.width, gpu.shape.height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    for (int k = 0; k < gpu.levels; ++k)
+    for (int k = 0; k < gpu.shape.levels; ++k)
         glTextureSubImage2D(gpu.texture, k, 0, 0, GLsizei(map.levels[size_t(k)].width), GLsizei(map.levels[size_t(k)].height),
                             GL_RED, GL_UNSIGNED_SHORT, map.levels[size_t(k)].texels.data());
     // Level 0 is sampled bilinearly (textureLod 0 takes the magnification filter); levels >= 1
@@ -107,14 +80,14 @@ GpuHeightMap uploadHeightMap(const HeightMap& map)
     glTextureParameteri(gpu.texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_S, GLint(glWrap(map.wrapS)));
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_T, GLint(glWrap(map.wrapT)));
-    glTextureParameteri(gpu.texture, GL_TEXTURE_MAX_LEVEL, gpu.levels - 1);
+    glTextureParameteri(gpu.texture, GL_TEXTURE_MAX_LEVEL, gpu.shape.levels - 1);
     return gpu;
 }
 
-GLuint compileStage(GLenum stage, const std::string& source, std::string& error)
+GLuint compileStage(GLenum stage, const ResolvedShader& source, std::string& error)
 {
     GLuint shader = glCreateShader(stage);
-    const char* text = source.c_str();
+    const char* text = source.text.c_str();
     glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
     GLint ok = 0;
@@ -122,14 +95,14 @@ GLuint compileStage(GLenum stage, const std::string& source, std::string& error)
     if (!ok) {
         char log[4096] = {};
         glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-        error = std::string("shader compile failed: ") + log;
+        error = "shader compile failed: " + describeShaderLog(log, source);
         glDeleteShader(shader);
         return 0;
     }
     return shader;
 }
 
-GLuint linkProgram(const std::string& vertex, const std::string& fragment, std::string& error)
+GLuint linkProgram(const ResolvedShader& vertex, const ResolvedShader& fragment, std::string& error)
 {
     GLuint vs = compileStage(GL_VERTEX_SHADER, vertex, error);
     if (!vs) return 0;
@@ -160,8 +133,11 @@ class GlRendererImpl final : public GlRenderer {
 public:
     bool init(const CookedScene& scene, std::string& error)
     {
-        if (!epoxy_has_gl_extension("GL_ARB_shader_storage_buffer_object") && epoxy_gl_version() < 45) {
-            error = "OpenGL 4.5 is required";
+        // Direct state access, storage buffers and the rest are called unconditionally: 4.5 itself,
+        // not a 4.3 context with the storage-buffer extension.
+        if (epoxy_gl_version() < 45) {
+            error = "OpenGL 4.5 is required (this context: " + std::to_string(epoxy_gl_version() / 10) + "." +
+                    std::to_string(epoxy_gl_version() % 10) + ")";
             return false;
         }
         materials_ = scene.materials;
@@ -173,7 +149,7 @@ public:
         for (const Primitive& p : scene.primitives) primitives_.push_back(upload(p));
         glCreateBuffers(1, &frame_);
         glNamedBufferStorage(frame_, sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
-        const uint32_t zeros[4] = {0, 0, 0, 0};
+        const uint32_t zeros[PPOM_COUNTER_SLOTS] = {};
         counters_ = makeBuffer(zeros, sizeof zeros);
         glCreateVertexArrays(1, &vao_);
         glCreateQueries(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, 1, &fragmentQuery_);
@@ -200,27 +176,9 @@ public:
     bool render(const Camera& camera, const DirectionalLight& light, const RenderSettings& settings, int width, int height,
                 FrameStats* stats, std::string& error) override
     {
-        GLuint prismProgram = 0, insideProgram = 0, baseProgram = 0;
-        if (settings.method == Method::Ppom &&
-            !(prismProgram = program("prism", settings.showHull ? "PPOM_SHOW_HULL" : "", settings.shaders, error)))
-            return false;
-        if (!(baseProgram = program("base", settings.method == Method::Pom ? "USE_POM" : "", settings.shaders, error))) return false;
-
-        glViewport(0, 0, width, height);
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        glClearDepth(1.0);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-        glFrontFace(GL_CCW);
-        glBindVertexArray(vao_);
-        const uint32_t zeros[4] = {0, 0, 0, 0};
-        glNamedBufferSubData(counters_, 0, sizeof zeros, zeros);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounters, counters_);
-        glBindBufferBase(GL_UNIFORM_BUFFER, kFrame, frame_);
-
+        Programs programs;
+        if (!buildPrograms(settings, programs, error)) return false;
+        beginFrame(width, height);
         glm::mat4 view = glm::lookAt(glm::make_vec3(camera.eye), glm::make_vec3(camera.target), glm::make_vec3(camera.up));
         glm::mat4 proj = glm::perspective(glm::radians(camera.fovYDegrees), float(width) / float(height), camera.nearPlane,
                                           camera.farPlane);
@@ -232,48 +190,13 @@ public:
         for (const GpuPrimitive& p : primitives_) {
             setFrame(p, proj * view, camera, light, settings);
             bindPrimitive(p);
-            bool prismPass = settings.method == Method::Ppom && p.prismCount > 0;
-            if (prismPass) {
-                glUseProgram(prismProgram);
-                glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
-                frame.prismsDrawn += uint64_t(p.prismCount);
-                frame.trianglesDrawn += uint64_t(p.prismCount) * 8;
-            }
-            // The camera in the shell: the back faces, for the prism around the camera.
-            if (prismPass && !settings.showHull && cameraInShellBox(p, camera)) {
-                if (!insideProgram && !(insideProgram = program("prism", "PPOM_INSIDE_PASS", settings.shaders, error)))
-                    return false;
-                glUseProgram(insideProgram);
-                glCullFace(GL_FRONT);
-                glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
-                glCullFace(GL_BACK);
-                frame.insidePasses += 1;
-            }
-            // Base pass: every triangle, or for the prism method those without a prism.
-            GLuint list = prismPass ? p.flatTriangles : p.allTriangles;
-            GLsizei count = prismPass ? p.flatCount : p.triangleCount;
-            if (count > 0) {
-                glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTriangleList, list);
-                glUseProgram(baseProgram);
-                glDrawArrays(GL_TRIANGLES, 0, count * 3);
-                frame.trianglesDrawn += uint64_t(count);
-            }
+            if (!drawPrimitive(p, camera, settings, programs, frame, error)) return false;
         }
         glEndQuery(GL_TIME_ELAPSED);
         glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
         glFinish();
         frame.wallMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        GLuint64 invocations = 0, nanoseconds = 0;
-        glGetQueryObjectui64v(fragmentQuery_, GL_QUERY_RESULT, &invocations);
-        glGetQueryObjectui64v(timeQuery_, GL_QUERY_RESULT, &nanoseconds);
-        uint32_t counters[4] = {};
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        glGetNamedBufferSubData(counters_, 0, sizeof counters, counters);
-        frame.pipelineFragmentInvocations = invocations;
-        frame.fragmentInvocations = counters[2];
-        frame.gpuMilliseconds = double(nanoseconds) * 1e-6;
-        frame.marchSteps = counters[0];
-        frame.shadedFragments = counters[1];
+        readCounters(frame);
         if (stats) *stats = frame;
         glUseProgram(0);
         glBindVertexArray(0);
@@ -281,6 +204,84 @@ public:
     }
 
 private:
+    // The programs of one frame; the inside pass is built only when a camera is in a shell.
+    struct Programs {
+        GLuint prism = 0, inside = 0, base = 0;
+    };
+
+    bool buildPrograms(const RenderSettings& s, Programs& out, std::string& error)
+    {
+        if (s.method == Method::Ppom && !(out.prism = program({"prism", s.showHull ? "PPOM_USE_HULL_VIEW" : "", s.counters}, s.shaders, error)))
+            return false;
+        out.base = program({"base", s.method == Method::Pom ? "PPOM_USE_CLASSIC_POM" : "", s.counters}, s.shaders, error);
+        return out.base != 0;
+    }
+
+    void beginFrame(int width, int height)
+    {
+        glViewport(0, 0, width, height);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+        glBindVertexArray(vao_);
+        const uint32_t zeros[PPOM_COUNTER_SLOTS] = {};
+        glNamedBufferSubData(counters_, 0, sizeof zeros, zeros);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_COUNTERS, counters_);
+        glBindBufferBase(GL_UNIFORM_BUFFER, PPOM_BINDING_FRAME, frame_);
+    }
+
+    // The prism hulls (and, for a camera in the shell, their back faces), then the base
+    // triangles: every triangle for the baselines, those without a prism for prism POM.
+    bool drawPrimitive(const GpuPrimitive& p, const Camera& camera, const RenderSettings& s, Programs& programs,
+                       FrameStats& frame, std::string& error)
+    {
+        bool prismPass = s.method == Method::Ppom && p.prismCount > 0;
+        if (prismPass) {
+            glUseProgram(programs.prism);
+            glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
+            frame.prismsDrawn += uint64_t(p.prismCount);
+            frame.trianglesDrawn += uint64_t(p.prismCount) * 8;
+        }
+        if (prismPass && !s.showHull && cameraInShellBox(p, camera)) {
+            if (!programs.inside && !(programs.inside = program({"prism", "PPOM_USE_INSIDE_PASS", s.counters}, s.shaders, error)))
+                return false;
+            glUseProgram(programs.inside);
+            glCullFace(GL_FRONT);
+            glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
+            glCullFace(GL_BACK);
+            frame.insidePasses += 1;
+        }
+        GLuint list = prismPass ? p.flatTriangles : p.allTriangles;
+        GLsizei count = prismPass ? p.flatCount : p.triangleCount;
+        if (count > 0) {
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_TRIANGLE_LIST, list);
+            glUseProgram(programs.base);
+            glDrawArrays(GL_TRIANGLES, 0, count * 3);
+            frame.trianglesDrawn += uint64_t(count);
+        }
+        return true;
+    }
+
+    void readCounters(FrameStats& frame)
+    {
+        GLuint64 invocations = 0, nanoseconds = 0;
+        glGetQueryObjectui64v(fragmentQuery_, GL_QUERY_RESULT, &invocations);
+        glGetQueryObjectui64v(timeQuery_, GL_QUERY_RESULT, &nanoseconds);
+        uint32_t counters[PPOM_COUNTER_SLOTS] = {};
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        glGetNamedBufferSubData(counters_, 0, sizeof counters, counters);
+        frame.pipelineFragmentInvocations = invocations;
+        frame.gpuMilliseconds = double(nanoseconds) * 1e-6;
+        frame.fragmentInvocations = counters[PPOM_COUNTER_FRAGMENT_INVOCATIONS];
+        frame.marchSteps = counters[PPOM_COUNTER_MARCH_STEPS];
+        frame.shadedFragments = counters[PPOM_COUNTER_SHADED_FRAGMENTS];
+    }
+
     GpuPrimitive upload(const Primitive& p)
     {
         GpuPrimitive g;
@@ -341,56 +342,45 @@ private:
 
     void bindPrimitive(const GpuPrimitive& p)
     {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPositions, p.positions);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kExtrusion, p.extrusion);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kUvs, p.uvs);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndices, p.indices);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPrisms, p.prisms);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBounds, p.bounds);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDiagonals, p.diagonals);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kNeighbors, p.neighbors);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_POSITIONS, p.positions);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_EXTRUSION, p.extrusion);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_UVS, p.uvs);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_INDICES, p.indices);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_PRISMS, p.prisms);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_BOUNDS, p.bounds);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_DIAGONALS, p.diagonals);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_NEIGHBORS, p.neighbors);
     }
 
     void setFrame(const GpuPrimitive& p, const glm::mat4& viewProj, const Camera& camera, const DirectionalLight& light,
                   const RenderSettings& s)
     {
-        FrameBlock f{};
-        f.model = p.model;
-        f.viewProj = viewProj;
-        glm::mat4 inverse = glm::inverse(p.model);
-        f.cameraObj = inverse * glm::vec4(glm::make_vec3(camera.eye), 1.0f);
-        glm::vec3 l = glm::normalize(glm::mat3(glm::transpose(p.model)) * glm::normalize(glm::make_vec3(light.towardLight)));
-        f.lightObj = glm::vec4(l, 0.0f);
-        const Material* m = p.material >= 0 ? &materials_[size_t(p.material)] : nullptr;
-        f.baseColor = m ? glm::make_vec4(m->baseColor) : glm::vec4(1.0f);
-        const GpuHeightMap* map = m && m->heightMap >= 0 ? &maps_[size_t(m->heightMap)] : nullptr;
-        GLuint texture = map ? map->texture : flatTexture_;
-        glBindTextureUnit(0, texture);
-        if (map) {
-            f.height = {m->heightScale, m->heightOffset, float(map->width), float(map->height)};
-            f.uvOffsetRot = {m->uvTransform.offset[0], m->uvTransform.offset[1], m->uvTransform.rotation, 0.0f};
-            f.uvScale = {m->uvTransform.scale[0], m->uvTransform.scale[1], 0.0f, 0.0f};
-            f.wrap = {int(map->wrapS), int(map->wrapT), s.neighborTraversal, 0};
-        } else {
-            f.height = {0.0f, 0.0f, 1.0f, 1.0f};
-            f.uvScale = {1.0f, 1.0f, 0.0f, 0.0f};
-        }
-        f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
-        f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, s.maxMipSkipping};
-        f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
+        FrameInputs in;
+        in.model = p.model;
+        in.viewProj = viewProj;
+        in.eye = glm::make_vec3(camera.eye);
+        in.towardLight = glm::make_vec3(light.towardLight);
+        in.material = p.material >= 0 ? &materials_[size_t(p.material)] : nullptr;
+        int mapIndex = in.material ? in.material->heightMap : -1;
+        in.map = mapIndex >= 0 ? &maps_[size_t(mapIndex)].shape : nullptr;
+        in.settings = &s;
+        FrameBlock f = makeFrameBlock(in);
+        glBindTextureUnit(PPOM_BINDING_HEIGHT_MAP, mapIndex >= 0 ? maps_[size_t(mapIndex)].texture : flatTexture_);
         glNamedBufferSubData(frame_, 0, sizeof f, &f);
     }
 
-    GLuint program(const std::string& name, const std::string& define, ShaderSource source, std::string& error)
+    GLuint program(const ShaderVariant& variant, ShaderSource source, std::string& error)
     {
-        std::string key = name + "|" + define + "|" + (source == ShaderSource::Hlsl ? "hlsl" : "glsl");
+        bool hlsl = source == ShaderSource::Hlsl;
+        std::string key = variant.program + "|" + variant.feature + "|" + (variant.counters ? "counters" : "") + "|" +
+                          (hlsl ? "hlsl" : "glsl");
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
-        std::string vs, fs;
-        if (!shaderProgramSources(name, define, source == ShaderSource::Hlsl, vs, fs, error)) return 0;
+        ResolvedShader vs, fs;
+        if (!shaderProgramSources(variant, hlsl, vs, fs, error)) return 0;
         GLuint program = linkProgram(vs, fs, error);
         if (!program) {
-            error = name + (define.empty() ? "" : " (" + define + ")") + ": " + error;
+            error = variant.program + (variant.feature.empty() ? "" : " (" + variant.feature + ")") + ": " + error;
             return 0;
         }
         programs_[key] = program;

@@ -1,8 +1,8 @@
 // shader_sources.cpp - see shader_sources.h.
 #include "shader_sources.h"
 
+#include <regex>
 #include <sstream>
-#include <vector>
 
 namespace ppom {
 namespace {
@@ -31,72 +31,141 @@ std::string normalise(const std::string& path)
     return out;
 }
 
-bool expand(const std::string& path, std::string& out, int depth, std::string& error)
+std::string trimmed(const std::string& line)
+{
+    size_t first = line.find_first_not_of(" \t");
+    return first == std::string::npos ? "" : line.substr(first);
+}
+
+std::string lineDirective(int nextLine, size_t file) { return "#line " + std::to_string(nextLine) + " " + std::to_string(file) + "\n"; }
+
+struct Expansion {
+    ResolvedShader& out;
+    const std::vector<std::string>& defines;
+    std::string& error;
+};
+
+bool expand(const std::string& path, Expansion& x, int depth)
 {
     const auto& files = embeddedShaderFiles();
     auto it = files.find(path);
     if (it == files.end()) {
-        error = "shader file " + path + " is not in the build";
+        x.error = "shader file " + path + " is not in the build";
         return false;
     }
     if (depth > 16) {
-        error = "shader includes nest too deep at " + path;
+        x.error = "shader includes nest too deep at " + path;
         return false;
     }
+    size_t number = x.out.files.size();
+    x.out.files.push_back(path);
+    // #line may not precede #version: the entry file announces itself after it.
+    if (depth > 0) x.out.text += lineDirective(1, number);
     std::stringstream in(it->second);
     std::string line;
-    while (std::getline(in, line)) {
-        size_t first = line.find_first_not_of(" \t");
-        std::string trimmed = first == std::string::npos ? "" : line.substr(first);
-        if (trimmed.rfind("#extension GL_GOOGLE_include_directive", 0) == 0) continue;
-        // #include <...> appears only in the core's C++ branch, which GLSL skips: left as is.
-        if (trimmed.rfind("#include", 0) == 0 && trimmed.find('"') != std::string::npos) {
-            size_t open = trimmed.find('"'), close = trimmed.rfind('"');
-            if (open == std::string::npos || close <= open) {
-                error = path + ": malformed #include";
-                return false;
-            }
-            if (!expand(normalise(directoryOf(path) + trimmed.substr(open + 1, close - open - 1)), out, depth + 1, error))
-                return false;
+    for (int lineNumber = 1; std::getline(in, line); ++lineNumber) {
+        std::string t = trimmed(line);
+        if (t.rfind("#extension GL_GOOGLE_include_directive", 0) == 0) {
+            x.out.text += "\n";  // keeps the line count
             continue;
         }
-        out += line + "\n";
+        // #include <...> appears only in C++ branches, which GLSL skips: left as is.
+        if (t.rfind("#include", 0) == 0 && t.find('"') != std::string::npos) {
+            size_t open = t.find('"'), close = t.rfind('"');
+            if (close <= open) {
+                x.error = path + ":" + std::to_string(lineNumber) + ": malformed #include";
+                return false;
+            }
+            if (!expand(normalise(directoryOf(path) + t.substr(open + 1, close - open - 1)), x, depth + 1)) return false;
+            x.out.text += lineDirective(lineNumber + 1, number);
+            continue;
+        }
+        x.out.text += line + "\n";
+        if (depth == 0 && t.rfind("#version", 0) == 0) {
+            for (const std::string& d : x.defines) x.out.text += "#define " + d + " 1\n";
+            x.out.text += lineDirective(lineNumber + 1, number);
+        }
     }
     return true;
+}
+
+// "<program>.<stage>[.<feature>][.PPOM_USE_COUNTERS].glsl", as cmake/PpomShaderVariants.cmake.
+std::string crossCompiledFile(const ShaderVariant& v, const char* stage)
+{
+    return "hlsl-glsl/" + v.program + "." + stage + (v.feature.empty() ? "" : "." + v.feature) +
+           (v.counters ? ".PPOM_USE_COUNTERS" : "") + ".glsl";
+}
+
+bool isListed(const ShaderVariant& v)
+{
+    for (const ShaderVariant& listed : listedShaderVariants())
+        if (listed.program == v.program && listed.feature == v.feature) return true;
+    return false;
 }
 
 }  // namespace
 
-bool resolveShader(const std::string& path, const std::string& define, std::string& out, std::string& error)
+std::vector<ShaderVariant> listedShaderVariants()
 {
-    std::string body;
-    if (!expand(path, body, 0, error)) return false;
-    size_t version = body.find("#version");
-    size_t lineEnd = version == std::string::npos ? std::string::npos : body.find('\n', version);
-    if (lineEnd == std::string::npos) {
+    std::vector<ShaderVariant> variants;
+    auto it = embeddedShaderFiles().find("ppom_variants.txt");
+    if (it == embeddedShaderFiles().end()) return variants;
+    std::stringstream in(it->second);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::stringstream fields(line);
+        ShaderVariant v;
+        fields >> v.program >> v.feature;
+        if (v.feature == "-") v.feature.clear();
+        if (!v.program.empty()) variants.push_back(v);
+    }
+    return variants;
+}
+
+bool resolveShader(const std::string& path, const std::vector<std::string>& defines, ResolvedShader& out, std::string& error)
+{
+    out = ResolvedShader{};
+    Expansion x{out, defines, error};
+    if (!expand(path, x, 0)) return false;
+    if (out.text.find("#version") == std::string::npos) {
         error = path + ": no #version line";
         return false;
     }
-    out = body.substr(0, lineEnd + 1) + (define.empty() ? "" : "#define " + define + " 1\n") + body.substr(lineEnd + 1);
     return true;
 }
 
-bool shaderProgramSources(const std::string& name, const std::string& define, bool hlsl, std::string& vertex,
-                          std::string& fragment, std::string& error)
+bool shaderProgramSources(const ShaderVariant& variant, bool hlsl, ResolvedShader& vertex, ResolvedShader& fragment,
+                          std::string& error)
 {
-    if (hlsl) {
-        // Cross-compiled ahead of time, one file per variant (defines are baked in).
-        std::string suffix = define == "USE_POM" ? "_pom" : define == "PPOM_INSIDE_PASS" ? "_inside" : "";
-        if (!define.empty() && suffix.empty()) {
-            error = "no HLSL build of the " + define + " variant";
-            return false;
-        }
-        std::string vertexVariant = name + (define == "PPOM_INSIDE_PASS" ? suffix : "");
-        return resolveShader("hlsl-glsl/" + vertexVariant + ".vert.glsl", "", vertex, error) &&
-               resolveShader("hlsl-glsl/" + name + suffix + ".frag.glsl", "", fragment, error);
+    if (!isListed(variant)) {
+        error = "shader variant " + variant.program + (variant.feature.empty() ? "" : " " + variant.feature) +
+                " is not in shaders/ppom_variants.txt";
+        return false;
     }
-    return resolveShader("glsl/" + name + ".vert", define, vertex, error) &&
-           resolveShader("glsl/" + name + ".frag", define, fragment, error);
+    if (hlsl)  // cross-compiled ahead of time, the switches baked in
+        return resolveShader(crossCompiledFile(variant, "vert"), {}, vertex, error) &&
+               resolveShader(crossCompiledFile(variant, "frag"), {}, fragment, error);
+    std::vector<std::string> defines;
+    if (!variant.feature.empty()) defines.push_back(variant.feature);
+    if (variant.counters) defines.push_back("PPOM_USE_COUNTERS");
+    return resolveShader("glsl/" + variant.program + ".vert", defines, vertex, error) &&
+           resolveShader("glsl/" + variant.program + ".frag", defines, fragment, error);
+}
+
+std::string describeShaderLog(const std::string& log, const ResolvedShader& shader)
+{
+    static const std::regex location(R"((^|\n)(\d+):(\d+)\()");
+    std::string out;
+    auto begin = std::sregex_iterator(log.begin(), log.end(), location);
+    size_t copied = 0;
+    for (auto m = begin; m != std::sregex_iterator(); ++m) {
+        size_t number = std::stoul((*m)[2].str());
+        if (number >= shader.files.size()) continue;
+        out += log.substr(copied, size_t(m->position(2)) - copied) + shader.files[number] + ":" + (*m)[3].str() + "(";
+        copied = size_t(m->position(0) + m->length(0));
+    }
+    return out + log.substr(copied);
 }
 
 }  // namespace ppom

@@ -1,8 +1,6 @@
-// base.vert.hlsl - HLSL twin of ../glsl/base.vert: the base mesh, for the plain and classic-POM
-// baselines.
+// base.vert.hlsl - the base mesh by vertex pulling, for the baselines (../frame/ppom_hull.h).
 #define PPOM_HLSL 1
-#include "../core/ppom_core.h"
-#include "ppom_frame.hlsli"
+#include "../frame/ppom_hull.h"
 
 struct BaseVaryings {
     float4 position : SV_Position;
@@ -11,19 +9,10 @@ struct BaseVaryings {
     [[vk::location(2)]] float3 vBary : TEXCOORD2;
 };
 
-// Vertex pulling: SV_VertexID / 3 picks an entry of the triangle list (every triangle for the
-// baselines, the triangles without a prism for the prism pass), so the fragment shader can
-// rebuild the triangle's frame.
 BaseVaryings main(int vertexId : SV_VertexID)
 {
-    uint tri = bTriangleList[uint(vertexId) / 3u];
-    int corner = vertexId % 3;
-    uint vtx = bIndices[tri * 3u + uint(corner)];
-    float3 pos = ppomFetch3(vtx * 3u, false);
     BaseVaryings o;
-    o.vObj = pos;
-    o.vTriangle = tri;
-    o.vBary = float3(corner == 0 ? 1.0f : 0.0f, corner == 1 ? 1.0f : 0.0f, corner == 2 ? 1.0f : 0.0f);
-    o.position = ppomClipOf(pos);
+    o.vObj = ppomBaseVertex(vertexId, o.vTriangle, o.vBary);
+    o.position = ppomClipOf(o.vObj);
     return o;
 }

@@ -38,7 +38,7 @@
 #ifdef PPOM_NUMERICS_CORE_HEADER
 #include PPOM_NUMERICS_CORE_HEADER
 #else
-#include "../../shaders/core/ppom_core.h"
+#include <ppom_core.h>
 #endif
 #undef ppom
 

@@ -59,7 +59,7 @@ endfunction()
 # library, for programs that hold both variants (the report).
 function(ppom_numerics_core_object name variant api ns)
   add_library(${name} OBJECT ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/core_variant.cpp)
-  target_link_libraries(${name} PRIVATE glm::glm ppom_warnings)
+  target_link_libraries(${name} PRIVATE ppom::core ppom_warnings)
   ppom_numerics_flags(${name} ${variant})
   target_compile_definitions(${name} PRIVATE PPOM_NUMERICS_API=${api} PPOM_NUMERICS_CORE_NS=${ns})
 endfunction()

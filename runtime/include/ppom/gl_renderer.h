@@ -32,6 +32,7 @@ struct RenderSettings {
     int neighborTraversal = 0;    // prisms a ray may follow through slabs within one fragment (0: off)
     ShaderSource shaders = ShaderSource::Glsl;
     bool showHull = false;        // debug (Ppom): draw the rasterized prism hulls flat, no ray casting
+    bool counters = true;         // shader statistics (FrameStats' counted fields); off for timings
 };
 
 struct Camera {
@@ -49,7 +50,8 @@ struct DirectionalLight {
 
 // Deterministic counters of one frame.
 struct FrameStats {
-    uint64_t fragmentInvocations = 0;  // fragment shader invocations, counted by the shaders
+    // Counted by the shaders where RenderSettings::counters is on, else 0.
+    uint64_t fragmentInvocations = 0;  // fragment shader invocations
     uint64_t pipelineFragmentInvocations = 0;  // GL_FRAGMENT_SHADER_INVOCATIONS_ARB (0 on llvmpipe)
     uint64_t marchSteps = 0;           // height samples taken by the march, all fragments
     uint64_t shadedFragments = 0;      // fragments that hit the surface and were shaded

@@ -1,0 +1,36 @@
+// frame_block.h - the shaders' frame block (shaders/frame/ppom_resources.h) filled for one
+// primitive: the GL renderer uploads it, the CPU tracer of the tests binds it, so both run the
+// frame layer on the same values.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <ppom/gl_renderer.h>
+#include <ppom_resources.h>
+
+namespace ppom {
+
+// What the frame block needs of a height map (not its texels).
+struct HeightMapShape {
+    int width = 1, height = 1, levels = 1;
+    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+};
+
+inline HeightMapShape shapeOf(const HeightMap& map)
+{
+    return {int(map.levels[0].width), int(map.levels[0].height), int(map.levels.size()), map.wrapS, map.wrapT};
+}
+
+// What the frame block is made of. `map` may be null (no height map: flat, no relief).
+struct FrameInputs {
+    glm::mat4 model{1.0f};
+    glm::mat4 viewProj{1.0f};
+    glm::vec3 eye{0.0f};           // world space
+    glm::vec3 towardLight{0.0f, 1.0f, 0.0f};  // world space, any length
+    const Material* material = nullptr;
+    const HeightMapShape* map = nullptr;
+    const RenderSettings* settings = nullptr;  // required
+};
+
+core::PpomFrame makeFrameBlock(const FrameInputs& in);
+
+}  // namespace ppom

@@ -1,0 +1,113 @@
+// ppom_cpu.h - the shader resources on the CPU (C++ only, included by ppom_lang.h): read-only
+// arrays, atomic counters and a mipmapped R16 texture with OpenGL's sampling rules, so the frame
+// layer (../frame/) runs unchanged in C++ over the caller's data.
+#ifndef PPOM_CPU_H
+#define PPOM_CPU_H
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace ppom::core {
+
+// A storage buffer: reads past the end throw, where a GPU would read zeros or garbage, so a test
+// that indexes out of range fails instead of passing on a silent wrong value.
+template <typename T>
+struct CpuBuffer {
+    const T* data = nullptr;
+    size_t size = 0;
+
+    T operator[](uint i) const
+    {
+        if (size_t(i) >= size) throw std::out_of_range("shader buffer read at " + std::to_string(i) + " of " + std::to_string(size));
+        return data[i];
+    }
+};
+
+template <typename Vector>
+CpuBuffer<typename Vector::value_type> cpuBufferOf(const Vector& v)
+{
+    return {v.data(), v.size()};
+}
+
+struct CpuCounters {
+    static constexpr int kSlots = 4;
+    std::atomic<uint64_t> value[kSlots] = {};
+
+    void add(int slot, uint n) { value[slot] += n; }
+    void reset()
+    {
+        for (auto& v : value) v = 0;
+    }
+};
+
+// One level of an R16_UNORM texture, row-major, first row = t 0.
+struct CpuTextureLevel {
+    int width = 0, height = 0;
+    const uint16_t* texels = nullptr;
+};
+
+// Wrap modes as the frame block encodes them: 0 repeat, 1 clamp to edge, 2 mirrored repeat.
+struct CpuTexture {
+    static constexpr int kMaxLevels = 16;
+    CpuTextureLevel level[kMaxLevels];
+    int levels = 0;
+    int wrapS = 0, wrapT = 0;
+};
+
+inline int cpuWrapTexel(int i, int n, int mode)
+{
+    if (mode == 1) return std::clamp(i, 0, n - 1);
+    if (mode == 2) {
+        int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return m < n ? m : 2 * n - 1 - m;
+    }
+    return ((i % n) + n) % n;
+}
+
+inline const CpuTextureLevel& cpuLevel(const CpuTexture& t, int level)
+{
+    if (level < 0 || level >= t.levels) throw std::out_of_range("texture level " + std::to_string(level));
+    return t.level[level];
+}
+
+// texelFetch: no wrapping (GL leaves out-of-range fetches undefined; here they throw).
+inline vec4 cpuTexelFetch(const CpuTexture& t, ivec2 texel, int level)
+{
+    const CpuTextureLevel& l = cpuLevel(t, level);
+    if (texel.x < 0 || texel.y < 0 || texel.x >= l.width || texel.y >= l.height)
+        throw std::out_of_range("texel fetch outside level " + std::to_string(level));
+    return vec4(float(l.texels[size_t(texel.y) * size_t(l.width) + size_t(texel.x)]) / 65535.0f, 0.0f, 0.0f, 1.0f);
+}
+
+inline float cpuWrappedTexel(const CpuTexture& t, const CpuTextureLevel& l, int x, int y)
+{
+    x = cpuWrapTexel(x, l.width, t.wrapS);
+    y = cpuWrapTexel(y, l.height, t.wrapT);
+    return float(l.texels[size_t(y) * size_t(l.width) + size_t(x)]) / 65535.0f;
+}
+
+// textureLod with GL_LINEAR magnification and GL_LINEAR_MIPMAP_NEAREST minification: bilinear
+// within the nearest level, texel centres at +1/2, the texture's wrap modes.
+inline vec4 cpuSampleLod(const CpuTexture& t, vec2 uv, float lod)
+{
+    const CpuTextureLevel& l = cpuLevel(t, std::clamp(int(std::floor(lod + 0.5f)), 0, t.levels - 1));
+    float x = uv.x * float(l.width) - 0.5f, y = uv.y * float(l.height) - 0.5f;
+    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    float ax = x - float(x0), ay = y - float(y0);
+    float h = (1 - ay) * ((1 - ax) * cpuWrappedTexel(t, l, x0, y0) + ax * cpuWrappedTexel(t, l, x0 + 1, y0)) +
+              ay * ((1 - ax) * cpuWrappedTexel(t, l, x0, y0 + 1) + ax * cpuWrappedTexel(t, l, x0 + 1, y0 + 1));
+    return vec4(h, 0.0f, 0.0f, 1.0f);
+}
+
+inline ivec2 cpuTextureSize(const CpuTexture& t, int level)
+{
+    const CpuTextureLevel& l = cpuLevel(t, level);
+    return ivec2(l.width, l.height);
+}
+
+}  // namespace ppom::core
+
+#endif

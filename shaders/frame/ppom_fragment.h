@@ -1,0 +1,163 @@
+// ppom_fragment.h - what the fragment stages compute, written once: prism POM (the view ray
+// through the rasterized prism, its neighbours on demand, the march, the hit's depth and shade)
+// and the base-mesh baselines (plain, and classic POM under PPOM_USE_CLASSIC_POM).
+//
+// Switches (ppom_variants.txt): PPOM_USE_INSIDE_PASS, PPOM_USE_HULL_VIEW, PPOM_USE_CLASSIC_POM,
+// PPOM_USE_COUNTERS.
+#ifndef PPOM_FRAGMENT_H
+#define PPOM_FRAGMENT_H
+
+#include "ppom_frame.h"
+
+PPOM_CORE_BEGIN
+
+// A fragment's result; `covered` false means discard.
+struct PpomFragment {
+    bool covered;
+    vec4 color;
+    float depth;  // window-space depth in [0, 1]
+};
+
+// The ray's segment through one prism, and the march along it.
+struct PpomTrace {
+    bool inside;     // the ray crosses the prism
+    PpomPrism prism;
+    PpomPoint entry;
+    PpomPoint exit;
+    float s;         // hit parameter along entry -> exit; < 0: no hit in this prism
+};
+
+PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, PPOM_INOUT(int) steps)
+{
+    PpomTrace r;
+    r.prism = ppomLoadPrism(prism);
+    r.s = -1.0f;
+    r.inside = ppomPrismSegment(r.prism, o, d, r.entry, r.exit);
+    if (!r.inside) return r;
+    r.s = ppomMarch(ppomPrismUv(r.prism, r.entry.bary), r.entry.w, ppomPrismUv(r.prism, r.exit.bary), r.exit.w, m, steps);
+    // Entering through a slab already below the surface: across a shared edge the surface was hit
+    // before (in the neighbour), but across a boundary (or towards a flat triangle) there is no
+    // surface at all: the shell has no walls there.
+    if (r.s == 0.0f && r.entry.face >= 2 && ppomNeighbor(prism, r.entry.face - 2) >= PPOM_NEIGHBOR_SENTINELS) r.s = -1.0f;
+    return r;
+}
+
+// The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
+PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarchParams m, PPOM_INOUT(int) steps)
+{
+    uint current = hullPrism;
+    PpomTrace r = ppomTraceOne(current, o, d, m, steps);
+    // The rasterizer and the exact ray test round differently at shared edges (most at grazing
+    // angles): a ray that misses its own prism entirely belongs to a neighbour.
+    for (int k = 0; k < 3 && !r.inside; ++k) {
+        uint link = ppomNeighbor(hullPrism, k);
+        if (link < PPOM_NEIGHBOR_SENTINELS) {
+            current = link >> 2;
+            r = ppomTraceOne(current, o, d, m, steps);
+        }
+    }
+    // Optional traversal: follow the ray out through a slab into the neighbour, up to N prisms.
+    for (int hop = 0; r.inside && r.s < 0.0f && hop < ppomFrame.wrap.z && r.exit.face >= 2; ++hop) {
+        uint link = ppomNeighbor(current, r.exit.face - 2);
+        if (link >= PPOM_NEIGHBOR_SENTINELS) break;
+        current = link >> 2;
+        r = ppomTraceOne(current, o, d, m, steps);
+    }
+    return r;
+}
+
+PPOM_INLINE PpomFragment ppomDiscard()
+{
+    PpomFragment f;
+    f.covered = false;
+    f.color = PPOM_VEC4(0.0f);
+    f.depth = 1.0f;
+    return f;
+}
+
+// Prism POM for the hull fragment at object-space point hullObj of prism hullPrism:
+// intersect the view ray with the true prism, march the height field between entry and exit, a
+// miss is discarded (the silhouette), a hit gets its true depth. fragCoord: window position.
+PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fragCoord)
+{
+    PPOM_COUNT(PPOM_COUNTER_FRAGMENT_INVOCATIONS, 1u);
+    PpomFragment f = ppomDiscard();
+#ifdef PPOM_USE_HULL_VIEW
+    f.covered = true;  // debug: the rasterized hull itself, at its own depth
+    f.color = vec4(1.0f, 0.0f, 1.0f, 1.0f);
+    f.depth = fragCoord.z;
+    return f;
+#endif
+    vec3 o = PPOM_XYZ(ppomFrame.cameraObj);
+    vec3 d = normalize(hullObj - o);
+#ifdef PPOM_USE_INSIDE_PASS
+    // The camera is in the shell: the renderer draws the hulls' back faces too, and this pass
+    // shades only the prism around the camera (its front faces lie behind the camera). The prisms
+    // further along the ray are drawn by their front faces in the ordinary pass.
+    vec3 startBary;
+    float startW;
+    if (!ppomPrismParameters(ppomLoadPrism(hullPrism), o, 1e-4f, startBary, startW)) return f;
+#endif
+    PpomMarchParams m = ppomMarchParams(ppomFade(hullObj));
+    int steps = 0;
+    PpomTrace r = ppomTraceFromHull(o, d, hullPrism, m, steps);
+    PPOM_COUNT(PPOM_COUNTER_MARCH_STEPS, uint(steps));
+    if (!r.inside || r.s < 0.0f) return f;
+#ifdef PPOM_USE_INSIDE_PASS
+    // A camera below the surface sees it from behind, which a single-sided material does not show.
+    if (r.s == 0.0f && r.entry.face < 0) return f;
+#endif
+    vec2 uv0 = ppomPrismUv(r.prism, r.entry.bary), uv1 = ppomPrismUv(r.prism, r.exit.bary);
+    vec3 bary = mix(r.entry.bary, r.exit.bary, r.s);
+    float w = mix(r.entry.w, r.exit.w, r.s);
+    vec4 clip = ppomClipOf(ppomPrismPoint(r.prism, bary, w));
+    f.covered = true;
+    f.depth = clamp(0.5f * clip.z / clip.w + 0.5f, 0.0f, 1.0f);
+    PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
+    f.color = ppomShade(r.prism, bary, mix(uv0, uv1, r.s), w, m, ppomPixelRotation(PPOM_XY(fragCoord)));
+    return f;
+}
+
+// Classic parallax occlusion mapping [3]: the ray enters the relief's top at this fragment and
+// leaves its bottom further along the view direction in texture space; the march between them
+// moves the UV and height (no silhouette, the base surface's depth).
+PPOM_INLINE void ppomClassicPom(PpomPrism p, vec3 bary, vec3 pointObj, PpomMarchParams m, PPOM_INOUT(vec2) uv,
+                                PPOM_INOUT(float) h)
+{
+    vec3 gu, gv;
+    ppomUvGradients(p, gu, gv);
+    vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
+    vec3 d = normalize(pointObj - PPOM_XYZ(ppomFrame.cameraObj));
+    float dn = dot(d, n);
+    if (!(dn < -1e-4f)) return;  // grazing or from behind (and NaN): no offset
+    float depth = p.whi - p.wlo;
+    vec3 along = d * (depth / -dn);  // from the top to the bottom of the relief
+    vec2 uvBottom = uv + vec2(dot(along, gu), dot(along, gv));
+    int steps = 0;
+    float s = ppomMarch(uv, p.whi, uvBottom, p.wlo, m, steps);
+    PPOM_COUNT(PPOM_COUNTER_MARCH_STEPS, uint(steps));
+    if (s >= 0.0f) {
+        uv = mix(uv, uvBottom, s);
+        h = mix(p.whi, p.wlo, s);
+    }
+}
+
+// The base-mesh baselines at point pointObj of triangle tri (barycentrics bary): the base colour
+// with the height map's shading normal; classic POM under PPOM_USE_CLASSIC_POM.
+PPOM_INLINE vec4 ppomBaseFragment(vec3 pointObj, uint tri, vec3 bary, vec4 fragCoord)
+{
+    PPOM_COUNT(PPOM_COUNTER_FRAGMENT_INVOCATIONS, 1u);
+    PpomPrism p = ppomLoadBaseTriangle(tri);
+    PpomMarchParams m = ppomMarchParams(ppomFade(pointObj));
+    vec2 uv = ppomPrismUv(p, bary);
+    float h = ppomHeightAt(uv, m);
+#ifdef PPOM_USE_CLASSIC_POM
+    ppomClassicPom(p, bary, pointObj, m, uv, h);
+#endif
+    PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
+    return ppomShade(p, bary, uv, h, m, ppomPixelRotation(PPOM_XY(fragCoord)));
+}
+
+PPOM_CORE_END
+
+#endif

@@ -1,0 +1,172 @@
+// ppom_frame.h - the layer between the math (../core/ppom_core.h) and the entry points, written
+// once for GLSL, HLSL and C++: prism fetch and texel decode, wrap and UV transform, the height
+// callbacks the core reads, the march settings, shading, distance fade.
+//
+// Include order in an entry point: ppom_core.h, then this file (it includes the resources).
+#ifndef PPOM_FRAME_H
+#define PPOM_FRAME_H
+
+#include "../core/ppom_core.h"
+#include "ppom_resources.h"
+
+PPOM_CORE_BEGIN
+
+// Stored texel -> object units: scale * texel / 65535 + offset, as ppom::format::heightOfTexel
+// (runtime/include/ppom/format.h; a test checks that the two agree).
+PPOM_INLINE float ppomHeightOfTexel(float scale, float offset, uint texel) { return scale * float(texel) / 65535.0f + offset; }
+
+// An if, not ?: - HLSL's ?: evaluates both sides, and only the chosen buffer may be read.
+PPOM_INLINE vec3 ppomFetch3(uint base, bool extrusion)
+{
+    if (extrusion) return vec3(bExtrusion[base], bExtrusion[base + 1u], bExtrusion[base + 2u]);
+    return vec3(bPositions[base], bPositions[base + 1u], bPositions[base + 2u]);
+}
+
+// KHR_texture_transform: T * R * S.
+PPOM_INLINE vec2 ppomTransformUv(vec2 uv)
+{
+    vec2 s = uv * PPOM_XY(ppomFrame.uvScale);
+    float c = cos(ppomFrame.uvOffsetRot.z), n = sin(ppomFrame.uvOffsetRot.z);
+    return vec2(c * s.x + n * s.y, -n * s.x + c * s.y) + PPOM_XY(ppomFrame.uvOffsetRot);
+}
+
+// Corner k of triangle `tri` into p (position, extrusion direction, transformed UV).
+PPOM_INLINE void ppomLoadCorner(uint tri, int k, PPOM_INOUT(PpomPrism) p)
+{
+    uint vtx = bIndices[tri * 3u + uint(k)];
+    p.v[k] = ppomFetch3(vtx * 3u, false);
+    p.n[k] = ppomFetch3(vtx * 3u, true);
+    p.t[k] = ppomTransformUv(vec2(bUvs[vtx * 2u], bUvs[vtx * 2u + 1u]));
+}
+
+// Prism `prism` with its height bounds decoded; a negative height scale swaps them.
+PPOM_INLINE PpomPrism ppomLoadPrism(uint prism)
+{
+    PpomPrism p;
+    uint tri = bPrismTriangles[prism];
+    for (int k = 0; k < 3; ++k) ppomLoadCorner(tri, k, p);
+    uint b = bBounds[prism];
+    float w0 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b & 0xFFFFu);
+    float w1 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b >> 16);
+    p.wlo = min(w0, w1);
+    p.whi = max(w0, w1);
+    return p;
+}
+
+// The base triangle as a prism over the material's full height range (classic POM's frame), with
+// directions = the extrusion data (the vertex normals when the primitive has no shell).
+PPOM_INLINE PpomPrism ppomLoadBaseTriangle(uint tri)
+{
+    PpomPrism p;
+    for (int k = 0; k < 3; ++k) ppomLoadCorner(tri, k, p);
+    float w0 = ppomFrame.height.y, w1 = ppomFrame.height.x + ppomFrame.height.y;
+    p.wlo = min(w0, w1);
+    p.whi = max(w0, w1);
+    return p;
+}
+
+// Neighbour link of `prism` across slab k, or a sentinel (>= PPOM_NEIGHBOR_SENTINELS).
+#define PPOM_NEIGHBOR_SENTINELS 0xFFFFFFFCu
+PPOM_INLINE uint ppomNeighbor(uint prism, int k) { return bNeighbors[prism * 3u + uint(k)]; }
+
+// Floor modulo with non-negative operands only: GLSL leaves % undefined for negative operands
+// (regression: max-mip reads left of u = 0 went wrong on llvmpipe, so skipping lost hits).
+PPOM_INLINE int ppomFloorMod(int i, int n)
+{
+    int q = i >= 0 ? i / n : -((n - 1 - i) / n);
+    return i - q * n;
+}
+
+PPOM_INLINE int ppomWrap(int i, int n, int mode)
+{
+    if (mode == 1) return clamp(i, 0, n - 1);
+    if (mode == 2) {
+        int m = ppomFloorMod(i, 2 * n);
+        return m < n ? m : 2 * n - 1 - m;
+    }
+    return ppomFloorMod(i, n);
+}
+
+// ---- the height callbacks of ppom_core.h ----
+
+PPOM_INLINE float ppomSampleHeight(vec2 uv) { return PPOM_SAMPLE_LOD(uHeightMap, uv, 0.0f).r; }
+
+// Level-k texels are bounds over their footprint: read them unfiltered.
+PPOM_INLINE float ppomFetchMaxHeight(vec2 uv, int level)
+{
+    ivec2 size;
+    PPOM_TEXTURE_SIZE(uHeightMap, level, size);
+    ivec2 texel = ivec2(floor(uv * vec2(size)));
+    texel = ivec2(ppomWrap(texel.x, size.x, ppomFrame.wrap.x), ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
+    return PPOM_TEXEL_FETCH(uHeightMap, texel, level).r;
+}
+
+PPOM_INLINE float ppomFilteredMaxHeight(vec2 uv, int level) { return PPOM_SAMPLE_LOD(uHeightMap, uv, float(level)).r; }
+
+// ---- march, shading, fade ----
+
+PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
+{
+    PpomMarchParams m;
+    m.heightScale = ppomFrame.height.x * fade;
+    m.heightOffset = ppomFrame.height.y * fade;
+    m.texSize = vec2(ppomFrame.height.z, ppomFrame.height.w);
+    m.minSteps = float(ppomFrame.steps.x);
+    m.maxSteps = float(ppomFrame.steps.y);
+    m.stepsPerTexel = ppomFrame.tuning.x;
+    m.refineSteps = ppomFrame.steps.z;
+    m.maxMipSkip = ppomFrame.switches.w;
+    m.mipLevels = ppomFrame.steps.w;
+    m.hitTolerance = 1e-5f * abs(ppomFrame.height.x) * fade;
+    return m;
+}
+
+// Base colour times direct light (with the horizon shadow) plus ambient (with horizon AO).
+PPOM_INLINE vec4 ppomShade(PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchParams m, float pixelRotation)
+{
+    vec3 gu, gv;
+    ppomUvGradients(p, gu, gv);
+    vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
+    vec3 shadingNormal = ppomDisplacedNormal(n, gu, gv, uv, m);
+    vec3 l = PPOM_XYZ(ppomFrame.lightObj);
+    float direct = max(dot(shadingNormal, l), 0.0f);
+    int samples = int(ppomFrame.tuning.w);
+    if (ppomFrame.switches.x != 0 && direct > 0.0f)
+        direct *= ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomFrame.tuning.z, m);
+    float ambient = 0.25f;
+    if (ppomFrame.switches.y != 0)
+        ambient *= ppomHorizonOcclusion(uv, h, n, gu, gv, ppomFrame.switches.z, pixelRotation, samples, m);
+    return vec4(PPOM_XYZ(ppomFrame.baseColor) * (0.75f * direct + ambient), 1.0f);
+}
+
+// Per-pixel rotation for the AO directions: a hash of the pixel position.
+PPOM_INLINE float ppomPixelRotation(vec2 fragCoord)
+{
+    return 6.2831853f * fract(52.9829189f * fract(dot(fragCoord, vec2(0.06711056f, 0.00583715f))));
+}
+
+// clip = viewProj * model * point.
+PPOM_INLINE vec4 ppomClipOf(vec3 pointObj) { return PPOM_MUL(ppomFrame.viewProj, PPOM_MUL(ppomFrame.model, vec4(pointObj, 1.0f))); }
+
+// Height fade with distance (engines' "fade distance"): full relief up to 80 % of the distance,
+// none beyond it; 0 disables fading.
+PPOM_INLINE float ppomFade(vec3 pointObj)
+{
+    if (ppomFrame.tuning.y <= 0.0f) return 1.0f;
+    // (No local named "point": a keyword in HLSL.)
+    vec3 pointWorld = PPOM_XYZ(PPOM_MUL(ppomFrame.model, vec4(pointObj, 1.0f)));
+    vec3 cameraWorld = PPOM_XYZ(PPOM_MUL(ppomFrame.model, vec4(PPOM_XYZ(ppomFrame.cameraObj), 1.0f)));
+    return clamp((ppomFrame.tuning.y - length(pointWorld - cameraWorld)) / (0.2f * ppomFrame.tuning.y), 0.0f, 1.0f);
+}
+
+// Counted only where PPOM_USE_COUNTERS is defined: the atomics serialize fragments on one cache
+// line, which distorts timings.
+#ifdef PPOM_USE_COUNTERS
+#define PPOM_COUNT(slot, n) PPOM_ATOMIC_ADD(bCounters, slot, n)
+#else
+#define PPOM_COUNT(slot, n)
+#endif
+
+PPOM_CORE_END
+
+#endif

@@ -1,0 +1,66 @@
+// ppom_hull.h - what the vertex stages rasterize, by vertex pulling (no vertex attributes):
+// the prism hulls (8 triangles, 24 vertices per prism) and the base triangles.
+#ifndef PPOM_HULL_H
+#define PPOM_HULL_H
+
+#include "ppom_frame.h"
+
+PPOM_CORE_BEGIN
+
+// Corner c of the quad a0 b0 b1 a1 (bottom start, bottom end, top end, top start) over edge k.
+PPOM_INLINE vec3 ppomSlabCorner(PpomPrism p, int k, int c)
+{
+    int k1 = k == 2 ? 0 : k + 1;
+    int corner = (c == 0 || c == 3) ? k : k1;
+    float w = c < 2 ? p.wlo : p.whi;
+    return p.v[corner] + w * p.n[corner];
+}
+
+// Vertex `corner` of hull face `face` (0 bottom, 1 top, 2 + 2k + half: slab k's two triangles).
+// Slabs take the diagonal the cooker chose, so the two triangles bound the bilinear slab from
+// outside: split a0-b1 gives (a0 b0 b1) (a0 b1 a1), split b0-a1 gives (a0 b0 a1) (b0 b1 a1).
+PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corner)
+{
+    if (face == 0) {
+#ifdef PPOM_USE_INSIDE_PASS
+        // From a camera inside the prism every face is a back face, the bottom too: wound
+        // outward (0 2 1) like the others.
+        int c = corner == 0 ? 0 : 3 - corner;
+        return p.v[c] + p.wlo * p.n[c];
+#else
+        // The bottom faces into the object: a ray through it sees the surface from behind, which
+        // a single-sided glTF material does not show. Not rasterized (a degenerate triangle);
+        // the ray test still uses the bottom as an exit.
+        return p.v[0] + p.wlo * p.n[0];
+#endif
+    }
+    if (face == 1) return p.v[corner] + p.whi * p.n[corner];
+    int k = (face - 2) / 2;
+    bool firstHalf = (face - 2) % 2 == 0;
+    bool startToEnd = ((bDiagonals[prism] >> uint(k)) & 1u) != 0u;
+    int c = firstHalf ? (corner < 2 ? corner : (startToEnd ? 2 : 3)) : (corner > 0 ? corner + 1 : (startToEnd ? 0 : 1));
+    return ppomSlabCorner(p, k, c);
+}
+
+// Hull vertex `vertexId` of the prism draw (24 per prism): its object-space position and prism.
+PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
+{
+    prism = uint(vertexId) / 24u;
+    int local = vertexId % 24;
+    return ppomHullFaceCorner(ppomLoadPrism(prism), prism, local / 3, local % 3);
+}
+
+// Base vertex `vertexId` of a triangle-list draw: entry vertexId / 3 of the list names the
+// triangle (every triangle for the baselines, those without a prism for the prism method), so
+// the fragment stage can rebuild the triangle's frame from `tri` and `bary`.
+PPOM_INLINE vec3 ppomBaseVertex(int vertexId, PPOM_OUT(uint) tri, PPOM_OUT(vec3) bary)
+{
+    tri = bTriangleList[uint(vertexId) / 3u];
+    int corner = vertexId % 3;
+    bary = ppomCornerBary(corner);
+    return ppomFetch3(bIndices[tri * 3u + uint(corner)] * 3u, false);
+}
+
+PPOM_CORE_END
+
+#endif
