@@ -47,8 +47,13 @@ def flat_locations(path):
 def block_layout(types, type_name):
     """Members as (offset, type, array, array_stride, matrix_stride, row_major); a block that is only
     scalars of one type at a constant stride from offset 0 is the same memory as a runtime array of
-    them, so both normalise to ('array', type, stride)."""
+    them, so both normalise to ('array', type, stride). A block whose one member is a struct at
+    offset 0 (GLSL's uniform PpomFrameBlock { PpomFrame ppomFrame; }) is the struct's memory (HLSL's
+    ConstantBuffer<PpomFrame>), so it normalises to the struct's layout."""
     members = types[type_name]["members"]
+    if (len(members) == 1 and members[0]["type"] in types and members[0].get("offset", 0) == 0
+            and not members[0].get("array")):
+        return block_layout(types, members[0]["type"])
     rows = [(m.get("offset"), m["type"], tuple(m.get("array", ())), m.get("array_stride"), m.get("matrix_stride"),
              bool(m.get("row_major", False))) for m in members]
     scalars = ("float", "int", "uint")

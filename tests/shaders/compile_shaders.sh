@@ -36,15 +36,21 @@ report() {  # report NAME STATUS [LOG]
   fi
 }
 
-# entry stage define: the variants the renderer builds.
-variants=("prism.vert vert -" "prism.frag frag -" "prism.frag frag -DPPOM_SHOW_HULL" "prism.vert vert -DPPOM_INSIDE_PASS"
-  "prism.frag frag -DPPOM_INSIDE_PASS" "base.vert vert -" "base.frag frag -" "base.frag frag -DUSE_POM")
-key() { echo "$1${3#-}"; }  # file-name key of a variant: base.frag-DUSE_POM -> base.fragDUSE_POM
+# entry stage defines: every variant of shaders/ppom_variants.txt, both stages, with and without
+# the counters. A define list is comma-separated, "-" for none.
+variants=()
+while read -r program feature; do
+  for counters in "" PPOM_USE_COUNTERS; do
+    defs=$(printf '%s\n' "$feature" "$counters" | grep -v '^-\?$' | sed 's/^/-D/' | paste -sd, -)
+    for stage in vert frag; do variants+=("$program.$stage $stage ${defs:--}"); done
+  done
+done < <(grep '^[a-z]' "$root/shaders/ppom_variants.txt")
+key() { echo "$1${3//[-,]/}"; }  # file-name key of a variant: base.frag -DPPOM_USE_CLASSIC_POM -> base.fragDPPOM_USE_CLASSIC_POM
 
 for v in "${variants[@]}"; do
   read -r entry stage define <<<"$v"
   defs=()
-  [ "$define" != - ] && defs=("$define")
+  [ "$define" != - ] && IFS=, read -r -a defs <<<"$define"
   name="glsl/$entry${defs:+ ${defs[*]}}"
   k=$(key $entry $stage $define)
   if glslangValidator -G --target-env opengl "${defs[@]}" -o "$tmp/glsl-$k.spv" "$root/shaders/glsl/$entry" \
@@ -59,7 +65,7 @@ done
 for v in "${variants[@]}"; do
   read -r entry stage define <<<"$v"
   defs=()
-  [ "$define" != - ] && defs=("$define")
+  [ "$define" != - ] && IFS=, read -r -a defs <<<"$define"
   name="hlsl/$entry.hlsl${defs:+ ${defs[*]}}"
   k=$(key $entry $stage $define)
   glsl="$tmp/hlsl-$k.$stage.glsl"
@@ -79,7 +85,7 @@ for v in "${variants[@]}"; do
   elif ! python3 "$here/compare_interface.py" twin "$tmp/glsl-$k.spv" "$spv" >"$log" 2>&1; then
     sed -i '1i interface differs from the GLSL twin:' "$log"
   elif [ "$stage" = frag ]; then
-    vert="$tmp/hlsl-${entry%.frag}.vert.spv"
+    vert="$tmp/hlsl-$(key "${entry%.frag}.vert" vert "$define").spv"
     if [ ! -f "$vert" ]; then
       echo "HLSL vertex entry ${entry%.frag}.vert failed; link not checked" >"$log"
     elif python3 "$here/compare_interface.py" link "$vert" "$spv" >"$log" 2>&1; then

@@ -2,11 +2,12 @@
 """gl_equivalence.py SOURCE_DIR - the cross-compiled HLSL programs behave like the GLSL ones in Mesa.
 
 Cross-compiles the HLSL entry points with scripts/hlsl-to-glsl.sh, then in an OSMesa (llvmpipe)
-OpenGL 4.5 core context, for each program the renderer builds (prism, base, base with USE_POM):
+OpenGL 4.5 core context, for each program the renderer builds:
 links the native GLSL program (includes resolved like runtime/src/shader_sources.cpp) and the
 cross-compiled one, compares their active interfaces (uniform block and storage block bindings and
 sizes, block member offsets, matrix strides and layouts, sampler units), renders a small scene with
-both and compares colour, depth and the counters bit for bit.
+both and compares colour, depth and the counters bit for bit. The programs are the variants of
+shaders/ppom_variants.txt, with and without PPOM_USE_COUNTERS.
 
 Prints one line per program and exits 1 on any difference, 77 (skip) without libOSMesa.
 Needs glslangValidator and spirv-cross (through the script); no C++ build.
@@ -131,8 +132,8 @@ class GL:
         return sorted(lines), len(samplers)
 
 
-def resolve(path, define=None):
-    """The GLSL with includes inlined, as runtime/src/shader_sources.cpp does."""
+def resolve(path, defines=()):
+    """The GLSL with includes inlined, as runtime/src/shader_sources.cpp does (without its #line)."""
     out = []
     for line in open(path):
         t = line.strip()
@@ -143,9 +144,23 @@ def resolve(path, define=None):
             out.append(resolve(os.path.normpath(os.path.join(os.path.dirname(path), m.group(1)))))
             continue
         out.append(line)
-        if define and t.startswith("#version"):
-            out.append("#define %s 1\n" % define)
+        if t.startswith("#version"):
+            out.extend("#define %s 1\n" % d for d in defines)
     return "".join(out)
+
+
+def listed_programs(root):
+    """(label, program, defines) for every variant of shaders/ppom_variants.txt, with and without
+    the counters."""
+    out = []
+    for line in open(os.path.join(root, "shaders/ppom_variants.txt")):
+        if not line[:1].isalpha():
+            continue
+        program, feature = line.split()[:2]
+        for counters in (True, False):
+            defines = ([] if feature == "-" else [feature]) + (["PPOM_USE_COUNTERS"] if counters else [])
+            out.append((" ".join([program] + ["-D" + d for d in defines]), program, defines))
+    return out
 
 
 def normalize(v):
@@ -267,31 +282,26 @@ def main(argv):
         print("gl_equivalence: skipped, no OSMesa (%s)" % e)
         return 77
     print("gl_equivalence: %s | %s" % (gl.GetString(0x1F02).decode(), gl.GetString(0x1F01).decode()))
-    # program, define, vertex entry, fragment entry, vertices drawn, the define applies to the vertex
-    # entry too, camera
-    programs = [("prism", None, "prism.vert", "prism.frag", 2 * 24, False, Scene.OUTSIDE),
-                ("prism -DPPOM_INSIDE_PASS", "PPOM_INSIDE_PASS", "prism.vert", "prism.frag", 2 * 24, True, Scene.INSIDE),
-                ("base", None, "base.vert", "base.frag", 6, False, Scene.OUTSIDE),
-                ("base -DUSE_POM", "USE_POM", "base.vert", "base.frag", 6, False, Scene.OUTSIDE)]
     failed = 0
     with tempfile.TemporaryDirectory(prefix="gl_equivalence.") as tmp:
         scene = Scene(gl)
-        for label, define, vert, frag, vertices, vertex_define, eye in programs:
+        for label, program, defines in listed_programs(root):
+            vertices = 2 * 24 if program == "prism" else 6  # two prisms, or two base triangles
+            eye = Scene.INSIDE if "PPOM_USE_INSIDE_PASS" in defines else Scene.OUTSIDE
             try:
                 cross_src = []
-                for entry, stage in ((vert, "vert"), (frag, "frag")):
+                for stage in ("vert", "frag"):
                     out = os.path.join(tmp, "%s.%s.glsl" % (label.replace(" ", ""), stage))
                     cmd = ["bash", os.path.join(root, "scripts/hlsl-to-glsl.sh"),
-                           os.path.join(root, "shaders/hlsl", entry + ".hlsl"), stage, out]
-                    if define and (stage == "frag" or vertex_define):
-                        cmd.append("-D" + define)
+                           os.path.join(root, "shaders/hlsl", "%s.%s.hlsl" % (program, stage)), stage, out]
+                    cmd += ["-D" + d for d in defines]
                     r = subprocess.run(cmd, capture_output=True, text=True)
                     if r.returncode:
                         raise RuntimeError(r.stderr.strip())
                     cross_src.append(open(out).read())
                 glsl = os.path.join(root, "shaders/glsl")
-                native = gl.program(resolve(os.path.join(glsl, vert), define if vertex_define else None),
-                                    resolve(os.path.join(glsl, frag), define))
+                native = gl.program(resolve(os.path.join(glsl, program + ".vert"), defines),
+                                    resolve(os.path.join(glsl, program + ".frag"), defines))
                 hlsl = gl.program(*cross_src)
                 (ni, _), (hi, hsamplers) = gl.interface(native), gl.interface(hlsl)
                 scene.look_from(eye)
