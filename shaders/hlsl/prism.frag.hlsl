@@ -1,12 +1,7 @@
 // prism.frag.hlsl - prism POM per hull fragment (../frame/ppom_fragment.h).
 #define PPOM_HLSL 1
 #include "../frame/ppom_fragment.h"
-
-struct PrismVaryings {
-    float4 fragCoord : SV_Position;
-    [[vk::location(0)]] float3 vObj : TEXCOORD0;
-    [[vk::location(1)]] nointerpolation uint vPrism : TEXCOORD1;
-};
+#include "ppom_varyings.hlsli"
 
 // The hit is never in front of the rasterized hull (it contains the prism), so outside the
 // inside pass the depth only grows and early depth rejection stays valid (GLSL: depth_greater).
@@ -21,7 +16,7 @@ struct PrismOutput {
 
 PrismOutput main(PrismVaryings i)
 {
-    PpomFragment f = ppomPrismFragment(i.vObj, i.vPrism, i.fragCoord);
+    PpomFragment f = ppomPrismFragment(i.vObj, i.vPrism, i.position);
     if (!f.covered) discard;
     PrismOutput o;
     o.oColor = f.color;

@@ -1,12 +1,7 @@
 // prism.vert.hlsl - the prism hulls by vertex pulling (../frame/ppom_hull.h).
 #define PPOM_HLSL 1
 #include "../frame/ppom_hull.h"
-
-struct PrismVaryings {
-    float4 position : SV_Position;
-    [[vk::location(0)]] float3 vObj : TEXCOORD0;
-    [[vk::location(1)]] nointerpolation uint vPrism : TEXCOORD1;
-};
+#include "ppom_varyings.hlsli"
 
 PrismVaryings main(int vertexId : SV_VertexID)
 {
