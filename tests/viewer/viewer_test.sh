@@ -11,7 +11,14 @@ for tool in xvfb-run oiiotool timeout; do
   command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed"; exit 77; }
 done
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# A viewer killed by `timeout` can leave its Xvfb behind (xvfb-run does not clean up when it is
+# signalled), still holding whatever file descriptors the test inherited: end the X servers this
+# test started (their auth files live under $work), by PID.
+cleanup() {
+  for pid in $(pgrep -f -- "-auth $work/" || true); do kill "$pid" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
 # The viewer cooks the built-in sample into a temporary folder under TMPDIR: it must remove it.
 export TMPDIR="$work/tmp"
 mkdir "$TMPDIR"
