@@ -92,10 +92,10 @@ TEST(ShaderPack, LineDirectivesPointIntoTheIncludedFiles)
 TEST(ShaderPack, CompileErrorsNameTheSourceFileAndLine)
 {
     test::context();
-    // Defining a frame-block member's name away breaks the code that reads it, in ppom_frame.h.
+    // Defining a function's name away breaks its definition, in ppom_frame.h (an included file).
     ResolvedShader fs;
     std::string error;
-    ASSERT_TRUE(resolveShader("glsl/prism.frag", {"uvScale uvScaleBroken"}, fs, error)) << error;
+    ASSERT_TRUE(resolveShader("glsl/prism.frag", {"ppomHeightOfTexel 1"}, fs, error)) << error;
     GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
     const char* text = fs.text.c_str();
     glShaderSource(shader, 1, &text, nullptr);
@@ -107,7 +107,7 @@ TEST(ShaderPack, CompileErrorsNameTheSourceFileAndLine)
     glDeleteShader(shader);
     ASSERT_FALSE(ok) << "the broken source compiled";
     std::string described = describeShaderLog(log, fs);
-    int expected = lineIn("frame/ppom_frame.h", "vec2 s = uv * PPOM_XY(ppomFrame.uvScale);");
+    int expected = lineIn("frame/ppom_frame.h", "PPOM_INLINE float ppomHeightOfTexel(");
     ASSERT_GT(expected, 0);
     EXPECT_NE(described.find("frame/ppom_frame.h:" + std::to_string(expected) + "("), std::string::npos)
         << "log: " << log << "\ndescribed: " << described;
