@@ -21,7 +21,7 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
         f.height = {m->heightScale, m->heightOffset, float(map->width), float(map->height)};
         f.uvOffsetRot = {m->uvTransform.offset[0], m->uvTransform.offset[1], m->uvTransform.rotation, 0.0f};
         f.uvScale = {m->uvTransform.scale[0], m->uvTransform.scale[1], 0.0f, 0.0f};
-        f.wrap = {int(map->wrapS), int(map->wrapT), s.neighborTraversal, 0};
+        f.wrap = {int(map->wrapS), int(map->wrapT), 0, 0};
     } else {
         f.height = {0.0f, 0.0f, 1.0f, 1.0f};
         f.uvScale = {1.0f, 1.0f, 0.0f, 0.0f};
@@ -29,6 +29,7 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
     f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
     f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, s.maxMipSkipping};
     f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
+    f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, 0, 0};
     return f;
 }
 

@@ -24,7 +24,7 @@ namespace {
 // The frame block as the shaders declare it (shaders/frame/ppom_resources.h): only mat4 and
 // 16-byte vectors, so the C++ struct is the std140 image.
 using FrameBlock = core::PpomFrame;
-static_assert(sizeof(FrameBlock) == 2 * 64 + 10 * 16, "PpomFrame must stay std140-compatible");
+static_assert(sizeof(FrameBlock) == 2 * 64 + 11 * 16, "PpomFrame must stay std140-compatible");
 
 GLuint makeBuffer(const void* data, size_t bytes)
 {
@@ -280,6 +280,7 @@ private:
         frame.fragmentInvocations = counters[PPOM_COUNTER_FRAGMENT_INVOCATIONS];
         frame.marchSteps = counters[PPOM_COUNTER_MARCH_STEPS];
         frame.shadedFragments = counters[PPOM_COUNTER_SHADED_FRAGMENTS];
+        frame.neighborHops = counters[PPOM_COUNTER_HOPS];
     }
 
     GpuPrimitive upload(const Primitive& p)

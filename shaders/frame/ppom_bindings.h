@@ -24,6 +24,7 @@
 #define PPOM_COUNTER_MARCH_STEPS 0
 #define PPOM_COUNTER_SHADED_FRAGMENTS 1
 #define PPOM_COUNTER_FRAGMENT_INVOCATIONS 2
+#define PPOM_COUNTER_HOPS 3  // prisms entered from a neighbour by the walk
 #define PPOM_COUNTER_SLOTS 4
 
 #endif

@@ -56,13 +56,17 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
             r = ppomTraceOne(current, o, d, m, steps);
         }
     }
-    // Optional traversal: follow the ray out through a slab into the neighbour, up to N prisms.
-    for (int hop = 0; r.inside && r.s < 0.0f && hop < ppomFrame.wrap.z && r.exit.face >= 2; ++hop) {
+    // The walk, front to back: without a hit, follow the ray out through the exit slab into the
+    // neighbour, until the first hit, until it leaves the shell (through a top, a boundary slab, or
+    // above the neighbour: a re-entry has its own fragment) or up to the hop cap.
+    int hops = 0;
+    for (; r.inside && r.s < 0.0f && hops < ppomFrame.walk.x && r.exit.face >= 2; ++hops) {
         uint link = ppomNeighbor(current, r.exit.face - 2);
         if (link >= PPOM_NEIGHBOR_SENTINELS) break;
         current = link >> 2;
         r = ppomTraceOne(current, o, d, m, steps);
     }
+    PPOM_COUNT(PPOM_COUNTER_HOPS, uint(hops));
     return r;
 }
 

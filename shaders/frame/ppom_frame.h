@@ -39,17 +39,24 @@ PPOM_INLINE void ppomLoadCorner(uint tri, int k, PPOM_INOUT(PpomPrism) p)
     p.t[k] = ppomTransformUv(vec2(bUvs[vtx * 2u], bUvs[vtx * 2u + 1u]));
 }
 
-// Prism `prism` with its height bounds decoded; a negative height scale swaps them.
+// Height range (wlo, whi) of prism `prism` in object units; a negative height scale swaps the
+// stored bounds.
+PPOM_INLINE vec2 ppomPrismRange(uint prism)
+{
+    uint b = bBounds[prism];
+    float w0 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b & 0xFFFFu);
+    float w1 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b >> 16);
+    return vec2(min(w0, w1), max(w0, w1));
+}
+
 PPOM_INLINE PpomPrism ppomLoadPrism(uint prism)
 {
     PpomPrism p;
     uint tri = bPrismTriangles[prism];
     for (int k = 0; k < 3; ++k) ppomLoadCorner(tri, k, p);
-    uint b = bBounds[prism];
-    float w0 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b & 0xFFFFu);
-    float w1 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b >> 16);
-    p.wlo = min(w0, w1);
-    p.whi = max(w0, w1);
+    vec2 range = ppomPrismRange(prism);
+    p.wlo = range.x;
+    p.whi = range.y;
     return p;
 }
 

@@ -7,18 +7,37 @@
 
 PPOM_CORE_BEGIN
 
-// Corner c of the quad a0 b0 b1 a1 (bottom start, bottom end, top end, top start) over edge k.
-PPOM_INLINE vec3 ppomSlabCorner(PpomPrism p, int k, int c)
+// Corner c of the quad a0 b0 b1 a1 (bottom start, bottom end, top end, top start) over edge k,
+// the quad spanning heights w0 (bottom) to w1 (top).
+PPOM_INLINE vec3 ppomSlabCorner(PpomPrism p, int k, int c, float w0, float w1)
 {
     int k1 = k == 2 ? 0 : k + 1;
     int corner = (c == 0 || c == 3) ? k : k1;
-    float w = c < 2 ? p.wlo : p.whi;
+    float w = c < 2 ? w0 : w1;
     return p.v[corner] + w * p.n[corner];
+}
+
+// Heights (bottom, top) of the part of slab k that this prism rasterizes. With every prism's full
+// hull: the whole slab. With the boundary only: a shared slab lies inside the shell where both
+// prisms' ranges cover it; what is exposed (the ray enters the shell there) is the strip from the
+// lower prism's top to the higher prism's top, drawn by the higher one. Bottom strips are not drawn,
+// as bottoms are not: they face into the object. Slabs over boundary, non-manifold and
+// flat-neighbour edges are drawn whole. Empty (bottom >= top) where nothing is exposed.
+PPOM_INLINE vec2 ppomDrawnSlabRange(PpomPrism p, uint prism, int k)
+{
+    uint link = ppomNeighbor(prism, k);
+#ifndef PPOM_USE_INSIDE_PASS
+    if (ppomFrame.walk.y != 0 && link < PPOM_NEIGHBOR_SENTINELS)
+        return vec2(max(ppomPrismRange(link >> 2).y, p.wlo), p.whi);
+#endif
+    return vec2(p.wlo, p.whi);
 }
 
 // Vertex `corner` of hull face `face` (0 bottom, 1 top, 2 + 2k + half: slab k's two triangles).
 // Slabs take the diagonal the cooker chose, so the two triangles bound the bilinear slab from
-// outside: split a0-b1 gives (a0 b0 b1) (a0 b1 a1), split b0-a1 gives (a0 b0 a1) (b0 b1 a1).
+// outside: split a0-b1 gives (a0 b0 b1) (a0 b1 a1), split b0-a1 gives (a0 b0 a1) (b0 b1 a1). The
+// split does not depend on the heights (slabTwist in ppom_core.h), so it bounds any strip of the
+// slab too. An empty strip collapses onto one point (a degenerate triangle, not rasterized).
 PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corner)
 {
     if (face == 0) {
@@ -36,10 +55,12 @@ PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corne
     }
     if (face == 1) return p.v[corner] + p.whi * p.n[corner];
     int k = (face - 2) / 2;
+    vec2 range = ppomDrawnSlabRange(p, prism, k);
+    if (range.x >= range.y) return p.v[k] + p.whi * p.n[k];
     bool firstHalf = (face - 2) % 2 == 0;
     bool startToEnd = ((bDiagonals[prism] >> uint(k)) & 1u) != 0u;
     int c = firstHalf ? (corner < 2 ? corner : (startToEnd ? 2 : 3)) : (corner > 0 ? corner + 1 : (startToEnd ? 0 : 1));
-    return ppomSlabCorner(p, k, c);
+    return ppomSlabCorner(p, k, c, range.x, range.y);
 }
 
 // Hull vertex `vertexId` of the prism draw (24 per prism): its object-space position and prism.

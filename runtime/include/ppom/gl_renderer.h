@@ -29,7 +29,13 @@ struct RenderSettings {
     int horizonSamples = 6;       // max-mip samples per horizon (2^k texels, level k)
     float shadowSoftness = 0.1f;  // penumbra, radians
     bool maxMipSkipping = false;  // empty-space skipping while marching
-    int neighborTraversal = 0;    // prisms a ray may follow through slabs within one fragment (0: off)
+    // Per pixel: only the shell's outer boundary is rasterized (every prism's top cap, the exposed
+    // strips of shared slabs, whole slabs over boundary edges), and a fragment's ray walks from
+    // prism to prism through the shared slabs, front to back, up to neighborTraversal prisms, until
+    // its first hit. false: every prism rasterizes its whole hull (the first version; a pixel is then
+    // shaded once per prism it crosses), walking only if neighborTraversal > 0.
+    bool boundaryHull = true;
+    int neighborTraversal = 64;   // hop cap of the walk (a safety cap: FrameStats::neighborHops counts hops)
     ShaderSource shaders = ShaderSource::Glsl;
     bool showHull = false;        // debug (Ppom): draw the rasterized prism hulls flat, no ray casting
     bool counters = true;         // shader statistics (FrameStats' counted fields); off for timings
@@ -55,6 +61,7 @@ struct FrameStats {
     uint64_t pipelineFragmentInvocations = 0;  // GL_FRAGMENT_SHADER_INVOCATIONS_ARB (0 on llvmpipe)
     uint64_t marchSteps = 0;           // height samples taken by the march, all fragments
     uint64_t shadedFragments = 0;      // fragments that hit the surface and were shaded
+    uint64_t neighborHops = 0;         // prisms entered from a neighbour by the walk
     uint64_t prismsDrawn = 0;
     uint64_t trianglesDrawn = 0;       // base triangles (Pom/Base) or hull triangles (Ppom)
     uint64_t insidePasses = 0;         // primitives also drawn by their back faces (camera in the shell box)
