@@ -75,7 +75,7 @@ struct HeightImage {
     int width = 0;
     int height = 0;
     int sourceBits = 16;          // bit depth of the decoded file (8, 16, 32 for float)
-    double valueScale = 1.0;      // stored height = valueScale * texel / 65535 + valueOffset
+    double valueScale = 1.0;      // stored height = format::heightOfTexel(valueScale, valueOffset, texel)
     double valueOffset = 0.0;     // (float maps are normalised to their range to keep precision)
     std::vector<uint16_t> texels;  // row-major, row 0 = v 0
 };
@@ -168,7 +168,7 @@ struct ShellParams {
     const MipLevel* level0 = nullptr;
     Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
     UvTransform uvTransform;
-    double valueScale = 1.0, valueOffset = 0.0;  // texel -> glTF units: scale * t / 65535 + offset
+    double valueScale = 1.0, valueOffset = 0.0;  // texel -> glTF units: format::heightOfTexel
     double flatTolerance = 0.0;
     bool skipDegenerate = false;
     int threads = 1;
@@ -176,6 +176,32 @@ struct ShellParams {
 
 Shell buildShell(const Geometry& geometry, const ShellParams& params, const std::string& where,
                  std::vector<std::string>& warnings);
+
+// ---- data the write stage turns into the extension -----------------------------------------------
+
+// The UV set and transform a height map is sampled with (the material's baseColorTexture's).
+struct UvSource {
+    int texCoord = 0;
+    UvTransform transform;
+};
+
+struct CookedHeightMap {
+    HeightImage image;
+    std::vector<MipLevel> levels;
+    int outputIndex = -1;  // index in the root extension's heightMaps; -1 until written
+};
+
+// Marks a primitive without a material: the write stage gives it an explicit default material.
+inline constexpr size_t kNoMaterial = SIZE_MAX;
+
+struct CookedPrimitive {
+    size_t mesh = 0, primitive = 0;
+    size_t material = kNoMaterial;
+    size_t map = 0;  // index of its CookedHeightMap
+    UvSource uv;
+    double heightScale = 1.0, heightOffset = 0.0;  // glTF units, as format::heightOfTexel takes them
+    Shell shell;
+};
 
 // ---- write and report ---------------------------------------------------------------------------
 

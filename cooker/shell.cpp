@@ -240,7 +240,7 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
 
     // Prisms: every triangle whose displacement is not zero. A collapsed range away from zero is
     // still a prism (a flat surface lifted off the base), of zero thickness.
-    auto toUnits = [&](uint16_t t) { return params.valueScale * t / double(format::kHeightTexelMax) + params.valueOffset; };
+    auto toUnits = [&](uint16_t t) { return format::heightOfTexel(params.valueScale, params.valueOffset, t); };
     std::vector<uint32_t> prismOfTriangle(triangleCount, UINT32_MAX);
     for (size_t t = 0; t < triangleCount; ++t) {
         if (degenerate[t]) {

@@ -3,12 +3,18 @@
 // file and renamed so a failure never leaves a partial output.
 #include "write.h"
 
+#include <cassert>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <unistd.h>
+
+#include <ppom/format.h>
+
+#include "draco_out.h"
 
 namespace ppom::cook {
 namespace fs = std::filesystem;
@@ -302,6 +308,180 @@ void writeOutputFiles(const std::vector<OutputFile>& files)
             fail(Status::Write, files[i].path + ": cannot rename temporary file: " + ec.message());
         }
     }
+}
+
+// ---- the PPOM_prism_shell extension ------------------------------------------------------------
+
+namespace {
+
+// One stream of a Shell as raw elements, laid out as format::streamLayout(stream) says.
+struct StreamElements {
+    const void* data;
+    size_t count;
+};
+
+static_assert(sizeof(glm::vec3) == format::streamLayout(format::Stream::Extrusion).elementBytes());
+static_assert(sizeof(uint32_t) == format::streamLayout(format::Stream::PrismTriangles).elementBytes());
+static_assert(sizeof(HeightBounds) == format::streamLayout(format::Stream::HeightBounds).elementBytes());
+static_assert(3 * sizeof(uint32_t) == format::streamLayout(format::Stream::Neighbors).elementBytes());
+static_assert(sizeof(uint8_t) == format::streamLayout(format::Stream::SlabDiagonals).elementBytes());
+
+StreamElements streamElements(const Shell& shell, format::Stream stream)
+{
+    switch (stream) {
+    case format::Stream::Extrusion: return {shell.extrusion.data(), shell.extrusion.size()};
+    case format::Stream::PrismTriangles: return {shell.prismTriangles.data(), shell.prismTriangles.size()};
+    case format::Stream::HeightBounds: return {shell.bounds.data(), shell.bounds.size()};
+    case format::Stream::Neighbors: return {shell.neighbors.data(), shell.neighbors.size() / 3};
+    case format::Stream::SlabDiagonals: return {shell.diagonals.data(), shell.diagonals.size()};
+    }
+    return {nullptr, 0};
+}
+
+[[maybe_unused]] size_t elementCount(const Shell& shell, format::StreamCount rule)
+{
+    return rule == format::StreamCount::Vertices ? shell.extrusion.size() : shell.prismTriangles.size();
+}
+
+Json primitiveJson(OutputBuilder& out, const Shell& shell, CookStats& stats)
+{
+    Json ext = Json::object();
+    for (const format::StreamLayout& layout : format::kPrimitiveStreams) {
+        StreamElements s = streamElements(shell, layout.stream);
+        assert(s.count == elementCount(shell, layout.count));
+        ext[layout.key] = out.addAccessor(s.data, s.count, layout.componentType, format::accessorTypeName(layout.type),
+                                          layout.elementBytes());
+        uint64_t& bytes = layout.count == format::StreamCount::Vertices ? stats.bytesExtrusion : stats.bytesPrismStreams;
+        bytes += s.count * layout.elementBytes();
+    }
+    return ext;
+}
+
+Json heightMapJson(OutputBuilder& out, const CookedHeightMap& map, const Settings& settings, CookStats& stats)
+{
+    Json entry = Json::object();
+    entry[format::key::kWidth] = map.image.width;
+    entry[format::key::kHeight] = map.image.height;
+    entry[format::key::kFormat] = format::kHeightFormatR16;
+    entry[format::key::kWrapS] = wrapGltfEnum(settings.wrapS);
+    entry[format::key::kWrapT] = wrapGltfEnum(settings.wrapT);
+    Json levels = Json::array();
+    for (const MipLevel& level : map.levels) {
+        size_t bytes = level.texels.size() * sizeof(uint16_t);
+        levels.push_back({{format::key::kBufferView, out.addBufferView(level.texels.data(), bytes, 0)}});
+        stats.bytesHeightLevels += bytes;
+    }
+    entry[format::key::kLevels] = levels;
+    return entry;
+}
+
+Json materialJson(const CookedPrimitive& c, int heightMap)
+{
+    Json ext = {{format::key::kHeightMap, heightMap},
+                {format::key::kHeightScale, c.heightScale},
+                {format::key::kHeightOffset, c.heightOffset},
+                {format::key::kTexCoord, c.uv.texCoord}};
+    const UvTransform& t = c.uv.transform;
+    if (!t.identity())
+        ext[format::key::kUvTransform] = {{format::key::kOffset, {t.offset.x, t.offset.y}},
+                                          {format::key::kRotation, t.rotation},
+                                          {format::key::kScale, {t.scale.x, t.scale.y}}};
+    return ext;
+}
+
+// Bytes and views the streams will add, so the merged buffer is allocated once.
+size_t streamBytesEstimate(const std::vector<CookedHeightMap>& maps, const std::vector<CookedPrimitive>& cooked,
+                           const std::vector<DracoPrimitive>& draco)
+{
+    size_t bytes = 0, views = 0;
+    for (const CookedHeightMap& map : maps)
+        for (const MipLevel& level : map.levels) bytes += level.texels.size() * sizeof(uint16_t), ++views;
+    for (const CookedPrimitive& c : cooked) {
+        bytes += c.shell.extrusion.size() * format::kBytesPerVertex + c.shell.prismTriangles.size() * format::kBytesPerPrism;
+        views += format::kPrimitiveStreamCount;
+    }
+    for (const DracoPrimitive& d : draco) bytes += d.bytes.size(), ++views;
+    const size_t alignmentSlack = 16;
+    return bytes + views * alignmentSlack;
+}
+
+// Builds the extension objects as the cooked primitives are written, each height map on its first use.
+class ExtensionWriter {
+public:
+    ExtensionWriter(OutputBuilder& out, std::vector<CookedHeightMap>& maps, const Settings& settings, CookStats& stats)
+        : out_(out), maps_(maps), settings_(settings), stats_(stats)
+    {
+    }
+
+    void add(CookedPrimitive& c)
+    {
+        int heightMap = heightMapIndex(maps_[c.map]);
+        Json& primitive = out_.doc()["meshes"][c.mesh]["primitives"][c.primitive];
+        if (c.material == kNoMaterial) {
+            c.material = defaultMaterial();
+            primitive["material"] = c.material;
+        }
+        materialExts_[c.material] = materialJson(c, heightMap);
+        primitive["extensions"][format::kExtensionName] = primitiveJson(out_, c.shell, stats_);
+        c.shell = Shell();  // release as we go
+    }
+
+    void finish()
+    {
+        Json& doc = out_.doc();
+        for (auto& [material, ext] : materialExts_) doc["materials"][material]["extensions"][format::kExtensionName] = ext;
+        if (heightMaps_.empty()) return;  // nothing cooked: the output is the input
+        doc["extensions"][format::kExtensionName] = {{format::key::kVersion, format::kFormatVersion},
+                                                     {format::key::kHeightMaps, heightMaps_}};
+        out_.declareExtension(format::kExtensionName);
+    }
+
+private:
+    int heightMapIndex(CookedHeightMap& map)
+    {
+        if (map.outputIndex >= 0) return map.outputIndex;
+        map.outputIndex = int(heightMaps_.size());
+        heightMaps_.push_back(heightMapJson(out_, map, settings_, stats_));
+        stats_.heightMaps.push_back(map.image.path + " " + std::to_string(map.image.width) + "x" +
+                                    std::to_string(map.image.height) + ", " + std::to_string(map.levels.size()) +
+                                    " levels");
+        map.levels = {};  // the writer holds its own copy now; keeps peak memory down
+        return map.outputIndex;
+    }
+
+    // glTF's default material made explicit: the extension binds the height map to a material.
+    size_t defaultMaterial()
+    {
+        if (defaultMaterial_ == kNoMaterial) {
+            Json& materials = out_.doc()["materials"];
+            materials.push_back(Json::object());
+            defaultMaterial_ = materials.size() - 1;
+        }
+        return defaultMaterial_;
+    }
+
+    OutputBuilder& out_;
+    std::vector<CookedHeightMap>& maps_;
+    const Settings& settings_;
+    CookStats& stats_;
+    Json heightMaps_ = Json::array();
+    std::map<size_t, Json> materialExts_;  // material index -> its extension object
+    size_t defaultMaterial_ = kNoMaterial;
+};
+
+}  // namespace
+
+std::vector<OutputFile> assembleOutput(Asset& asset, std::vector<CookedHeightMap>& maps,
+                                       std::vector<CookedPrimitive>& cooked, const std::vector<DracoPrimitive>& draco,
+                                       const Settings& settings, CookStats& stats)
+{
+    OutputBuilder out(asset, settings.output);
+    out.reserve(streamBytesEstimate(maps, cooked, draco));
+    applyDraco(out, draco);
+    ExtensionWriter extension(out, maps, settings, stats);
+    for (CookedPrimitive& c : cooked) extension.add(c);
+    extension.finish();
+    return out.finish(settings.embedBuffers);
 }
 
 }  // namespace ppom::cook

@@ -57,4 +57,14 @@ private:
 // Writes every file to a temporary and renames them into place once all writes succeeded.
 void writeOutputFiles(const std::vector<OutputFile>& files);
 
+struct DracoPrimitive;
+
+// The write stage: the input's content with the PPOM_prism_shell extension added (the root's
+// height maps, each material's binding, each primitive's streams in format::kPrimitiveStreams
+// order), Draco applied when asked, as the files to write. Releases the levels and shells as it
+// goes; `cooked` primitives without a material get an explicit default material.
+std::vector<OutputFile> assembleOutput(Asset& asset, std::vector<CookedHeightMap>& maps,
+                                       std::vector<CookedPrimitive>& cooked, const std::vector<DracoPrimitive>& draco,
+                                       const Settings& settings, CookStats& stats);
+
 }  // namespace ppom::cook

@@ -17,6 +17,9 @@ namespace fmt = ppom::format;
 
 namespace {
 
+// A texel as a height with scale 1 and offset 0: the unit the fold tests below measure in.
+double unitHeight(uint32_t texel) { return fmt::heightOfTexel(1.0, 0.0, texel); }
+
 cook::Geometry geometryOf(const samples::Mesh& m)
 {
     return {m.positions, m.normals, m.uvs, m.indices};
@@ -245,7 +248,7 @@ TEST(Diagonals, HullTrianglesBoundEverySlabFromOutsideAndBothSidesAgree)
     size_t twisted = 0, wrongWouldPoke = 0;
     for (size_t p = 0; p < shell.prismTriangles.size(); ++p) {
         uint32_t t = shell.prismTriangles[p];
-        double lo = 0.3 * shell.bounds[p].lo / 65535.0 - 0.1, hi = 0.3 * shell.bounds[p].hi / 65535.0 - 0.1;
+        double lo = fmt::heightOfTexel(0.3, -0.1, shell.bounds[p].lo), hi = fmt::heightOfTexel(0.3, -0.1, shell.bounds[p].hi);
         for (int k = 0; k < 3; ++k) {
             uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
             glm::dvec3 a(g.positions[ia]), b(g.positions[ib]);
@@ -291,7 +294,7 @@ TEST(Diagonals, PlanarSlabsOfASphereWithRadialNormals)
             uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
             float twist = core::slabTwist(g.positions[ia], g.positions[ib], shell.extrusion[ia], shell.extrusion[ib]);
             EXPECT_LT(std::abs(twist), 1e-5f);
-            double lo = 0.2 * shell.bounds[p].lo / 65535.0 - 0.1, hi = 0.2 * shell.bounds[p].hi / 65535.0 - 0.1;
+            double lo = fmt::heightOfTexel(0.2, -0.1, shell.bounds[p].lo), hi = fmt::heightOfTexel(0.2, -0.1, shell.bounds[p].hi);
             glm::dvec3 a(g.positions[ia]), b(g.positions[ib]), na(shell.extrusion[ia]), nb(shell.extrusion[ib]);
             Slab s{a + lo * na, b + lo * nb, a + hi * na, b + hi * nb};
             EXPECT_LE(worstProtrusion(s, (shell.diagonals[p] >> k) & 1), 1e-6 * glm::length(b - a)) << "prism " << p;
@@ -369,18 +372,18 @@ TEST(BadPrisms, AFoldInAConcaveRegionIsClampedToTheFoldFreeRangeAndReported)
     double below, above;
     ASSERT_TRUE(cook::foldFreeRange(v, n, below, above));
     EXPECT_GT(above, 0.2);
-    EXPECT_LT(unclamped.hi / 65535.0, 1.0 + 1e-9);
-    ASSERT_GT(unclamped.hi / 65535.0, above) << "the test needs a range past the fold";
-    double hi = shell.bounds[0].hi / 65535.0;
+    EXPECT_LT(unitHeight(unclamped.hi), 1.0 + 1e-9);
+    ASSERT_GT(unitHeight(unclamped.hi), above) << "the test needs a range past the fold";
+    double hi = unitHeight(shell.bounds[0].hi);
     EXPECT_LE(hi, cook::kFoldClampFraction * above);
-    EXPECT_GT(hi, cook::kFoldClampFraction * above - 2.0 / 65535.0);  // the nearest texel inside
+    EXPECT_GT(hi, cook::kFoldClampFraction * above - 2.0 / fmt::kHeightTexelMax);  // the nearest texel inside
     EXPECT_GT(worstJacobian(g, shell, hi), 0.0);
     // The unclamped range crossed the fold: the Jacobian changes sign inside it (past the focus it
     // can turn positive again, the cross-section point-reflected).
     double worst = INFINITY;
-    for (int i = 0; i <= 64; ++i) worst = std::min(worst, worstJacobian(g, shell, unclamped.hi / 65535.0 * i / 64.0));
+    for (int i = 0; i <= 64; ++i) worst = std::min(worst, worstJacobian(g, shell, unitHeight(unclamped.hi) * i / 64.0));
     EXPECT_LT(worst, 0.0) << "the unclamped range was folded";
-    EXPECT_NEAR(shell.largestFoldCut, (unclamped.hi - shell.bounds[0].hi) / 65535.0, 1e-9);
+    EXPECT_NEAR(shell.largestFoldCut, unitHeight(unclamped.hi - shell.bounds[0].hi), 1e-9);
 }
 
 TEST(BadPrisms, FoldsBelowTheBaseAreClampedWithPositiveAndNegativeScales)
@@ -394,7 +397,7 @@ TEST(BadPrisms, FoldsBelowTheBaseAreClampedWithPositiveAndNegativeScales)
         // scale 1, offset -1 and scale -1, offset 0 both give heights -1 .. 0.
         cook::Shell shell = badShell(g, level, scale, scale > 0 ? -1.0 : 0.0, warnings);
         EXPECT_EQ(shell.foldedPrisms, 1u) << scale;
-        auto units = [&](uint16_t t) { return scale * t / 65535.0 + (scale > 0 ? -1.0 : 0.0); };
+        auto units = [&](uint16_t t) { return fmt::heightOfTexel(scale, scale > 0 ? -1.0 : 0.0, t); };
         double lo = std::min(units(shell.bounds[0].lo), units(shell.bounds[0].hi));
         glm::dvec3 v[3], n[3];
         for (int k = 0; k < 3; ++k) {
@@ -405,7 +408,7 @@ TEST(BadPrisms, FoldsBelowTheBaseAreClampedWithPositiveAndNegativeScales)
         ASSERT_TRUE(cook::foldFreeRange(v, n, below, above));
         EXPECT_TRUE(std::isinf(above)) << "diverging upward never folds";
         EXPECT_GE(lo, cook::kFoldClampFraction * below) << scale;
-        EXPECT_LT(lo, cook::kFoldClampFraction * below + 2.0 / 65535.0) << scale;
+        EXPECT_LT(lo, cook::kFoldClampFraction * below + 2.0 / fmt::kHeightTexelMax) << scale;
         EXPECT_GT(worstJacobian(g, shell, lo), 0.0) << scale;
         EXPECT_TRUE(mentions(warnings, "fold")) << scale;
     }
@@ -421,7 +424,7 @@ TEST(BadPrisms, ARangeEntirelyPastTheFoldCollapsesToTheLimit)
     ASSERT_EQ(shell.prismTriangles.size(), 1u);
     EXPECT_EQ(shell.foldedPrisms, 1u);
     EXPECT_EQ(shell.bounds[0].lo, shell.bounds[0].hi) << "zero thickness at the limit";
-    EXPECT_GT(worstJacobian(g, shell, shell.bounds[0].hi / 65535.0), 0.0);
+    EXPECT_GT(worstJacobian(g, shell, unitHeight(shell.bounds[0].hi)), 0.0);
 }
 
 TEST(BadPrisms, AFoldTheBoundsCannotReachBelowIsFlaggedAsInverted)

@@ -12,6 +12,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <ppom/format.h>
+
 #include "shader_sources.h"
 
 namespace ppom {
@@ -320,7 +322,7 @@ private:
         for (size_t k = 0; k < p.prismCount(); ++k) {
             uint32_t b = p.bounds[k];
             // As the shader turns texels into units; w = 0 for a faded-out height.
-            float ws[3] = {scale * float(b & 0xFFFFu) / 65535.0f + offset, scale * float(b >> 16) / 65535.0f + offset, 0.0f};
+            float ws[3] = {format::heightOfTexel(scale, offset, b & 0xFFFFu), format::heightOfTexel(scale, offset, b >> 16), 0.0f};
             for (int c = 0; c < 3; ++c) {
                 uint32_t v = p.indices[p.prismTriangles[k] * 3 + uint32_t(c)];
                 glm::vec3 pos = glm::make_vec3(&p.positions[v * 3]), dir = glm::make_vec3(&p.extrusion[v * 3]);

@@ -868,8 +868,8 @@ CookedMesh cookMesh(const ppom::samples::Mesh& m, double heightScale, double hei
             q.t[k] = geo.uvs[v];
         }
         // As the runtime (tests/cpu_trace.h) turns the bounds into heights.
-        float w0 = float(heightScale) * float(shell.bounds[p].lo) / 65535.0f + float(heightOffset);
-        float w1 = float(heightScale) * float(shell.bounds[p].hi) / 65535.0f + float(heightOffset);
+        float w0 = ppom::format::heightOfTexel(float(heightScale), float(heightOffset), shell.bounds[p].lo);
+        float w1 = ppom::format::heightOfTexel(float(heightScale), float(heightOffset), shell.bounds[p].hi);
         q.wlo = std::min(w0, w1);
         q.whi = std::max(w0, w1);
         out.prisms.push_back(q);

@@ -5,7 +5,9 @@
 // changes the file format: bump kFormatVersion.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 
 namespace ppom::format {
 
@@ -17,6 +19,15 @@ inline constexpr int kFormatVersion = 1;
 // (glTF's image orientation), one bufferView per max-mip level.
 inline constexpr const char* kHeightFormatR16 = "R16_UNORM";
 inline constexpr uint32_t kHeightTexelMax = 65535;
+
+// A height texel in object units: the material's heightScale and heightOffset applied to the
+// unorm value. The one definition for C++ (float on the GPU path, double in the cooker); the
+// shaders carry their own copy, checked against this one by a test.
+template <typename Real, typename Texel>
+constexpr Real heightOfTexel(Real scale, Real offset, Texel texel)
+{
+    return scale * Real(texel) / Real(kHeightTexelMax) + offset;
+}
 
 // Sentinels in the `neighbors` stream. A real link packs (prism index << 2) | edge index in the
 // neighbor, so prism indices are below 2^30 - 1 and these values never collide with a link.
@@ -33,11 +44,6 @@ inline constexpr uint32_t neighborEdge(uint32_t value) { return value & 3u; }
 // `slabDiagonals` stream: bit k set means slab k (edge k = corners k -> (k+1)%3 of the base
 // triangle) is split along bottom(k) -> top(k+1); clear means bottom(k+1) -> top(k).
 inline constexpr uint8_t kDiagonalBits = 0x7;
-
-// Bytes the cooker stores per prism: triangle index (4), height bounds (2 x 2), neighbors (3 x 4),
-// diagonals (1). Plus 12 bytes per vertex for the welded extrusion direction.
-inline constexpr uint32_t kBytesPerPrism = 4 + 4 + 12 + 1;
-inline constexpr uint32_t kBytesPerVertex = 12;
 
 // Property names, shared by writer, reader and schema.
 namespace key {
@@ -66,6 +72,82 @@ inline constexpr const char* kHeightBounds = "heightBounds";
 inline constexpr const char* kNeighbors = "neighbors";
 inline constexpr const char* kSlabDiagonals = "slabDiagonals";
 }  // namespace key
+
+// ---- the primitive's streams --------------------------------------------------------------------
+// Each property of a primitive's extension object names an accessor. The table below is the one
+// description of them: the cooker writes, and the runtime reads and checks, every stream through it.
+
+// glTF accessor componentType values (glTF 2.0, 3.6.2.2).
+inline constexpr int kUnsignedByte = 5121;
+inline constexpr int kUnsignedShort = 5123;
+inline constexpr int kUnsignedInt = 5125;
+inline constexpr int kFloat = 5126;
+
+constexpr uint32_t componentBytes(int componentType)
+{
+    return componentType == kUnsignedByte ? 1 : componentType == kUnsignedShort ? 2 : 4;
+}
+
+// glTF accessor types; the value is the number of components.
+enum class AccessorType : uint32_t { Scalar = 1, Vec2 = 2, Vec3 = 3 };
+
+constexpr const char* accessorTypeName(AccessorType type)
+{
+    return type == AccessorType::Scalar ? "SCALAR" : type == AccessorType::Vec2 ? "VEC2" : "VEC3";
+}
+
+// What an accessor's count must equal.
+enum class StreamCount { Vertices, Prisms };
+
+// Index of a stream in kPrimitiveStreams.
+enum class Stream : uint32_t { Extrusion, PrismTriangles, HeightBounds, Neighbors, SlabDiagonals };
+
+struct StreamLayout {
+    Stream stream;
+    const char* key;  // property of the primitive's extension object
+    AccessorType type;
+    int componentType;
+    StreamCount count;
+
+    constexpr uint32_t components() const { return uint32_t(type); }
+    constexpr uint32_t elementBytes() const { return components() * componentBytes(componentType); }
+};
+
+// In file order: the cooker appends the accessors in this order.
+inline constexpr StreamLayout kPrimitiveStreams[] = {
+    // Welded extrusion direction per vertex (unit, or zero where the normals cancelled).
+    {Stream::Extrusion, key::kExtrusion, AccessorType::Vec3, kFloat, StreamCount::Vertices},
+    // The triangle each prism stands on, ascending; their number is the prism count.
+    {Stream::PrismTriangles, key::kPrismTriangles, AccessorType::Scalar, kUnsignedInt, StreamCount::Prisms},
+    // Lowest and highest height texel under the prism's triangle.
+    {Stream::HeightBounds, key::kHeightBounds, AccessorType::Vec2, kUnsignedShort, StreamCount::Prisms},
+    // Per edge: packNeighbor(prism, edge) across it, or a kNeighbor* sentinel.
+    {Stream::Neighbors, key::kNeighbors, AccessorType::Vec3, kUnsignedInt, StreamCount::Prisms},
+    // kDiagonalBits: how each side slab is split into triangles.
+    {Stream::SlabDiagonals, key::kSlabDiagonals, AccessorType::Scalar, kUnsignedByte, StreamCount::Prisms},
+};
+inline constexpr size_t kPrimitiveStreamCount = std::size(kPrimitiveStreams);
+
+constexpr const StreamLayout& streamLayout(Stream stream) { return kPrimitiveStreams[size_t(stream)]; }
+
+constexpr bool streamTableIsInEnumOrder()
+{
+    for (size_t i = 0; i < kPrimitiveStreamCount; ++i)
+        if (size_t(kPrimitiveStreams[i].stream) != i) return false;
+    return true;
+}
+static_assert(streamTableIsInEnumOrder(), "streamLayout() indexes kPrimitiveStreams by Stream");
+
+constexpr uint32_t bytesPerElementOf(StreamCount count)
+{
+    uint32_t bytes = 0;
+    for (const StreamLayout& s : kPrimitiveStreams)
+        if (s.count == count) bytes += s.elementBytes();
+    return bytes;
+}
+// Bytes the cooker stores per prism and per vertex (statistics and buffer reservation).
+inline constexpr uint32_t kBytesPerPrism = bytesPerElementOf(StreamCount::Prisms);
+inline constexpr uint32_t kBytesPerVertex = bytesPerElementOf(StreamCount::Vertices);
 
 // glTF sampler wrap enums, as in samplers[].wrapS.
 inline constexpr int kWrapRepeat = 10497;

@@ -37,7 +37,7 @@ struct UvTransform {
 struct Material {
     float baseColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // pbrMetallicRoughness.baseColorFactor
     int heightMap = -1;                              // index into CookedScene::heightMaps; -1: none
-    float heightScale = 0.0f;                        // object units = scale * texel / 65535 + offset
+    float heightScale = 0.0f;                        // object units: format::heightOfTexel(scale, offset, texel)
     float heightOffset = 0.0f;
     int texCoord = 0;
     UvTransform uvTransform;
