@@ -25,3 +25,8 @@ target_link_libraries(ppom-compare PRIVATE ppom_compare CLI11::CLI11 ppom_warnin
 add_executable(ppom-bake reference/bake.cpp)
 target_link_libraries(ppom-bake PRIVATE ppom_micromesh ppom::cooker CLI11::CLI11 ppom_warnings)
 install(TARGETS ppom-render ppom-reference ppom-compare ppom-bake RUNTIME DESTINATION bin)
+
+# Cooked files checked as the runtime loads them, every problem named.
+add_executable(ppom-validate validate/main.cpp)
+target_link_libraries(ppom-validate PRIVATE ppom::runtime CLI11::CLI11 ppom_warnings)
+install(TARGETS ppom-validate RUNTIME DESTINATION bin)

@@ -118,34 +118,40 @@ Material readMaterial(const Json& material, size_t heightMapCount, const std::st
     return out;
 }
 
-// An extension stream: the accessor must have the type the spec gives, and `count` elements.
-std::vector<double> readStream(const gltf::Asset& asset, const Json& ext, const char* name, int components,
-                               int componentType, const std::string& where)
+// An extension stream, read as format::kPrimitiveStreams describes it: the accessor must have the
+// stream's type and component type, plain (not normalized) values. Counts are checked with the
+// rest of the scene (sceneProblems), so one load reports all of them.
+std::vector<double> readStream(const gltf::Asset& asset, const Json& ext, const format::StreamLayout& layout,
+                               const std::string& where)
 {
-    int64_t accessor = index(ext, name, int64_t(arraySize(asset.doc, "accessors")), where);
+    int64_t accessor = index(ext, layout.key, int64_t(arraySize(asset.doc, "accessors")), where);
     const Json& a = asset.doc["accessors"][size_t(accessor)];
-    if (member(a, "componentType") != componentType || gltf::accessorComponents(asset, accessor) != components)
-        bad(where + ": " + name + " has the wrong accessor type");
-    return gltf::readAccessorValues(asset, accessor, components);
+    if (member(a, "componentType") != layout.componentType ||
+        gltf::accessorComponents(asset, accessor) != int(layout.components()) || member(a, "normalized") == true)
+        bad(where + ": " + layout.key + " has the wrong accessor type");
+    return gltf::readAccessorValues(asset, accessor, int(layout.components()));
+}
+
+// Where each stream lands in a Primitive (runtime.h gives the layout of each array).
+void storeStream(Primitive& out, format::Stream stream, const std::vector<double>& values)
+{
+    switch (stream) {
+    case format::Stream::Extrusion: out.extrusion.assign(values.begin(), values.end()); return;
+    case format::Stream::PrismTriangles: out.prismTriangles.assign(values.begin(), values.end()); return;
+    case format::Stream::HeightBounds:
+        out.bounds.resize(values.size() / 2);
+        for (size_t p = 0; p < out.bounds.size(); ++p)
+            out.bounds[p] = uint32_t(values[2 * p]) | (uint32_t(values[2 * p + 1]) << 16);
+        return;
+    case format::Stream::Neighbors: out.neighbors.assign(values.begin(), values.end()); return;
+    case format::Stream::SlabDiagonals: out.diagonals.assign(values.begin(), values.end()); return;
+    }
 }
 
 void readShell(const gltf::Asset& asset, const Json& ext, Primitive& out, const std::string& where)
 {
-    std::vector<double> extrusion = readStream(asset, ext, key::kExtrusion, 3, 5126, where);
-    if (extrusion.size() != out.positions.size()) bad(where + ": extrusion count differs from the vertex count");
-    out.extrusion.assign(extrusion.begin(), extrusion.end());
-    std::vector<double> triangles = readStream(asset, ext, key::kPrismTriangles, 1, 5125, where);
-    std::vector<double> bounds = readStream(asset, ext, key::kHeightBounds, 2, 5123, where);
-    std::vector<double> neighbors = readStream(asset, ext, key::kNeighbors, 3, 5125, where);
-    std::vector<double> diagonals = readStream(asset, ext, key::kSlabDiagonals, 1, 5121, where);
-    size_t prisms = triangles.size();
-    if (bounds.size() != prisms * 2 || neighbors.size() != prisms * 3 || diagonals.size() != prisms)
-        bad(where + ": prism streams differ in count");
-    out.prismTriangles.assign(triangles.begin(), triangles.end());
-    out.bounds.resize(prisms);
-    for (size_t p = 0; p < prisms; ++p) out.bounds[p] = uint32_t(bounds[2 * p]) | (uint32_t(bounds[2 * p + 1]) << 16);
-    out.neighbors.assign(neighbors.begin(), neighbors.end());
-    out.diagonals.assign(diagonals.begin(), diagonals.end());
+    for (const format::StreamLayout& layout : format::kPrimitiveStreams)
+        storeStream(out, layout.stream, readStream(asset, ext, layout, where));
 }
 
 void computeNormals(Primitive& p)
@@ -252,7 +258,36 @@ void extendBounds(CookedScene& scene, const Primitive& p, bool& first)
     }
 }
 
-CookedScene loadScene(const gltf::Asset& asset)
+Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size_t mesh, size_t p,
+                        const glm::mat4& world, const std::string& where)
+{
+    const Json& primitive = asset.doc["meshes"][mesh]["primitives"][p];
+    Primitive out;
+    out.mesh = int(mesh);
+    out.primitive = int(p);
+    if (!member(primitive, "material").is_null())
+        out.material = int(index(primitive, "material", int64_t(scene.materials.size()), where));
+    int texCoord = out.material >= 0 ? scene.materials[size_t(out.material)].texCoord : 0;
+    gltf::Geometry g = gltf::loadGeometry(asset, int(mesh), int(p), texCoord);
+    for (const auto& v : g.positions) out.positions.insert(out.positions.end(), {v.x, v.y, v.z});
+    for (const auto& v : g.normals) out.normals.insert(out.normals.end(), {v.x, v.y, v.z});
+    for (const auto& v : g.uvs) out.uvs.insert(out.uvs.end(), {v.x, v.y});
+    if (out.uvs.empty()) out.uvs.assign(g.positions.size() * 2, 0.0f);
+    out.indices = std::move(g.indices);
+    if (out.normals.empty()) computeNormals(out);
+    std::memcpy(out.model, glm::value_ptr(world), sizeof out.model);
+    const Json& ext = member(member(primitive, "extensions"), format::kExtensionName);
+    if (!ext.is_null()) {
+        if (out.material < 0 || scene.materials[size_t(out.material)].heightMap < 0)
+            bad(where + ": has a prism shell but its material has no height map");
+        readShell(asset, ext, out, where);
+    }
+    return out;
+}
+
+// Problems local to one primitive's extension are collected in `problems` (the primitive is left
+// out) so that one load names them all; anything else stops the load.
+CookedScene loadScene(const gltf::Asset& asset, std::vector<std::string>& problems)
 {
     CookedScene scene;
     const Json& doc = asset.doc;
@@ -268,31 +303,15 @@ CookedScene loadScene(const gltf::Asset& asset)
     for (const auto& [mesh, world] : meshInstances(doc)) {
         const Json& primitives = member(doc["meshes"][mesh], "primitives");
         for (size_t p = 0; p < primitives.size(); ++p) {
-            const Json& primitive = primitives[p];
-            if (member(primitive, "mode").is_number() && primitive["mode"] != 4) continue;
+            if (member(primitives[p], "mode").is_number() && primitives[p]["mode"] != 4) continue;
             std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
-            Primitive out;
-            out.mesh = int(mesh);
-            out.primitive = int(p);
-            if (!member(primitive, "material").is_null())
-                out.material = int(index(primitive, "material", int64_t(scene.materials.size()), where));
-            int texCoord = out.material >= 0 ? scene.materials[size_t(out.material)].texCoord : 0;
-            gltf::Geometry g = gltf::loadGeometry(asset, int(mesh), int(p), texCoord);
-            for (const auto& v : g.positions) out.positions.insert(out.positions.end(), {v.x, v.y, v.z});
-            for (const auto& v : g.normals) out.normals.insert(out.normals.end(), {v.x, v.y, v.z});
-            for (const auto& v : g.uvs) out.uvs.insert(out.uvs.end(), {v.x, v.y});
-            if (out.uvs.empty()) out.uvs.assign(g.positions.size() * 2, 0.0f);
-            out.indices = std::move(g.indices);
-            if (out.normals.empty()) computeNormals(out);
-            std::memcpy(out.model, glm::value_ptr(world), sizeof out.model);
-            const Json& ext = member(member(primitive, "extensions"), format::kExtensionName);
-            if (!ext.is_null()) {
-                if (out.material < 0 || scene.materials[size_t(out.material)].heightMap < 0)
-                    bad(where + ": has a prism shell but its material has no height map");
-                readShell(asset, ext, out, where);
+            try {
+                Primitive out = readPrimitive(asset, scene, mesh, p, world, where);
+                extendBounds(scene, out, first);
+                scene.primitives.push_back(std::move(out));
+            } catch (const Bad& e) {
+                problems.push_back(e.message);
             }
-            extendBounds(scene, out, first);
-            scene.primitives.push_back(std::move(out));
         }
     }
     return scene;
@@ -300,69 +319,29 @@ CookedScene loadScene(const gltf::Asset& asset)
 
 }  // namespace
 
-std::string validateScene(const CookedScene& scene)
-{
-    for (size_t i = 0; i < scene.primitives.size(); ++i) {
-        const Primitive& p = scene.primitives[i];
-        std::string where = "primitive " + std::to_string(i) + ": ";
-        if (p.positions.size() % 3 || p.normals.size() != p.positions.size() || p.uvs.size() != p.vertexCount() * 2 ||
-            p.indices.size() % 3)
-            return where + "vertex arrays have inconsistent sizes";
-        for (uint32_t v : p.indices)
-            if (v >= p.vertexCount()) return where + "index out of range";
-        if (p.material >= int(scene.materials.size())) return where + "material out of range";
-        if (p.prismTriangles.empty()) continue;
-        if (p.material < 0 || scene.materials[size_t(p.material)].heightMap < 0 ||
-            scene.materials[size_t(p.material)].heightMap >= int(scene.heightMaps.size()))
-            return where + "prisms without a height map";
-        size_t prisms = p.prismCount();
-        if (p.extrusion.size() != p.positions.size()) return where + "extrusion count differs from the vertex count";
-        if (p.bounds.size() != prisms || p.neighbors.size() != prisms * 3 || p.diagonals.size() != prisms)
-            return where + "prism streams differ in count";
-        if (prisms > format::kMaxPrismCount) return where + "too many prisms";
-        for (size_t k = 0; k < prisms; ++k) {
-            if (p.prismTriangles[k] >= p.triangleCount()) return where + "prism triangle out of range";
-            if (k > 0 && p.prismTriangles[k] <= p.prismTriangles[k - 1]) return where + "prism triangles not ascending";
-            if ((p.bounds[k] & 0xFFFFu) > (p.bounds[k] >> 16)) return where + "height bounds with lo > hi";
-            if (p.diagonals[k] > format::kDiagonalBits) return where + "diagonal bits out of range";
-            for (uint32_t e = 0; e < 3; ++e) {
-                uint32_t link = p.neighbors[k * 3 + e];
-                if (!format::isNeighborLink(link)) {
-                    if (link < format::kNeighborFlat) return where + "neighbor value is neither a link nor a sentinel";
-                    continue;
-                }
-                uint32_t q = format::neighborPrism(link), qe = format::neighborEdge(link);
-                if (q >= prisms || qe > 2) return where + "neighbor link out of range";
-                if (p.neighbors[q * 3 + qe] != format::packNeighbor(uint32_t(k), e)) return where + "neighbor links not symmetric";
-            }
-        }
-    }
-    for (size_t i = 0; i < scene.heightMaps.size(); ++i) {
-        const HeightMap& map = scene.heightMaps[i];
-        if (map.levels.empty()) return "height map " + std::to_string(i) + ": no levels";
-        for (const HeightLevel& level : map.levels)
-            if (level.texels.size() != size_t(level.width) * level.height) return "height map " + std::to_string(i) + ": level size mismatch";
-    }
-    return "";
-}
-
 LoadResult loadCookedScene(const std::string& path)
 {
     LoadResult result;
     try {
         gltf::Asset asset = gltf::loadAsset(path, gltf::LoadOptions{});
-        result.scene = loadScene(asset);
-        std::string problem = validateScene(result.scene);
-        if (!problem.empty()) bad(problem);
-        result.ok = true;
+        std::vector<std::string> problems;
+        result.scene = loadScene(asset, problems);
+        for (std::string& problem : sceneProblems(result.scene)) problems.push_back(std::move(problem));
+        for (const std::string& problem : problems) result.problems.push_back(path + ": " + problem);
     } catch (const gltf::Error& e) {
-        result.error = e.message;
+        result.problems = {e.message};
+        result.unsupported = e.kind == gltf::ErrorKind::Unsupported;
     } catch (const Bad& e) {
-        result.error = path + ": " + e.message;
+        result.problems = {path + ": " + e.message};
     } catch (const std::exception& e) {
-        result.error = path + ": malformed glTF: " + e.what();
+        result.problems = {path + ": malformed glTF: " + e.what()};
     }
-    if (!result.ok) result.scene = CookedScene();
+    result.ok = result.problems.empty();
+    if (!result.ok) {
+        result.error = result.problems.front();
+        if (result.problems.size() > 1) result.error += " (and " + std::to_string(result.problems.size() - 1) + " more problems)";
+        result.scene = CookedScene();
+    }
     return result;
 }
 

@@ -78,16 +78,22 @@ struct CookedScene {
 
 struct LoadResult {
     bool ok = false;
-    std::string error;  // "<file>: <problem>" when !ok
-    CookedScene scene;
+    std::string error;                  // when !ok: the first of `problems` (and how many more)
+    std::vector<std::string> problems;  // when !ok: every problem found, each "<file>: <problem>"
+    bool unsupported = false;           // the file needs a glTF feature the loader lacks
+    CookedScene scene;                  // empty when !ok
 };
 
 // Loads a cooked .gltf/.glb (any glTF loads; primitives without the extension come without
-// prisms). Every reference, count and range in the extension is checked before use.
+// prisms). Every reference, count and range in the extension is checked before use. A file that
+// is not valid glTF stops at its first problem; problems in the extension's data are all listed.
 LoadResult loadCookedScene(const std::string& path);
 
-// The same checks on a scene built or edited in memory: empty string when consistent, else the
-// first problem found.
+// The same checks on a scene built or edited in memory: every problem found, one line each
+// (a problem repeated over many prisms is one line); empty when consistent.
+std::vector<std::string> sceneProblems(const CookedScene& scene);
+
+// The first of sceneProblems(), or an empty string when consistent.
 std::string validateScene(const CookedScene& scene);
 
 }  // namespace ppom

@@ -1,0 +1,163 @@
+// validate.cpp - the invariants runtime.h promises, checked on a loaded or hand-built scene. Every
+// problem is reported, not only the first (ppom-validate names them all); a problem found in many
+// elements is one line naming the first of them and how many there are.
+#include <ppom/format.h>
+#include <ppom/runtime.h>
+
+namespace ppom {
+namespace {
+
+// The values a Primitive holds for a stream, and how many of them make one element: runtime.h
+// packs a prism's two 16-bit height bounds into one uint32.
+struct StreamValues {
+    size_t values;
+    size_t perElement;
+};
+
+StreamValues streamValues(const Primitive& p, format::Stream stream)
+{
+    switch (stream) {
+    case format::Stream::Extrusion: return {p.extrusion.size(), 3};
+    case format::Stream::PrismTriangles: return {p.prismTriangles.size(), 1};
+    case format::Stream::HeightBounds: return {p.bounds.size(), 1};
+    case format::Stream::Neighbors: return {p.neighbors.size(), 3};
+    case format::Stream::SlabDiagonals: return {p.diagonals.size(), 1};
+    }
+    return {0, 1};
+}
+
+// Problems of one primitive, each kind counted over the elements it occurs in.
+class Tally {
+public:
+    explicit Tally(std::string where) : where_(std::move(where)) {}
+
+    void note(const std::string& problem) { note(problem, "", 0); }
+    void note(const std::string& problem, const char* element, size_t at)
+    {
+        for (Entry& e : entries_)
+            if (e.problem == problem) {
+                ++e.count;
+                return;
+            }
+        entries_.push_back({problem, element, at, 1});
+    }
+
+    void appendTo(std::vector<std::string>& out) const
+    {
+        for (const Entry& e : entries_) {
+            std::string line = where_ + e.problem;
+            if (*e.element) line += std::string(" at ") + e.element + " " + std::to_string(e.first);
+            if (e.count > 1) line += " (" + std::to_string(e.count) + " in all)";
+            out.push_back(line);
+        }
+    }
+
+private:
+    struct Entry {
+        std::string problem;
+        const char* element;
+        size_t first, count;
+    };
+    std::string where_;
+    std::vector<Entry> entries_;
+};
+
+void checkVertexArrays(const Primitive& p, Tally& tally)
+{
+    if (p.positions.size() % 3 || p.normals.size() != p.positions.size() || p.uvs.size() != p.vertexCount() * 2 ||
+        p.indices.size() % 3)
+        tally.note("vertex arrays have inconsistent sizes");
+    for (size_t i = 0; i < p.indices.size(); ++i)
+        if (p.indices[i] >= p.vertexCount()) tally.note("index out of range", "index", i);
+}
+
+// Each stream's count against its count rule (format::kPrimitiveStreams).
+void checkStreamCounts(const Primitive& p, Tally& tally)
+{
+    for (const format::StreamLayout& layout : format::kPrimitiveStreams) {
+        bool perVertex = layout.count == format::StreamCount::Vertices;
+        size_t expected = perVertex ? p.vertexCount() : p.prismCount();
+        StreamValues v = streamValues(p, layout.stream);
+        if (v.values == expected * v.perElement) continue;
+        std::string count = v.values % v.perElement ? std::to_string(v.values) + " values" : std::to_string(v.values / v.perElement);
+        tally.note(std::string(layout.key) + " count " + count + " differs from the " + (perVertex ? "vertex" : "prism") +
+                   " count " + std::to_string(expected));
+    }
+}
+
+void checkNeighbors(const Primitive& p, size_t k, Tally& tally)
+{
+    const size_t prisms = p.prismCount();
+    for (uint32_t e = 0; e < 3; ++e) {
+        uint32_t link = p.neighbors[k * 3 + e];
+        if (!format::isNeighborLink(link)) {
+            if (link < format::kNeighborFlat) tally.note("neighbor value is neither a link nor a sentinel", "prism", k);
+            continue;
+        }
+        uint32_t q = format::neighborPrism(link), qe = format::neighborEdge(link);
+        if (q >= prisms || qe > 2 || size_t(q) * 3 + qe >= p.neighbors.size()) {
+            tally.note("neighbor link out of range", "prism", k);
+            continue;
+        }
+        if (p.neighbors[q * 3 + qe] != format::packNeighbor(uint32_t(k), e)) tally.note("neighbor links not symmetric", "prism", k);
+    }
+}
+
+// Per-prism invariants, over the elements each stream has (a short stream was reported already).
+void checkPrisms(const Primitive& p, Tally& tally)
+{
+    const size_t prisms = p.prismCount();
+    for (size_t k = 0; k < prisms; ++k) {
+        if (p.prismTriangles[k] >= p.triangleCount()) tally.note("prism triangle out of range", "prism", k);
+        if (k > 0 && p.prismTriangles[k] <= p.prismTriangles[k - 1]) tally.note("prism triangles not ascending", "prism", k);
+        if (k < p.bounds.size() && (p.bounds[k] & 0xFFFFu) > (p.bounds[k] >> 16)) tally.note("height bounds with lo > hi", "prism", k);
+        if (k < p.diagonals.size() && p.diagonals[k] > format::kDiagonalBits) tally.note("diagonal bits out of range", "prism", k);
+        if (k * 3 + 2 < p.neighbors.size()) checkNeighbors(p, k, tally);
+    }
+}
+
+void checkPrimitive(const CookedScene& scene, size_t i, std::vector<std::string>& out)
+{
+    const Primitive& p = scene.primitives[i];
+    Tally tally("primitive " + std::to_string(i) + " (meshes[" + std::to_string(p.mesh) + "].primitives[" +
+                std::to_string(p.primitive) + "]): ");
+    checkVertexArrays(p, tally);
+    if (p.material >= int(scene.materials.size())) tally.note("material out of range");
+    else if (!p.prismTriangles.empty()) {
+        int map = p.material < 0 ? -1 : scene.materials[size_t(p.material)].heightMap;
+        if (map < 0 || map >= int(scene.heightMaps.size())) tally.note("prisms without a height map");
+        if (p.prismCount() > format::kMaxPrismCount) tally.note("too many prisms");
+        checkStreamCounts(p, tally);
+        checkPrisms(p, tally);
+    }
+    tally.appendTo(out);
+}
+
+void checkHeightMap(const HeightMap& map, size_t i, std::vector<std::string>& out)
+{
+    std::string where = "height map " + std::to_string(i) + ": ";
+    if (map.levels.empty()) out.push_back(where + "no levels");
+    for (size_t k = 0; k < map.levels.size(); ++k) {
+        const HeightLevel& level = map.levels[k];
+        if (level.texels.size() != size_t(level.width) * level.height)
+            out.push_back(where + "level " + std::to_string(k) + " size mismatch");
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> sceneProblems(const CookedScene& scene)
+{
+    std::vector<std::string> problems;
+    for (size_t i = 0; i < scene.primitives.size(); ++i) checkPrimitive(scene, i, problems);
+    for (size_t i = 0; i < scene.heightMaps.size(); ++i) checkHeightMap(scene.heightMaps[i], i, problems);
+    return problems;
+}
+
+std::string validateScene(const CookedScene& scene)
+{
+    std::vector<std::string> problems = sceneProblems(scene);
+    return problems.empty() ? std::string() : problems.front();
+}
+
+}  // namespace ppom
