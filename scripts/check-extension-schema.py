@@ -14,12 +14,19 @@ pure Python, so it takes seconds per megatexel of height map).
 Prints "FILE: ok (N objects)" or "FILE: K errors" followed by one "  POINTER: message" line per
 error. Exits 0 when every file is ok, 1 when any has an error, 2 on a usage error.
 Works with jsonschema 4.10 (RefResolver) and with newer releases (the referencing library).
+
+This is deliberately a second, independent implementation of the checks that ppom-validate and the
+runtime loader (runtime/src/validate.cpp) make. The cooker and the loader both take the stream
+layout from one table (runtime/include/ppom/format.h) and share one glTF library, so a mistake
+there would be written by one and accepted by the other without any C++ test noticing. This
+checker is written from the specification (schemas/PPOM_prism_shell/README.md) and the JSON
+schemas instead: its STREAMS table below is typed in from the spec on purpose, not generated from
+format.h. Only the GLB container is read through the shared scripts/ppom_glb.py.
 """
 import argparse
 import base64
 import json
 import math
-import struct
 import sys
 from array import array
 from pathlib import Path
@@ -27,16 +34,16 @@ from urllib.parse import unquote
 
 from jsonschema import Draft202012Validator
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import ppom_glb  # noqa: E402
+
 EXT = "PPOM_prism_shell"
 FORMAT_VERSION = 1
 DEFAULT_SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas" / EXT / "schema"
 ROOT_SCHEMA = "glTF.PPOM_prism_shell.schema.json"
 MATERIAL_SCHEMA = "material.PPOM_prism_shell.schema.json"
 PRIMITIVE_SCHEMA = "mesh.primitive.PPOM_prism_shell.schema.json"
-
-GLB_MAGIC = b"glTF"
-CHUNK_JSON = 0x4E4F534A
-CHUNK_BIN = 0x004E4942
 
 FLOAT, UNSIGNED_INT, UNSIGNED_SHORT, UNSIGNED_BYTE = 5126, 5125, 5123, 5121
 COMPONENT_SIZE = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
@@ -92,46 +99,6 @@ def make_validator(schema, store):
 
 
 # ---- reading files ------------------------------------------------------------------------------
-
-class FileError(Exception):
-    pass
-
-
-def read_gltf(path):
-    """Returns (document, bin chunk bytes or None)."""
-    data = path.read_bytes()
-    if data[:4] != GLB_MAGIC:
-        try:
-            return json.loads(data.decode("utf-8")), None
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise FileError(f"not a glTF JSON file: {e}")
-    if len(data) < 20:
-        raise FileError("GLB shorter than its header")
-    _, version, length = struct.unpack_from("<4sII", data, 0)
-    if version != 2:
-        raise FileError(f"GLB container version {version}, expected 2")
-    if length != len(data):
-        raise FileError(f"GLB header length {length} differs from the file size {len(data)}")
-    offset, doc, binary = 12, None, None
-    while offset + 8 <= len(data):
-        chunk_length, chunk_type = struct.unpack_from("<II", data, offset)
-        body = data[offset + 8:offset + 8 + chunk_length]
-        if len(body) != chunk_length:
-            raise FileError(f"GLB chunk at byte {offset} runs past the end of the file")
-        if doc is None:
-            if chunk_type != CHUNK_JSON:
-                raise FileError("first GLB chunk is not JSON")
-            try:
-                doc = json.loads(body.decode("utf-8"))
-            except (UnicodeDecodeError, json.JSONDecodeError) as e:
-                raise FileError(f"GLB JSON chunk does not parse: {e}")
-        elif chunk_type == CHUNK_BIN and binary is None:
-            binary = body
-        offset += 8 + chunk_length
-    if doc is None:
-        raise FileError("GLB has no JSON chunk")
-    return doc, binary
-
 
 def is_index(value):
     return isinstance(value, int) and not isinstance(value, bool) and value >= 0
@@ -510,8 +477,8 @@ def main():
     for name in args.files:
         path = Path(name)
         try:
-            doc, binary = read_gltf(path)
-        except (OSError, FileError) as e:
+            doc, binary = ppom_glb.read(path)
+        except (OSError, ppom_glb.GlbError) as e:
             print(f"{name}: 1 error\n  /: {e}")
             failed = True
             continue

@@ -46,6 +46,9 @@ gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS r
 add_test(NAME find_package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh ${PROJECT_BINARY_DIR}
   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook>)
 set_tests_properties(find_package_consumer PROPERTIES LABELS runtime)
+add_test(NAME ppom_validate_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_test.sh $<TARGET_FILE:ppom-cook>
+  $<TARGET_FILE:ppom-validate>)
+set_tests_properties(ppom_validate_cli PROPERTIES LABELS runtime)
 
 # Accuracy against the ground truth (micro-tessellated displaced surface).
 add_executable(ppom_accuracy_tests test_accuracy.cpp)

@@ -3,28 +3,33 @@
 smooth function of the vertex position (so copies of one position along a UV seam tilt alike and stay
 welded). Neighbouring extrusion directions then differ in tilt, which twists every slab of the shell.
 Usage: tilt_normals.py IN.glb OUT.glb ANGLE"""
-import json
 import math
+import os
 import struct
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import ppom_glb  # noqa: E402
+
 src, dst, angle = sys.argv[1], sys.argv[2], float(sys.argv[3])
-data = bytearray(open(src, "rb").read())
-json_length, json_type = struct.unpack_from("<II", data, 12)
-if data[:4] != b"glTF" or json_type != 0x4E4F534A:
-    sys.exit("tilt_normals.py: %s: not a GLB file with a JSON chunk first" % src)
-doc = json.loads(data[20:20 + json_length])
-bin_start = 20 + json_length + 8  # the BIN chunk's data, after its length and type
+try:
+    doc, binary = ppom_glb.read(src)
+except ppom_glb.GlbError as e:
+    sys.exit("tilt_normals.py: %s: %s" % (src, e))
+if binary is None:
+    sys.exit("tilt_normals.py: %s: not a GLB file with a BIN chunk" % src)
+data = bytearray(binary)
 
 
 def vec3s(accessor_index):
-    """Byte offsets of every element of a tightly packed float VEC3 accessor in the GLB."""
+    """Byte offsets in the BIN chunk of every element of a float VEC3 accessor."""
     a = doc["accessors"][accessor_index]
     if a["componentType"] != 5126 or a["type"] != "VEC3":
         sys.exit("tilt_normals.py: %s: accessor %d is not float VEC3" % (src, accessor_index))
     view = doc["bufferViews"][a["bufferView"]]
     stride = view.get("byteStride", 12)
-    base = bin_start + view.get("byteOffset", 0) + a.get("byteOffset", 0)
+    base = view.get("byteOffset", 0) + a.get("byteOffset", 0)
     return [base + i * stride for i in range(a["count"])]
 
 
@@ -47,4 +52,4 @@ for mesh in doc["meshes"]:
             p = struct.unpack_from("<3f", data, pos_at)
             n = struct.unpack_from("<3f", data, nrm_at)
             struct.pack_into("<3f", data, nrm_at, *tilted(n, p))
-open(dst, "wb").write(data)
+ppom_glb.write(dst, doc, data)

@@ -10,35 +10,24 @@ near = max(range - 2r, 0.01 range), far = range + 2r. The camera node gets the s
 orientation, and the camera yfov, aspectRatio 1, znear and zfar. The BIN chunk is copied unchanged.
 """
 import argparse
-import json
 import math
+import os
 import struct
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import ppom_glb  # noqa: E402
+
 
 def read_glb(path):
-    data = open(path, "rb").read()
-    magic, version, length = struct.unpack_from("<III", data, 0)
-    if magic != 0x46546C67 or version != 2:
-        sys.exit(f"add_camera: {path} is not a glTF 2.0 .glb")
-    chunks, offset = [], 12
-    while offset < length:
-        size, kind = struct.unpack_from("<II", data, offset)
-        chunks.append((kind, data[offset + 8:offset + 8 + size]))
-        offset += 8 + size + (-size % 4)
-    if not chunks or chunks[0][0] != 0x4E4F534A:
-        sys.exit(f"add_camera: {path} has no JSON chunk first")
-    return json.loads(chunks[0][1].decode("utf-8")), chunks[1:]
-
-
-def write_glb(path, doc, rest):
-    text = json.dumps(doc, separators=(",", ":")).encode("utf-8")
-    text += b" " * (-len(text) % 4)
-    body = struct.pack("<II", len(text), 0x4E4F534A) + text
-    for kind, payload in rest:
-        body += struct.pack("<II", len(payload), kind) + payload + b"\0" * (-len(payload) % 4)
-    with open(path, "wb") as f:
-        f.write(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)
+    try:
+        doc, binary = ppom_glb.read(path)
+    except ppom_glb.GlbError as e:
+        sys.exit(f"add_camera: {path}: {e}")
+    if binary is None:
+        sys.exit(f"add_camera: {path} is not a .glb with a BIN chunk")
+    return doc, binary
 
 
 def vec3s(doc, binary, accessor_index):
@@ -53,8 +42,7 @@ def vec3s(doc, binary, accessor_index):
 
 def cooked_bounds(path):
     """The box ppom's loader computes (runtime/src/load.cpp extendBounds) for an untransformed scene."""
-    doc, rest = read_glb(path)
-    binary = rest[0][1] if rest else b""
+    doc, binary = read_glb(path)
     for node in doc.get("nodes", []):
         if any(k in node for k in ("matrix", "translation", "rotation", "scale")):
             sys.exit("add_camera: node transforms are not supported (the sample has none)")
@@ -128,7 +116,7 @@ def main():
     rotation = look_at_quaternion(eye, target)
     print(f"camera: eye {eye} target {target} yfov {args.fov} deg, znear {znear:.4f} zfar {zfar:.4f}")
     for src, dst in zip(args.files[0::2], args.files[1::2]):
-        doc, rest = read_glb(src)
+        doc, binary = read_glb(src)
         cameras = doc.setdefault("cameras", [])
         cameras.append({"type": "perspective", "name": "ppom-render look-at",
                         "perspective": {"yfov": math.radians(args.fov), "aspectRatio": 1.0,
@@ -138,7 +126,7 @@ def main():
                       "translation": eye, "rotation": rotation})
         scene = doc["scenes"][doc.get("scene", 0)]
         scene.setdefault("nodes", []).append(len(nodes) - 1)
-        write_glb(dst, doc, rest)
+        ppom_glb.write(dst, doc, binary)
 
 
 if __name__ == "__main__":

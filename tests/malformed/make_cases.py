@@ -11,10 +11,13 @@ is committed: every file is derived here from the sample or written byte by byte
 import base64
 import json
 import os
-import shutil
 import struct
 import sys
 import zlib
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import ppom_glb  # noqa: E402
 
 LOAD, UNSUPPORTED, USAGE = 2, 3, 1
 
@@ -26,26 +29,8 @@ cases = []
 
 # ---- GLB helpers ---------------------------------------------------------------------------------
 
-def split_glb(data):
-    json_len = struct.unpack_from("<I", data, 12)[0]
-    doc = json.loads(data[20:20 + json_len])
-    bin_len = struct.unpack_from("<I", data, 20 + json_len)[0]
-    start = 20 + json_len + 8
-    return doc, bytearray(data[start:start + bin_len])
-
-
-def make_glb(doc, bin_data):
-    js = json.dumps(doc).encode()
-    js += b" " * (-len(js) % 4)
-    b = bytes(bin_data) + b"\0" * (-len(bin_data) % 4)
-    out = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(js) + (8 + len(b) if b else 0))
-    out += struct.pack("<I4s", len(js), b"JSON") + js
-    if b:
-        out += struct.pack("<I4s", len(b), b"BIN\0") + b
-    return out
-
-
-DOC, BIN = split_glb(SOURCE)
+DOC, BIN = ppom_glb.parse(SOURCE)
+BIN = bytearray(BIN)
 
 
 def fresh():
@@ -76,7 +61,7 @@ def add(cls, name, files, rc, regex, args=(), input_name=None):
 def glb_case(cls, name, edit, rc, regex, args=()):
     doc, b = fresh()
     edit(doc, b)
-    add(cls, name, {"in.glb": make_glb(doc, b)}, rc, regex, args)
+    add(cls, name, {"in.glb": ppom_glb.pack(doc, b)}, rc, regex, args)
 
 
 def gltf_files(doc, b, bin_name="in.bin"):
@@ -153,7 +138,7 @@ add("magic", "json-chunk-binary", {"in.glb": bytes(bad)}, LOAD, "in.glb: .*parse
 add("magic", "json-not-object", {"in.gltf": b"[1, 2, 3]"}, LOAD, "in.gltf: the JSON is not an object")
 add("magic", "png-named-glb", {"in.glb": open(BRICKS, "rb").read()}, LOAD, "in.glb: .*parse")
 add("magic", "text-file", {"in.gltf": b"this is not a glTF file\n"}, LOAD, "in.gltf: .*parse")
-glb = bytearray(make_glb({"asset": {"version": "2.0"}}, b""))
+glb = bytearray(ppom_glb.pack({"asset": {"version": "2.0"}}, b""))
 add("magic", "utf16-json", {"in.gltf": '{"asset": {"version": "2.0"}}'.encode("utf-16")}, LOAD, "in.gltf: .*parse")
 
 # ---- chunk lengths -------------------------------------------------------------------------------
@@ -173,7 +158,7 @@ add("chunks", "total-length-zero", {"in.glb": bytes(bad)}, LOAD, "in.glb: GLB le
 bad = bytearray(SOURCE); u32(bad, json_end, n - json_end)
 add("chunks", "bin-length-past-end-by-8", {"in.glb": bytes(bad)}, LOAD, "in.glb: .*BIN [Cc]hunk")
 doc, b = fresh(); doc["buffers"][0]["byteLength"] = len(b) + 8
-glb = bytearray(make_glb(doc, b)); u32(glb, 20 + struct.unpack_from("<I", glb, 12)[0], len(b) + 8)
+glb = bytearray(ppom_glb.pack(doc, b)); u32(glb, 20 + struct.unpack_from("<I", glb, 12)[0], len(b) + 8)
 add("chunks", "bin-length-and-buffer-past-end", {"in.glb": bytes(glb)}, LOAD, "in.glb: .*BIN [Cc]hunk")
 bad = bytearray(SOURCE); u32(bad, json_end, 0xFFFFFFF0)
 add("chunks", "bin-length-huge", {"in.glb": bytes(bad)}, LOAD, "in.glb: .*BIN [Cc]hunk")
@@ -245,9 +230,9 @@ glb_case(R, "image-view-index", image_view_index, LOAD, "in.glb: .*(image|buffer
 # ---- indices out of range ------------------------------------------------------------------------
 I = "indices"
 doc, b = fresh(); u32(b, index_offset(doc, 7), 312)
-add(I, "index-equals-vertex-count", {"in.glb": make_glb(doc, b)}, LOAD, "in.glb: .*index 312 .*out of range \\(312 vertices\\)")
+add(I, "index-equals-vertex-count", {"in.glb": ppom_glb.pack(doc, b)}, LOAD, "in.glb: .*index 312 .*out of range \\(312 vertices\\)")
 doc, b = fresh(); u32(b, index_offset(doc, 1499), 0xFFFFFFFF)
-add(I, "index-max-uint", {"in.glb": make_glb(doc, b)}, LOAD, "in.glb: .*index 4294967295 .*out of range")
+add(I, "index-max-uint", {"in.glb": ppom_glb.pack(doc, b)}, LOAD, "in.glb: .*index 4294967295 .*out of range")
 glb_case(I, "index-count-not-multiple-of-3", lambda d, b: d["accessors"][3].update(count=1499), LOAD,
          "in.glb: .*multiple of 3")
 glb_case(I, "indices-accessor-out-of-range", lambda d, b: d["meshes"][0]["primitives"][0].update(indices=12), LOAD,
@@ -258,11 +243,11 @@ glb_case(I, "indices-as-vec3", lambda d, b: d["accessors"][3].update(type="VEC3"
 doc, b = fresh()
 doc["accessors"][3]["componentType"] = 5126
 struct.pack_into("<f", b, index_offset(doc, 4), -1.0)
-add(I, "indices-float-negative", {"in.glb": make_glb(doc, b)}, LOAD, "in.glb: .*indices accessor 3 is not UNSIGNED")
+add(I, "indices-float-negative", {"in.glb": ppom_glb.pack(doc, b)}, LOAD, "in.glb: .*indices accessor 3 is not UNSIGNED")
 doc, b = fresh()
 doc["accessors"][3]["componentType"] = 5126
 struct.pack_into("<f", b, index_offset(doc, 4), 1e10)
-add(I, "indices-float-huge", {"in.glb": make_glb(doc, b)}, LOAD, "in.glb: .*indices accessor 3 is not UNSIGNED")
+add(I, "indices-float-huge", {"in.glb": ppom_glb.pack(doc, b)}, LOAD, "in.glb: .*indices accessor 3 is not UNSIGNED")
 glb_case(I, "indices-signed-byte", lambda d, b: d["accessors"][3].update(componentType=5120, count=300), LOAD,
          "in.glb: .*indices accessor 3 is not UNSIGNED")
 glb_case(I, "indices-normalized", lambda d, b: d["accessors"][3].update(componentType=5121, count=300, normalized=True),
@@ -315,19 +300,14 @@ glb_case(S, "no-view-count-over-budget", sparse_only(10**9, 1), LOAD, "in.glb: .
 # ---- nesting: JSON deeper than the loader's limit (copies and dumps of it recursed per level) ----
 def nested(doc, depth):
     return (json.dumps(doc)[:-1] + ', "extras": ' + "[" * depth + "]" * depth + "}").encode()
-def glb_with_json(js, b):
-    js += b" " * (-len(js) % 4)
-    b = bytes(b) + b"\0" * (-len(b) % 4)
-    out = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(js) + 8 + len(b)) + struct.pack("<I4s", len(js), b"JSON") + js
-    return out + struct.pack("<I4s", len(b), b"BIN\0") + b
 for name, depth in (("extras-100000-deep", 100000), ("extras-257-deep", 257)):
     doc, b = fresh()
-    add("nesting", name + "-glb", {"in.glb": glb_with_json(nested(doc, depth), b)}, LOAD,
+    add("nesting", name + "-glb", {"in.glb": ppom_glb.pack_json_text(nested(doc, depth), b)}, LOAD,
         "in.glb: JSON nested deeper than 256 levels")
     doc["buffers"][0]["uri"] = "in.bin"
     add("nesting", name, {"in.gltf": nested(doc, depth), "in.bin": bytes(b)}, LOAD, "in.gltf: JSON nested deeper than 256 levels")
 doc, b = fresh()
-add("nesting", "control-extras-200-deep-glb", {"in.glb": glb_with_json(nested(doc, 200), b)}, 0, "^$")
+add("nesting", "control-extras-200-deep-glb", {"in.glb": ppom_glb.pack_json_text(nested(doc, 200), b)}, 0, "^$")
 
 # ---- memory budget (--memory-budget, MiB) ----------------------------------------------------------
 B = "budget"
