@@ -141,6 +141,67 @@ TEST(Runtime, RejectsCorruptedStreams)
     }
 }
 
+TEST(Runtime, NamesEveryProblemNotOnlyTheFirst)
+{
+    CookedSphere s;
+    s.doc["accessors"][s.ext()["slabDiagonals"].get<size_t>()]["count"] = 499;
+    s.saveJson();
+    std::vector<uint8_t> bin = readBytes(s.bin);
+    const uint32_t badTriangle = 0x00FFFFFFu, invertedBounds = 0x0000FFFFu;
+    std::memcpy(bin.data() + s.offsetOf(s.ext()["prismTriangles"].get<int64_t>(), 3, 4), &badTriangle, 4);
+    std::memcpy(bin.data() + s.offsetOf(s.ext()["heightBounds"].get<int64_t>(), 5, 4), &invertedBounds, 4);
+    writeBytes(s.bin, bin);
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_FALSE(r.ok);
+    auto named = [&](const std::string& problem) {
+        for (const std::string& line : r.problems)
+            if (line.find(s.gltf) == 0 && line.find(problem) != std::string::npos) return true;
+        return false;
+    };
+    EXPECT_TRUE(named("slabDiagonals count 499 differs from the prism count 500"));
+    EXPECT_TRUE(named("prism triangle out of range at prism 3"));
+    EXPECT_TRUE(named("height bounds with lo > hi at prism 5"));
+    EXPECT_EQ(r.error.find(r.problems.front()), 0u) << "error leads with the first problem";
+}
+
+TEST(Runtime, ValidateSceneReturnsTheFirstOfSceneProblems)
+{
+    CookedSphere s;
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(sceneProblems(r.scene).empty());
+    Primitive& p = r.scene.primitives[0];
+    p.diagonals[2] = 0xFF;
+    p.extrusion.pop_back();
+    std::vector<std::string> problems = sceneProblems(r.scene);
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_NE(problems[0].find("extrusion has 935 values, expected 936 (the vertex count 312)"), std::string::npos) << problems[0];
+    EXPECT_NE(problems[1].find("diagonal bits out of range at prism 2"), std::string::npos) << problems[1];
+    EXPECT_EQ(validateScene(r.scene), problems[0]);
+}
+
+TEST(Format, TheCookedAccessorsFollowTheStreamTable)
+{
+    CookedSphere s;
+    const Json& positions = s.doc["accessors"][s.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<size_t>()];
+    const size_t prisms = s.doc["accessors"][s.ext()[format::key::kPrismTriangles].get<size_t>()]["count"];
+    ASSERT_EQ(s.ext().size(), format::kPrimitiveStreamCount);
+    for (const format::StreamLayout& layout : format::kPrimitiveStreams) {
+        SCOPED_TRACE(layout.key);
+        const Json& accessor = s.doc["accessors"][s.ext()[layout.key].get<size_t>()];
+        EXPECT_EQ(accessor["type"], format::accessorTypeName(layout.type));
+        EXPECT_EQ(accessor["componentType"], layout.componentType);
+        EXPECT_EQ(accessor["count"], layout.count == format::StreamCount::Vertices ? positions["count"].get<size_t>() : prisms);
+    }
+}
+
+TEST(Format, HeightOfTexelSpansScaleFromOffset)
+{
+    static_assert(format::heightOfTexel(0.08, -0.04, 0) == -0.04);
+    static_assert(format::heightOfTexel(2.0f, -1.0f, format::kHeightTexelMax) == 1.0f);
+    EXPECT_DOUBLE_EQ(format::heightOfTexel(0.08, -0.04, 32768u), 0.08 * 32768.0 / 65535.0 - 0.04);
+}
+
 TEST(Runtime, RejectsTruncatedFiles)
 {
     CookedSphere s;

@@ -79,9 +79,12 @@ void checkStreamCounts(const Primitive& p, Tally& tally)
         size_t expected = perVertex ? p.vertexCount() : p.prismCount();
         StreamValues v = streamValues(p, layout.stream);
         if (v.values == expected * v.perElement) continue;
-        std::string count = v.values % v.perElement ? std::to_string(v.values) + " values" : std::to_string(v.values / v.perElement);
-        tally.note(std::string(layout.key) + " count " + count + " differs from the " + (perVertex ? "vertex" : "prism") +
-                   " count " + std::to_string(expected));
+        std::string rule = std::string(perVertex ? "the vertex" : "the prism") + " count " + std::to_string(expected);
+        if (v.values % v.perElement)
+            tally.note(std::string(layout.key) + " has " + std::to_string(v.values) + " values, expected " +
+                       std::to_string(expected * v.perElement) + " (" + rule + ")");
+        else
+            tally.note(std::string(layout.key) + " count " + std::to_string(v.values / v.perElement) + " differs from " + rule);
     }
 }
 
