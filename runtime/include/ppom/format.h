@@ -22,7 +22,7 @@ inline constexpr uint32_t kHeightTexelMax = 65535;
 
 // A height texel in object units: the material's heightScale and heightOffset applied to the
 // unorm value. The one definition for C++ (float on the GPU path, double in the cooker); the
-// shaders carry their own copy, checked against this one by a test.
+// shaders carry their own portable copy, which must compute the same.
 template <typename Real, typename Texel>
 constexpr Real heightOfTexel(Real scale, Real offset, Texel texel)
 {
@@ -76,6 +76,9 @@ inline constexpr const char* kSlabDiagonals = "slabDiagonals";
 // ---- the primitive's streams --------------------------------------------------------------------
 // Each property of a primitive's extension object names an accessor. The table below is the one
 // description of them: the cooker writes, and the runtime reads and checks, every stream through it.
+// Adding a stream: a row here and its key above; then -Wswitch points at the switches over Stream
+// that say where its data lives (cooker/write.cpp, runtime/src/load.cpp, runtime/src/validate.cpp).
+// The spec, the JSON schema and scripts/check-extension-schema.py describe the layout separately.
 
 // glTF accessor componentType values (glTF 2.0, 3.6.2.2).
 inline constexpr int kUnsignedByte = 5121;
