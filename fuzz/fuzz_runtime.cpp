@@ -36,6 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         check(result.scene);
     } else {
         if (result.error.find(path) == std::string::npos) __builtin_trap();  // errors name the file
+        for (const std::string& problem : result.problems)
+            if (problem.find(path) == std::string::npos) __builtin_trap();
         if (!result.scene.primitives.empty() || !result.scene.heightMaps.empty()) __builtin_trap();
     }
     return 0;

@@ -98,11 +98,12 @@ void checkNeighbors(const Primitive& p, size_t k, Tally& tally)
             continue;
         }
         uint32_t q = format::neighborPrism(link), qe = format::neighborEdge(link);
-        if (q >= prisms || qe > 2 || size_t(q) * 3 + qe >= p.neighbors.size()) {
+        size_t back = size_t(q) * 3 + qe;  // size_t: q * 3 overflows 32 bits for large prism counts
+        if (q >= prisms || qe > 2 || back >= p.neighbors.size()) {
             tally.note("neighbor link out of range", "prism", k);
             continue;
         }
-        if (p.neighbors[q * 3 + qe] != format::packNeighbor(uint32_t(k), e)) tally.note("neighbor links not symmetric", "prism", k);
+        if (p.neighbors[back] != format::packNeighbor(uint32_t(k), e)) tally.note("neighbor links not symmetric", "prism", k);
     }
 }
 
