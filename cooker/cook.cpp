@@ -1,4 +1,5 @@
-// cook.cpp - the pipeline: load -> height maps -> max-mip -> shell per primitive -> write.
+// cook.cpp - the pipeline: load -> height maps -> max-mip -> shell per primitive -> write
+// (write.cpp: the extension's JSON and the output files).
 #include "cook.h"
 
 #include <chrono>

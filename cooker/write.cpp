@@ -1,6 +1,7 @@
-// write.cpp - the output file: the input's JSON with the extension added, every buffer merged into
-// one (the GLB BIN chunk or one .bin / data URI), images carried through, written to a temporary
-// file and renamed so a failure never leaves a partial output.
+// write.cpp - the output file: the input's JSON with the extension added (its JSON built here from
+// the cooked shells, streams laid out by format::kPrimitiveStreams), every buffer merged into one
+// (the GLB BIN chunk or one .bin / data URI), images carried through, written to a temporary file
+// and renamed so a failure never leaves a partial output.
 #include "write.h"
 
 #include <cassert>
