@@ -5,6 +5,9 @@
 #include <regex>
 #include <sstream>
 
+#include <ppom/format.h>
+#include <ppom_frame.h>
+
 #include "render_util.h"
 #include "shader_sources.h"
 
@@ -130,6 +133,17 @@ TEST(ShaderPack, CountersCompiledOutCountNothingAndChangeNoPixel)
         EXPECT_EQ(a.rgba, b.rgba);
         EXPECT_EQ(a.depth, b.depth);
     }
+}
+
+// The shaders decode stored bounds with their own copy of the format's texel -> height rule (GLSL
+// and HLSL cannot include format.h): both must give the same float for every texel.
+TEST(ShaderPack, ShaderHeightDecodeIsTheFormats)
+{
+    for (float scale : {0.08f, -0.05f, 1.0f, 3.7e-3f})
+        for (float offset : {0.0f, -0.04f, 0.5f})
+            for (uint32_t texel = 0; texel <= format::kHeightTexelMax; ++texel)
+                ASSERT_EQ(core::ppomHeightOfTexel(scale, offset, texel), format::heightOfTexel(scale, offset, texel))
+                    << scale << " " << offset << " " << texel;
 }
 
 }  // namespace
