@@ -2,12 +2,14 @@
 // #line directives that make compiler errors name the source file, and the counters switch.
 #include <epoxy/gl.h>
 
+#include <random>
 #include <regex>
 #include <sstream>
 
 #include <ppom/format.h>
 #include <ppom_frame.h>
 
+#include "cpu_trace.h"
 #include "render_util.h"
 #include "shader_sources.h"
 
@@ -144,6 +146,49 @@ TEST(ShaderPack, ShaderHeightDecodeIsTheFormats)
             for (uint32_t texel = 0; texel <= format::kHeightTexelMax; ++texel)
                 ASSERT_EQ(core::ppomHeightOfTexel(scale, offset, texel), format::heightOfTexel(scale, offset, texel))
                     << scale << " " << offset << " " << texel;
+}
+
+}  // namespace
+
+namespace {
+
+// The exact first hit against a dense march (16 samples per texel, refined) on random segments
+// through the sample's height maps: the exact hit must find every crossing the dense march finds,
+// at the same place, and may find thin crossings the march steps over.
+TEST(ExactHit, FindsWhatADenseMarchFinds)
+{
+    for (const char* name : {"sphere.glb", "cylinder.glb"}) {
+        CookedScene scene = test::loadSample(name);
+        RenderSettings s;
+        test::bindPrimitive(scene, scene.primitives[0], s);
+        core::PpomMarchParams m = core::ppomMarchParams(1.0f);
+        core::PpomMarchParams dense = m;
+        dense.exactHit = 0;
+        dense.stepsPerTexel = 16.0f;
+        dense.maxSteps = 4096.0f;
+        dense.refineSteps = 8;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> u(0.0f, 1.0f);
+        float lo = m.heightOffset, hi = m.heightScale + m.heightOffset;
+        int both = 0, denseOnly = 0, exactOnly = 0, far = 0;
+        for (int i = 0; i < 4000; ++i) {
+            glm::vec2 a(u(rng), u(rng)), b = a + glm::vec2(u(rng) - 0.5f, u(rng) - 0.5f) * 0.05f;
+            float wa = lo + (hi - lo) * (0.5f + 0.5f * u(rng)), wb = lo + (hi - lo) * 0.5f * u(rng);
+            int steps = 0;
+            float e = core::ppomExactHit(a, wa, b, wb, m, steps);
+            float d = core::ppomMarch(a, wa, b, wb, dense, steps);
+            if (e >= 0 && d >= 0) {
+                ++both;
+                far += std::abs(e - d) * glm::length((b - a) * m.texSize) > 0.1f;
+            }
+            denseOnly += e < 0 && d >= 0;
+            exactOnly += e >= 0 && d < 0;
+        }
+        std::printf("%s: both %d, dense only %d, exact only %d, hits more than 0.1 texel apart %d\n", name, both, denseOnly, exactOnly, far);
+        EXPECT_EQ(denseOnly, 0) << name;
+        EXPECT_LE(far, both / 100) << name;
+        EXPECT_GT(both, 1000) << name;
+    }
 }
 
 }  // namespace

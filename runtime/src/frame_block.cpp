@@ -29,7 +29,7 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
     f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
     f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, s.maxMipSkipping};
     f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
-    f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, 0, 0};
+    f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, s.exactHit ? 1 : 0, 0};
     return f;
 }
 

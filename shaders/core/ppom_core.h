@@ -11,6 +11,8 @@
 //   float ppomSampleHeight(vec2 uv);          bilinear sample of level 0, 0..1
 //   float ppomFetchMaxHeight(vec2 uv, int k); max-mip level k texel containing uv, 0..1
 //   float ppomFilteredMaxHeight(vec2 uv, int k); level k sampled bilinearly (horizons), 0..1
+//   float ppomHeightTexel(ivec2 texel, int k);   level k texel, wrapped (the exact first hit), 0..1
+//   ivec2 ppomLevelSize(int k);                  level k size in texels
 #ifndef PPOM_CORE_H
 #define PPOM_CORE_H
 
@@ -22,6 +24,8 @@ PPOM_CORE_BEGIN
 float ppomSampleHeight(vec2 uv);
 float ppomFetchMaxHeight(vec2 uv, int level);
 float ppomFilteredMaxHeight(vec2 uv, int level);
+float ppomHeightTexel(ivec2 texel, int level);  // texel of level `level`, wrapped, 0..1, unfiltered
+ivec2 ppomLevelSize(int level);                 // size of level `level` in texels
 
 // ---- slab diagonals (used by the cooker) ----------------------------------------------------
 
@@ -596,6 +600,7 @@ struct PpomMarchParams {
     int maxMipSkip;       // 1: skip empty space with the max-mip chain
     int mipLevels;
     float hitTolerance;   // object units: a sample this close above the surface counts as a hit
+    int exactHit;         // 1: ppomExactHit (max-mip traversal, exact bilinear patches); 0: the march
 };
 
 PPOM_INLINE float ppomHeightAt(vec2 uv, PpomMarchParams m)
@@ -678,6 +683,122 @@ PPOM_INLINE float ppomMarch(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchPar
         s = next;
     }
     return -1.0f;
+}
+
+// ---- the exact first hit ------------------------------------------------------------------------
+// Maximum mipmaps (Tevs, Ihrke, Seidel, I3D 2008) over the bilinear height field: the segment's
+// texture-space line is walked through the cells of the max-mip chain, skipping a cell it passes
+// above and descending where it dips below the cell's bound; in the cells of level 1 (the finest
+// level that bounds the filtered surface, as the cooker builds it) the segment is intersected
+// exactly with each bilinear patch it crosses (between four texel centres the height is bilinear,
+// so along the segment it is a quadratic in s). Nothing the segment crosses is missed; the cost
+// follows the cells the segment passes near. `steps` counts texel fetches.
+
+// Parameter along p + dp * s where the segment leaves unit cell `cell` (integer corner).
+PPOM_INLINE float ppomCellExit(vec2 p, vec2 dp, vec2 cell)
+{
+    float t = 1e30f;
+    if (dp.x > 0.0f) t = min(t, (cell.x + 1.0f - p.x) / dp.x);
+    if (dp.x < 0.0f) t = min(t, (cell.x - p.x) / dp.x);
+    if (dp.y > 0.0f) t = min(t, (cell.y + 1.0f - p.y) / dp.y);
+    if (dp.y < 0.0f) t = min(t, (cell.y - p.y) / dp.y);
+    return t;
+}
+
+// The cell that p + dp * s lies in, or enters at s (a point on a cell border belongs to the cell
+// the segment goes on into).
+PPOM_INLINE vec2 ppomCellAt(vec2 p, vec2 dp, float s)
+{
+    vec2 q = p + dp * s;
+    vec2 nudge = vec2(dp.x > 0.0f ? 1e-4f : (dp.x < 0.0f ? -1e-4f : 0.0f), dp.y > 0.0f ? 1e-4f : (dp.y < 0.0f ? -1e-4f : 0.0f));
+    return floor(q + nudge);
+}
+
+// Smallest t in [0, tMax] with c + b t + a t^2 <= 0, given c > 0; -1 for none.
+PPOM_INLINE float ppomFirstRoot(float a, float b, float c, float tMax)
+{
+    if (abs(a) < 1e-12f) {
+        if (b >= 0.0f) return -1.0f;
+        float t = -c / b;
+        return t <= tMax ? t : -1.0f;
+    }
+    float disc = b * b - 4.0f * a * c;
+    if (disc < 0.0f) return -1.0f;
+    float q = -0.5f * (b + (b >= 0.0f ? sqrt(disc) : -sqrt(disc)));
+    float r0 = q / a, r1 = q != 0.0f ? c / q : r0;
+    float lo = min(r0, r1), hi = max(r0, r1);
+    if (lo >= 0.0f && lo <= tMax) return lo;
+    if (hi >= 0.0f && hi <= tMax) return hi;
+    return -1.0f;
+}
+
+// First crossing of the segment with the bilinear surface for s in [sA, sB]; -1 for none.
+PPOM_INLINE float ppomPatchHit(vec2 uv0, float w0, vec2 uv1, float w1, float sA, float sB, PpomMarchParams m,
+                               PPOM_INOUT(int) steps)
+{
+    // Patch cells have texel centres at their corners: level-0 texel coordinates minus 1/2.
+    vec2 q = uv0 * m.texSize - PPOM_VEC2(0.5f), dq = (uv1 - uv0) * m.texSize;
+    float s = sA;
+    for (int i = 0; i < 16 && s < sB; ++i) {
+        vec2 cell = ppomCellAt(q, dq, s);
+        float sExit = min(ppomCellExit(q, dq, cell), sB);
+        ivec2 c = ivec2(cell);
+        float h00 = ppomHeightTexel(c, 0), h10 = ppomHeightTexel(c + ivec2(1, 0), 0);
+        float h01 = ppomHeightTexel(c + ivec2(0, 1), 0), h11 = ppomHeightTexel(c + ivec2(1, 1), 0);
+        steps += 4;
+        // Along the segment from s: a = a0 + da t, b = b0 + db t in the patch; H quadratic in t.
+        vec2 ab = q + dq * s - cell;
+        float ex = h10 - h00, ey = h01 - h00, exy = h00 - h10 - h01 + h11;
+        float h0 = h00 + ex * ab.x + ey * ab.y + exy * ab.x * ab.y;
+        float h1 = ex * dq.x + ey * dq.y + exy * (ab.x * dq.y + ab.y * dq.x);
+        float h2 = exy * dq.x * dq.y;
+        float c0 = mix(w0, w1, s) - (m.heightScale * h0 + m.heightOffset) - m.hitTolerance;
+        if (c0 <= 0.0f) return s;  // at or below the surface where the segment enters the patch
+        float t = ppomFirstRoot(-m.heightScale * h2, (w1 - w0) - m.heightScale * h1, c0, sExit - s);
+        if (t >= 0.0f) return s + t;
+        s = sExit;
+    }
+    return -1.0f;
+}
+
+// The segment's first crossing with the surface, as ppomMarch returns it (s in [0, 1], or -1),
+// exact. Needs heightScale > 0 (the chain bounds heights from above) and two or more levels; the
+// march is used otherwise.
+PPOM_INLINE float ppomExactHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m, PPOM_INOUT(int) steps)
+{
+    int top = m.mipLevels - 1;
+    if (m.heightScale <= 0.0f || top < 1) return ppomMarch(uv0, w0, uv1, w1, m, steps);
+    vec2 footprint = (uv1 - uv0) * m.texSize;
+    float texels = max(abs(footprint.x), abs(footprint.y));
+    int k = clamp(int(ceil(log2(max(texels, 1.0f)))), 1, top);
+    float s = 0.0f;
+    for (int i = 0; i < 4096 && s < 1.0f; ++i) {
+        vec2 size = vec2(ppomLevelSize(k));
+        vec2 p = uv0 * size, dp = (uv1 - uv0) * size;
+        vec2 cell = ppomCellAt(p, dp, s);
+        float sExit = min(ppomCellExit(p, dp, cell), 1.0f);
+        float bound = m.heightScale * (ppomHeightTexel(ivec2(cell), k) + 1.0f / 256.0f) + m.heightOffset;
+        steps += 1;
+        if (min(mix(w0, w1, s), mix(w0, w1, sExit)) - m.hitTolerance > bound) {
+            s = sExit;  // above the whole cell: skip it, and try the coarser level next
+            k = min(k + 1, top);
+        } else if (k > 1) {
+            k -= 1;
+        } else {
+            float hit = ppomPatchHit(uv0, w0, uv1, w1, s, sExit, m, steps);
+            if (hit >= 0.0f) return hit;
+            s = sExit;
+            k = min(k + 1, top);
+        }
+    }
+    return -1.0f;
+}
+
+// The first hit by the method the settings choose.
+PPOM_INLINE float ppomFirstHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m, PPOM_INOUT(int) steps)
+{
+    if (m.exactHit != 0) return ppomExactHit(uv0, w0, uv1, w1, m, steps);
+    return ppomMarch(uv0, w0, uv1, w1, m, steps);
 }
 
 // ---- shading ------------------------------------------------------------------------------------

@@ -34,7 +34,7 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
     r.s = -1.0f;
     r.inside = ppomPrismSegment(r.prism, o, d, r.entry, r.exit);
     if (!r.inside) return r;
-    r.s = ppomMarch(ppomPrismUv(r.prism, r.entry.bary), r.entry.w, ppomPrismUv(r.prism, r.exit.bary), r.exit.w, m, steps);
+    r.s = ppomFirstHit(ppomPrismUv(r.prism, r.entry.bary), r.entry.w, ppomPrismUv(r.prism, r.exit.bary), r.exit.w, m, steps);
     // Entering through a slab already below the surface: across a shared edge the surface was hit
     // before (in the neighbour), but across a boundary (or towards a flat triangle) there is no
     // surface at all: the shell has no walls there.
@@ -138,7 +138,7 @@ PPOM_INLINE void ppomClassicPom(PpomPrism p, vec3 bary, vec3 pointObj, PpomMarch
     vec3 along = d * (depth / -dn);  // from the top to the bottom of the relief
     vec2 uvBottom = uv + vec2(dot(along, gu), dot(along, gv));
     int steps = 0;
-    float s = ppomMarch(uv, p.whi, uvBottom, p.wlo, m, steps);
+    float s = ppomMarch(uv, p.whi, uvBottom, p.wlo, m, steps);  // engines' POM: always the march
     PPOM_COUNT(PPOM_COUNTER_MARCH_STEPS, uint(steps));
     if (s >= 0.0f) {
         uv = mix(uv, uvBottom, s);

@@ -110,6 +110,25 @@ PPOM_INLINE float ppomFetchMaxHeight(vec2 uv, int level)
 
 PPOM_INLINE float ppomFilteredMaxHeight(vec2 uv, int level) { return PPOM_SAMPLE_LOD(uHeightMap, uv, float(level)).r; }
 
+PPOM_INLINE ivec2 ppomLevelSize(int level)
+{
+    ivec2 size;
+    PPOM_TEXTURE_SIZE(uHeightMap, level, size);
+    return size;
+}
+
+// Level 0 by texelFetch (exact 16-bit values: the exact hit's patches). Levels >= 1 by a filtered
+// read at the texel's centre: texelFetch of those levels returned wrong values on llvmpipe (Mesa
+// 22.3; the cause of the old max-mip skipping's lost coverage), and the filtered read may carry
+// 8-bit precision, so the exact hit widens those bounds by a 1/256 margin (ppomExactHit).
+PPOM_INLINE float ppomHeightTexel(ivec2 texel, int level)
+{
+    ivec2 size = ppomLevelSize(level);
+    ivec2 t = ivec2(ppomWrap(texel.x, size.x, ppomFrame.wrap.x), ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
+    if (level == 0) return PPOM_TEXEL_FETCH(uHeightMap, t, 0).r;
+    return PPOM_SAMPLE_LOD(uHeightMap, (vec2(t) + PPOM_VEC2(0.5f)) / vec2(size), float(level)).r;
+}
+
 // ---- march, shading, fade ----
 
 PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
@@ -125,6 +144,7 @@ PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
     m.maxMipSkip = ppomFrame.switches.w;
     m.mipLevels = ppomFrame.steps.w;
     m.hitTolerance = 1e-5f * abs(ppomFrame.height.x) * fade;
+    m.exactHit = ppomFrame.walk.z;
     return m;
 }
 

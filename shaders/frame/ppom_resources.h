@@ -25,7 +25,7 @@ struct PpomFrame {
     ivec4 switches;     // shadows, AO, AO directions, max-mip skipping
     vec4 tuning;        // steps per texel, fade distance, shadow softness (radians), horizon samples
     ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror); unused x2
-    ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; unused x2
+    ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; 1: exact first hit; unused
 };
 
 PPOM_UNIFORM_BLOCK(PpomFrame, PPOM_BINDING_FRAME, ppomFrame)

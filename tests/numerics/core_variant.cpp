@@ -52,6 +52,8 @@ float ppomSampleHeight(vec2 uv)
 }
 float ppomFetchMaxHeight(vec2, int) { return 0.75f; }
 float ppomFilteredMaxHeight(vec2, int) { return 0.75f; }
+float ppomHeightTexel(ivec2, int) { return 0.75f; }  // not called: the suite checks the march
+ivec2 ppomLevelSize(int level) { return ivec2(64 >> level); }
 }  // namespace PPOM_NUMERICS_CORE_NS::core
 
 namespace {
@@ -110,6 +112,7 @@ float march(glm::vec2 uv0, float w0, glm::vec2 uv1, float w1, int* steps)
     m.maxMipSkip = 0;
     m.mipLevels = 7;
     m.hitTolerance = 1e-5f;
+    m.exactHit = 0;
     return core::ppomMarch(uv0, w0, uv1, w1, m, *steps);
 }
 

@@ -35,6 +35,12 @@ struct RenderSettings {
     // its first hit. false: every prism rasterizes its whole hull (the first version; a pixel is then
     // shaded once per prism it crosses), walking only if neighborTraversal > 0.
     bool boundaryHull = true;
+    // The first hit along a ray's segment: exact (max-mip traversal and ray/bilinear-patch
+    // intersection in each texel cell; the step settings below do not apply) or the linear march
+    // (minSteps..maxSteps samples from the texel footprint, secant refinement). Off by default for
+    // now: on llvmpipe it costs 1.5x the march's frame and still loses 0.5 % of the coverage it has
+    // with the max-mip skipping switched off (docs/renderer-notes.md).
+    bool exactHit = false;
     int neighborTraversal = 64;   // hop cap of the walk (a safety cap: FrameStats::neighborHops counts hops)
     ShaderSource shaders = ShaderSource::Glsl;
     bool showHull = false;        // debug (Ppom): draw the rasterized prism hulls flat, no ray casting
