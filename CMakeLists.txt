@@ -27,15 +27,19 @@ if(PPOM_WERROR)
 endif()
 
 include(PpomDependencies)
+include(GNUInstallDirs)  # before shaders/: ppom::core's install interface names CMAKE_INSTALL_DATADIR
 
-add_subdirectory(shaders)
+# Lowest layer first: each folder depends only on the ones above it in this list.
+add_subdirectory(shaders)  # ppom::core, the portable math
 add_subdirectory(gltf)
 add_subdirectory(runtime)
-add_subdirectory(samples)
+add_subdirectory(scenes)   # ppom::sample_scenes, pure geometry and height maps
+add_subdirectory(cli)      # ppom::cli, exit codes and --version text of every program
 if(PPOM_BUILD_TOOLS)
   add_subdirectory(cooker)
   add_subdirectory(tools)
 endif()
+add_subdirectory(samples)  # the viewer (on the cooker and ppom::gl)
 if(PPOM_BUILD_BENCHMARKS AND PPOM_BUILD_TOOLS)
   add_subdirectory(bench)
 endif()

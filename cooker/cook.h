@@ -12,13 +12,20 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf_asset.h"
+#include "ppom_cli/exit_codes.h"
 
 namespace ppom::cook {
 
 using Json = gltf::Json;
 
-// Exit codes by class, like gltfpack's: scripts can tell a bad command line from a bad file.
-enum class Status : int { Ok = 0, Usage = 1, Load = 2, Unsupported = 3, Write = 4 };
+// A cook's outcome by class; each value is the exit code of the shared table (ppom_cli/exit_codes.h).
+enum class Status : int {
+    Ok = int(cli::Exit::Ok),
+    Usage = int(cli::Exit::Usage),
+    Load = int(cli::Exit::Load),
+    Unsupported = int(cli::Exit::Unsupported),
+    Write = int(cli::Exit::Write),
+};
 
 // A height map bound to materials: `material` empty means every material; otherwise a material
 // name or a decimal index.

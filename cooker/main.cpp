@@ -1,4 +1,6 @@
 // main.cpp - ppom-cook: argv -> Settings -> cook(). Everything else lives in the stages.
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
@@ -7,10 +9,17 @@
 #include <ppom/format.h>
 
 #include "cook.h"
+#include "ppom_cli/exit_codes.h"
+#include "ppom_cli/version.h"
 #include "report.h"
 
 namespace {
 using namespace ppom::cook;
+using ppom::cli::Exit;
+using ppom::cli::exitStatus;
+
+// Status values are the shared exit codes (cook.h defines them from ppom_cli/exit_codes.h).
+Exit exitOf(Status status) { return Exit(int(status)); }
 
 const std::map<std::string, Wrap> kWraps = {{"repeat", Wrap::Repeat}, {"clamp", Wrap::Clamp}, {"mirror", Wrap::Mirror}};
 
@@ -23,16 +32,27 @@ HeightBinding parseBinding(const std::string& text)
     return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
+// Without -i, -o names the folder the built-in sample is written into: a glTF file name there is
+// a forgotten -i, not a folder to create.
+std::string checkSampleSettings(const Settings& s, std::string ext)
+{
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".gltf" || ext == ".glb")
+        return "-o " + s.output + " names a glTF file, but there is no -i to cook into it (without -i, -o is the folder for the built-in sample)";
+    std::error_code ec;
+    if (std::filesystem::exists(s.output, ec) && !std::filesystem::is_directory(s.output, ec))
+        return "-o " + s.output + " is a file, not a folder for the built-in sample";
+    if (!s.heights.empty()) return "--height needs -i (the built-in sample brings its own height maps)";
+    return "";
+}
+
 // Conflicts are refused before any work starts.
 std::string checkSettings(const Settings& s)
 {
     namespace fs = std::filesystem;
     if (s.output.empty()) return "-o is required";
-    if (s.input.empty()) {
-        if (!s.heights.empty()) return "--height needs -i (the built-in sample brings its own height maps)";
-        return "";
-    }
     std::string ext = fs::path(s.output).extension().string();
+    if (s.input.empty()) return checkSampleSettings(s, ext);
     if (ext != ".gltf" && ext != ".glb") return "output " + s.output + " must end in .gltf or .glb";
     if (s.embedBuffers && ext == ".glb") return "--embed applies to .gltf output only";
     if (s.heights.empty()) return "no height map given (--height FILE or --height MATERIAL=FILE)";
@@ -79,13 +99,15 @@ int main(int argc, char** argv)
     app.add_option("--memory-budget", budgetMiB, "MiB; inputs that declare more are refused before allocating (default 4096)");
     app.add_option("-j,--threads", settings.threads, "worker threads (default: all cores; the output does not depend on it)");
     app.add_flag("-v,--verbose", settings.verbose, "print input:/output: statistics and time per stage");
-    app.add_option("-r,--report", settings.reportPath, "write a JSON report (statistics, warnings, time per stage)");
+    app.add_option("-r,--report", settings.reportPath,
+                   "write a JSON report (statistics, warnings, time per stage; a failed cook's holds its status and message). "
+                   "Without -i: NAME.report.json per sample scene in the folder");
     app.add_option("--depfile", settings.depfilePath, "write a Make/Ninja depfile listing every file read");
-    app.set_version_flag("--version", "ppom-cook format " + std::to_string(ppom::format::kFormatVersion));
+    app.set_version_flag("--version", ppom::cli::versionText("ppom-cook"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : int(Status::Usage);
+        return exitStatus(app.exit(e) == 0 ? Exit::Ok : Exit::Usage);
     }
     for (const auto& h : heights) settings.heights.push_back(parseBinding(h));
     if (!wrap.empty()) settings.wrapS = settings.wrapT = kWraps.at(wrap);
@@ -94,20 +116,20 @@ int main(int argc, char** argv)
     settings.inheritUvTransform = !noUvInherit;
     if (budgetMiB <= 0) {
         std::fprintf(stderr, "Error: --memory-budget must be positive\n");
-        return int(Status::Usage);
+        return exitStatus(Exit::Usage);
     }
     settings.memoryBudget = uint64_t(budgetMiB * 1048576.0);
     if (std::string problem = checkSettings(settings); !problem.empty()) {
         std::fprintf(stderr, "Error: %s\n", problem.c_str());
-        return int(Status::Usage);
+        return exitStatus(Exit::Usage);
     }
 
-    CookResult result = settings.input.empty() ? cookBuiltinSample(settings) : cook(settings);
+    CookResult result = settings.input.empty() ? cookBuiltinSample(settings) : cookAndReport(settings);
     for (const auto& w : result.warnings) std::fprintf(stderr, "Warning: %s\n", w.c_str());
     if (result.status != Status::Ok) {
         std::fprintf(stderr, "Error: %s\n", result.message.c_str());
-        return int(result.status);
+        return exitStatus(exitOf(result.status));
     }
     if (settings.verbose && !settings.input.empty()) printStatistics(stdout, settings, result);
-    return 0;
+    return exitStatus(Exit::Ok);
 }

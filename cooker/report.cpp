@@ -36,7 +36,7 @@ Json reportJson(const Settings& settings, const CookResult& result)
     const CookStats& s = result.stats;
     Json stages = Json::object();
     for (const auto& [stage, seconds] : s.stageSeconds) stages[stage] = seconds;
-    return {{"input", settings.input},
+    Json report = {{"input", settings.input},
             {"output", settings.output},
             {"status", int(result.status)},
             {"triangles", s.triangles},
@@ -57,12 +57,28 @@ Json reportJson(const Settings& settings, const CookResult& result)
             {"heightMaps", s.heightMaps},
             {"warnings", result.warnings},
             {"secondsPerStage", stages}};
+    // Only a failed cook has a message; a successful report stays as it always was.
+    if (result.status != Status::Ok) report["message"] = result.message;
+    return report;
 }
 
 void writeReport(const std::string& path, const Settings& settings, const CookResult& result)
 {
     std::string text = reportJson(settings, result).dump(2) + "\n";
     writeOutputFiles({{path, std::vector<uint8_t>(text.begin(), text.end())}});
+}
+
+CookResult cookAndReport(const Settings& settings)
+{
+    CookResult result = cook(settings);
+    if (result.status == Status::Ok || settings.reportPath.empty()) return result;
+    try {
+        writeReport(settings.reportPath, settings, result);
+    } catch (const CookError& e) {
+        // The cook's own failure stays the result (and the exit code); this one is only reported.
+        result.warnings.push_back("report not written: " + e.message);
+    }
+    return result;
 }
 
 namespace {

@@ -115,7 +115,7 @@ CookResult cookBuiltinSample(const Settings& settings)
             one.heightOffset = scene.offset;
             one.reportPath = settings.reportPath.empty() ? "" : (dir / (std::string(scene.name) + ".report.json")).string();
             one.depfilePath.clear();
-            CookResult result = cook(one);
+            CookResult result = cookAndReport(one);
             total.warnings.insert(total.warnings.end(), result.warnings.begin(), result.warnings.end());
             if (result.status != Status::Ok) return result;
             if (settings.verbose) printStatistics(stdout, one, result);

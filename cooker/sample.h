@@ -1,7 +1,7 @@
 // sample.h - turning sample meshes into input assets (the built-in sample and the tests use it).
 #pragma once
 
-#include "../samples/scenes/sample_scenes.h"
+#include "sample_scenes.h"
 #include "cook.h"
 
 namespace ppom::cook {

@@ -9,7 +9,7 @@
 
 #include <ppom/format.h>
 
-#include "../shaders/core/ppom_core.h"
+#include "ppom_core.h"
 
 namespace ppom::cook {
 namespace {

@@ -63,19 +63,28 @@ add_library(ppom::gl ALIAS ppom_gl)
 target_include_directories(ppom_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ppom_gl PUBLIC ppom_runtime PRIVATE PkgConfig::EPOXY glm::glm $<BUILD_INTERFACE:ppom_warnings>)
 
-install(TARGETS ppom_format ppom_runtime ppom_gl ppom_gltf EXPORT ppomTargets
+# Two export sets: ppomTargets (runtime, format, core, cook; needs no OpenGL) and ppomGlTargets
+# (ppom::gl, which links epoxy). ppomConfig.cmake loads the second only where epoxy is found, so
+# an engine uses the loader without epoxy installed.
+install(TARGETS ppom_format ppom_runtime ppom_gltf EXPORT ppomTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ppom_gl EXPORT ppomGlTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ppom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT ppomTargets NAMESPACE ppom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
+install(EXPORT ppomGlTargets NAMESPACE ppom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ppomConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ppomConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+# While the version is 0.x every minor release may break the API and the format: 0.1 satisfies
+# find_package(ppom 0.1) only, not 0.0 (SameMajorVersion would accept any 0.y).
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ppomConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ppomConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/PpomCook.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ppom)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/core ${PROJECT_SOURCE_DIR}/shaders/glsl ${PROJECT_SOURCE_DIR}/shaders/hlsl
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ppom/shaders OPTIONAL)
-# Installed names match the in-tree aliases: ppom::runtime, ppom::gl, ppom::format.
+# Installed names match the in-tree aliases: ppom::runtime, ppom::gl, ppom::format (ppom::core is
+# named in shaders/, ppom::cook in cooker/).
 set_target_properties(ppom_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(ppom_gl PROPERTIES EXPORT_NAME gl)
 set_target_properties(ppom_format PROPERTIES EXPORT_NAME format)

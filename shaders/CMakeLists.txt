@@ -1,10 +1,15 @@
 # The portable core: header-only math shared by GLSL/HLSL entry points and C++ (cooker, tests).
 add_library(ppom_core INTERFACE)
 add_library(ppom::core ALIAS ppom_core)
+# Installed as ppom::core. Its headers are installed once, with the shader pack they belong to
+# (runtime/CMakeLists.txt: share/ppom/shaders/core beside glsl/ and hlsl/, whose entry points
+# include "../core/ppom_core.h"), so the install interface points there.
 target_include_directories(ppom_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core>
-  $<INSTALL_INTERFACE:include/ppom/shaders/core>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_DATADIR}/ppom/shaders/core>)
 target_link_libraries(ppom_core INTERFACE glm::glm)
+set_target_properties(ppom_core PROPERTIES EXPORT_NAME core)
+install(TARGETS ppom_core EXPORT ppomTargets)
 
 # The files the OpenGL backend embeds (runtime/CMakeLists.txt): GLSL entry points and includes as
 # they are, and the HLSL entry points cross-compiled at build time.

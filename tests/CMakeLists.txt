@@ -44,7 +44,7 @@ add_executable(ppom_runtime_tests test_runtime.cpp)
 target_link_libraries(ppom_runtime_tests PRIVATE ppom::runtime ppom::cooker GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
 add_test(NAME find_package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh ${PROJECT_BINARY_DIR}
-  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook>)
+  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook> ${PROJECT_VERSION})
 set_tests_properties(find_package_consumer PROPERTIES LABELS runtime)
 
 # Accuracy against the ground truth (micro-tessellated displaced surface).

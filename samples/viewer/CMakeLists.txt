@@ -11,5 +11,5 @@ endif()
 add_executable(ppom-viewer main.cpp)
 # ppom::cooker cooks the built-in sample when no file is given; OpenImageIO writes --screenshot.
 target_link_libraries(ppom-viewer PRIVATE ppom::gl ppom::cooker glfw PkgConfig::IMGUI PkgConfig::EPOXY
-  OpenImageIO::OpenImageIO CLI11::CLI11 ppom_warnings)
+  OpenImageIO::OpenImageIO ppom::cli CLI11::CLI11 ppom_warnings)
 install(TARGETS ppom-viewer RUNTIME DESTINATION bin)

@@ -24,13 +24,19 @@
 #include <ppom/gl_renderer.h>
 
 #include "cook.h"
+#include "ppom_cli/exit_codes.h"
+#include "ppom_cli/version.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// Exit codes by class, like ppom-render's.
-enum Exit : int { kOk = 0, kUsage = 1, kLoad = 2, kGl = 3, kWrite = 4 };
+// Exit codes: the classes every ppom tool shares (ppom_cli/exit_codes.h). No OpenGL 4.5 context
+// or a shader that does not build is "unsupported".
+using ppom::cli::Exit;
+using ppom::cli::exitStatus;
+constexpr int kOk = exitStatus(Exit::Ok), kUsage = exitStatus(Exit::Usage), kLoad = exitStatus(Exit::Load),
+              kGl = exitStatus(Exit::Unsupported), kWrite = exitStatus(Exit::Write);
 
 constexpr float kPi = 3.14159265f;
 constexpr float kRadians = kPi / 180.0f;
@@ -547,10 +553,12 @@ int main(int argc, char** argv)
     std::string size = "1280x800";
     CLI::App app{"ppom-viewer: a cooked glTF in a window with prism POM, classic POM or the base mesh.\n"
                  "Without a file it cooks the built-in sample (sphere, cylinder) into a temporary folder."};
-    app.add_option("file", options.input, "cooked .gltf or .glb (default: the built-in sample)");
+    // -i FILE like every other tool; the older positional FILE still works (one or the other).
+    app.add_option("-i,--input,file", options.input, "cooked .gltf or .glb (default: the built-in sample)");
     app.add_option("--frames", options.frames, "render this many frames, then exit (for scripts)")->check(CLI::PositiveNumber);
     app.add_option("--screenshot", options.screenshot, "after the last frame, write the window to this PNG");
     app.add_option("--size", size, "window WIDTHxHEIGHT (default 1280x800)");
+    app.set_version_flag("--version", ppom::cli::versionText("ppom-viewer"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

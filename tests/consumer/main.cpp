@@ -1,8 +1,13 @@
-// Loads a cooked file through the installed runtime and prints what an engine would upload.
+// Loads a cooked file through the installed runtime and prints what an engine would upload, plus
+// one call into the installed portable core (ppom::core) to show its headers are found and compile.
 #include <cstdio>
 
-#include <ppom/gl_renderer.h>
 #include <ppom/runtime.h>
+#ifdef PPOM_CONSUMER_GL
+#include <ppom/gl_renderer.h>
+#endif
+
+#include <ppom_core.h>
 
 int main(int argc, char** argv)
 {
@@ -15,6 +20,11 @@ int main(int argc, char** argv)
     size_t prisms = 0;
     for (const auto& p : r.scene.primitives) prisms += p.prismCount();
     std::printf("prisms: %zu, height maps: %zu\n", prisms, r.scene.heightMaps.size());
+    // The slab over edge (0,0,0) -> (1,0,0) with directions leaning apart: the cooker's diagonal rule.
+    bool split = ppom::core::slabSplitsBottomStartToTopEnd({0, 0, 0}, {1, 0, 0}, {-0.3f, 0, 1}, {0.3f, 0, 1});
+    std::printf("core: slab split %d\n", int(split));
+#ifdef PPOM_CONSUMER_GL
     (void)&ppom::GlRenderer::create;  // the GL backend links too
+#endif
     return prisms > 0 ? 0 : 1;
 }

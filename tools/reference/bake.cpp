@@ -6,7 +6,12 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "micromesh.h"
+#include "ppom_cli/exit_codes.h"
+#include "ppom_cli/version.h"
 #include "sample.h"
+
+using ppom::cli::Exit;
+using ppom::cli::exitStatus;
 
 int main(int argc, char** argv)
 {
@@ -16,15 +21,16 @@ int main(int argc, char** argv)
     app.add_option("-i,--input", input, "cooked .gltf or .glb")->required();
     app.add_option("-o,--output", output, "output .glb or .gltf")->required();
     app.add_option("--texels-per-edge", texelsPerEdge, "micro-triangle edge length in height texels (default 1)");
+    app.set_version_flag("--version", ppom::cli::versionText("ppom-bake"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 1;
+        return exitStatus(app.exit(e) == 0 ? Exit::Ok : Exit::Usage);
     }
     ppom::LoadResult loaded = ppom::loadCookedScene(input);
     if (!loaded.ok) {
         std::fprintf(stderr, "Error: %s\n", loaded.error.c_str());
-        return 2;
+        return exitStatus(Exit::Load);
     }
     ppom::CookedScene micro = ppom::reference::displacedMicroMesh(loaded.scene, {texelsPerEdge, 512});
     // One mesh in world space: every primitive's micro-mesh with its node transform applied.
@@ -46,8 +52,8 @@ int main(int argc, char** argv)
         ppom::cook::writeAsset(ppom::cook::meshAsset(mesh, "baked", glm::vec3(color)), output);
     } catch (const ppom::cook::CookError& e) {
         std::fprintf(stderr, "Error: %s\n", e.message.c_str());
-        return 4;
+        return exitStatus(Exit::Write);
     }
     std::printf("baked: %zu triangles, %zu vertices\n", mesh.indices.size() / 3, mesh.positions.size());
-    return 0;
+    return exitStatus(Exit::Ok);
 }

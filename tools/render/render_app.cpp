@@ -2,9 +2,13 @@
 // classic POM or the base mesh) and ppom-reference (the ground truth: the displaced micro-mesh of
 // the same file, rendered with the same camera, light and shading). No display: EGL on Mesa
 // llvmpipe or any GPU driver. Writes colour, depth and coverage images and prints counters.
+//
+// Stages: parse the command line -> check it -> load (and, for the reference, micro-tessellate)
+// -> camera and light -> one untimed warm-up frame, then the timed frames -> images -> counters.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -12,13 +16,143 @@
 
 #include "micromesh.h"
 #include "offscreen.h"
+#include "ppom_cli/exit_codes.h"
+#include "ppom_cli/version.h"
 #include "render_app.h"
 
 namespace {
 
+using ppom::cli::Exit;
+
+// A failed stage: its exit class and the message for the Error: line. Thrown by the stages below
+// and caught only in runRenderApp.
+struct StageFailure {
+    Exit exit;
+    std::string message;
+};
+
+[[noreturn]] void fail(Exit exit, std::string message) { throw StageFailure{exit, std::move(message)}; }
+
+// Everything the command line sets.
+struct Options {
+    bool reference = false;  // ppom-reference: render the displaced micro-mesh instead of the shell
+    std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light;
+    float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f, nearPlane = 0.0f, farPlane = 0.0f;
+    int frames = 1;
+    bool hlsl = false;
+    double texelsPerEdge = 1.0;
+    ppom::RenderSettings settings;
+    int width = 0, height = 0;  // from size
+};
+
 bool parseVec3(const std::string& text, float out[3])
 {
     return std::sscanf(text.c_str(), "%f,%f,%f", &out[0], &out[1], &out[2]) == 3;
+}
+
+// ---- command line ------------------------------------------------------------------------------
+
+void addInputOutputOptions(CLI::App& app, Options& o)
+{
+    app.add_option("-i,--input", o.input, "cooked .gltf or .glb")->required();
+    app.add_option("-o,--output", o.colorPath, "colour PNG (RGBA, alpha = coverage)");
+    app.add_option("--depth", o.depthPath, "depth image (.exr: view-space depth along the camera axis, 0 = empty)");
+    app.add_option("--coverage", o.coveragePath, "coverage PNG (255 where something was drawn)");
+    if (o.reference)
+        app.add_option("--texels-per-edge", o.texelsPerEdge, "micro-triangle edge length in height texels (default 1)");
+    else
+        app.add_option("--method", o.method, "ppom, pom or base")->check(CLI::IsMember({"ppom", "pom", "base"}));
+    app.add_option("--size", o.size, "WIDTHxHEIGHT (default 512x512)");
+}
+
+void addCameraOptions(CLI::App& app, Options& o)
+{
+    app.add_option("--orbit-yaw", o.yaw, "orbit camera yaw, degrees (default 30)");
+    app.add_option("--orbit-pitch", o.pitch, "orbit camera pitch, degrees (default 20)");
+    app.add_option("--orbit-distance", o.distance, "orbit distance in scene radii (1 fits the scene; default 1)");
+    app.add_option("--eye", o.eye, "look-at camera position x,y,z (overrides the orbit)");
+    app.add_option("--target", o.target, "look-at target x,y,z (with --eye; default the scene centre)");
+    app.add_option("--fov", o.fov, "vertical field of view, degrees (default 40)");
+    app.add_option("--near", o.nearPlane, "near clip plane, world units (default: fits the scene; set it for a camera in the shell)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--far", o.farPlane, "far clip plane, world units (default: fits the scene)")->check(CLI::PositiveNumber);
+    app.add_option("--light", o.light, "direction toward the light x,y,z (default 0.4,0.8,0.45)");
+}
+
+void addRenderSettingOptions(CLI::App& app, Options& o)
+{
+    ppom::RenderSettings& s = o.settings;
+    app.add_option("--min-steps", s.minSteps, "minimum march steps (default 8)");
+    app.add_option("--max-steps", s.maxSteps, "maximum march steps (default 64)");
+    app.add_option("--refinement-steps", s.refinementSteps, "secant refinement steps (default 5)");
+    app.add_option("--steps-per-texel", s.stepsPerTexel, "march samples per texel of the ray's footprint (default 1)");
+    app.add_option("--fade-distance", s.fadeDistance, "relief fades out approaching this distance (0: off)");
+    app.add_flag("--shadows", s.shadows, "horizon soft shadows from the max-mip chain");
+    app.add_flag("--ao", s.ambientOcclusion, "horizon ambient occlusion");
+    app.add_option("--ao-directions", s.aoDirections, "AO directions, rotated per pixel (default 4)");
+    app.add_option("--horizon-samples", s.horizonSamples, "max-mip samples per horizon (default 6)");
+    app.add_option("--shadow-softness", s.shadowSoftness, "penumbra in radians (default 0.1)");
+    app.add_flag("--max-mip-skip", s.maxMipSkipping, "empty-space skipping with the max-mip chain");
+    app.add_option("--traverse", s.neighborTraversal, "follow rays into neighbouring prisms, up to N per fragment (default 0)");
+    app.add_flag("--hlsl", o.hlsl, "use the HLSL shaders (cross-compiled to GLSL) instead of the GLSL ones");
+    app.add_option("--frames", o.frames,
+                   "timed frames (the median is printed; default 1), after one untimed warm-up frame that pays for "
+                   "shader compilation");
+}
+
+// Fills `o` from argv. Returns the exit status when the parser has already answered (--help,
+// --version, a parse error), nothing when the render should go ahead.
+std::optional<int> parseCommandLine(int argc, char** argv, Options& o)
+{
+    const char* tool = o.reference ? "ppom-reference" : "ppom-render";
+    CLI::App app{o.reference ? "ppom-reference: renders the ground truth of a cooked glTF (its displaced surface, micro-tessellated "
+                               "below a texel) headless, with the camera, light and shading of ppom-render"
+                             : "ppom-render: renders a cooked glTF headless (EGL) with prism POM, classic POM or the base mesh"};
+    addInputOutputOptions(app, o);
+    addCameraOptions(app, o);
+    addRenderSettingOptions(app, o);
+    app.set_version_flag("--version", ppom::cli::versionText(tool), "print the tool and format versions");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return ppom::cli::exitStatus(app.exit(e) == 0 ? Exit::Ok : Exit::Usage);
+    }
+    return std::nullopt;
+}
+
+// The checks that need no file, before any work starts.
+void checkOptions(Options& o)
+{
+    int& w = o.width;
+    int& h = o.height;
+    if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 8192 || h > 8192)
+        fail(Exit::Usage, "--size " + o.size + " is not WIDTHxHEIGHT");
+    if (o.reference && !(o.texelsPerEdge > 0.0)) fail(Exit::Usage, "--texels-per-edge must be positive");
+    ppom::RenderSettings& s = o.settings;
+    if (!o.reference) s.method = o.method == "pom" ? ppom::Method::Pom : o.method == "base" ? ppom::Method::Base : ppom::Method::Ppom;
+    s.shaders = o.hlsl ? ppom::ShaderSource::Hlsl : ppom::ShaderSource::Glsl;
+}
+
+// ---- scene, camera, light ----------------------------------------------------------------------
+
+struct Scene {
+    ppom::CookedScene scene;
+    size_t microTriangles = 0;  // ppom-reference only
+};
+
+// The cooked file; for the reference, its displaced micro-mesh drawn as a base mesh.
+Scene loadScene(Options& o)
+{
+    ppom::LoadResult loaded = ppom::loadCookedScene(o.input);
+    if (!loaded.ok) fail(Exit::Load, loaded.error);
+    Scene out;
+    out.scene = std::move(loaded.scene);
+    if (o.reference) {
+        out.scene = ppom::reference::displacedMicroMesh(out.scene, {o.texelsPerEdge, 512}, &out.microTriangles);
+        o.settings.method = ppom::Method::Base;
+        o.method = "reference";
+    }
+    return out;
 }
 
 // Camera on a sphere around the scene's box: yaw/pitch in degrees, distance in box radii.
@@ -44,142 +178,121 @@ ppom::Camera orbitCamera(const ppom::CookedScene& scene, float yaw, float pitch,
     return camera;
 }
 
-}  // namespace
-
-int runRenderApp(int argc, char** argv, bool reference)
+// The orbit camera, or the look-at one of --eye/--target, with --near/--far applied.
+ppom::Camera makeCamera(const Options& o, const ppom::CookedScene& scene)
 {
-    std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light;
-    float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f, nearPlane = 0.0f, farPlane = 0.0f;
-    int frames = 1;
-    bool hlsl = false;
-    double texelsPerEdge = 1.0;
-    ppom::RenderSettings s;
-    CLI::App app{reference ? "ppom-reference: renders the ground truth of a cooked glTF (its displaced surface, micro-tessellated "
-                             "below a texel) headless, with the camera, light and shading of ppom-render"
-                           : "ppom-render: renders a cooked glTF headless (EGL) with prism POM, classic POM or the base mesh"};
-    app.add_option("-i,--input", input, "cooked .gltf or .glb")->required();
-    app.add_option("-o,--output", colorPath, "colour PNG (RGBA, alpha = coverage)");
-    app.add_option("--depth", depthPath, "depth image (.exr: view-space depth along the camera axis, 0 = empty)");
-    app.add_option("--coverage", coveragePath, "coverage PNG (255 where something was drawn)");
-    if (reference)
-        app.add_option("--texels-per-edge", texelsPerEdge, "micro-triangle edge length in height texels (default 1)");
-    else
-        app.add_option("--method", method, "ppom, pom or base")->check(CLI::IsMember({"ppom", "pom", "base"}));
-    app.add_option("--size", size, "WIDTHxHEIGHT (default 512x512)");
-    app.add_option("--orbit-yaw", yaw, "orbit camera yaw, degrees (default 30)");
-    app.add_option("--orbit-pitch", pitch, "orbit camera pitch, degrees (default 20)");
-    app.add_option("--orbit-distance", distance, "orbit distance in scene radii (1 fits the scene; default 1)");
-    app.add_option("--eye", eye, "look-at camera position x,y,z (overrides the orbit)");
-    app.add_option("--target", target, "look-at target x,y,z (with --eye; default the scene centre)");
-    app.add_option("--fov", fov, "vertical field of view, degrees (default 40)");
-    app.add_option("--near", nearPlane, "near clip plane, world units (default: fits the scene; set it for a camera in the shell)")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--far", farPlane, "far clip plane, world units (default: fits the scene)")->check(CLI::PositiveNumber);
-    app.add_option("--light", light, "direction toward the light x,y,z (default 0.4,0.8,0.45)");
-    app.add_option("--min-steps", s.minSteps, "minimum march steps (default 8)");
-    app.add_option("--max-steps", s.maxSteps, "maximum march steps (default 64)");
-    app.add_option("--refinement-steps", s.refinementSteps, "secant refinement steps (default 5)");
-    app.add_option("--steps-per-texel", s.stepsPerTexel, "march samples per texel of the ray's footprint (default 1)");
-    app.add_option("--fade-distance", s.fadeDistance, "relief fades out approaching this distance (0: off)");
-    app.add_flag("--shadows", s.shadows, "horizon soft shadows from the max-mip chain");
-    app.add_flag("--ao", s.ambientOcclusion, "horizon ambient occlusion");
-    app.add_option("--ao-directions", s.aoDirections, "AO directions, rotated per pixel (default 4)");
-    app.add_option("--horizon-samples", s.horizonSamples, "max-mip samples per horizon (default 6)");
-    app.add_option("--shadow-softness", s.shadowSoftness, "penumbra in radians (default 0.1)");
-    app.add_flag("--max-mip-skip", s.maxMipSkipping, "empty-space skipping with the max-mip chain");
-    app.add_option("--traverse", s.neighborTraversal, "follow rays into neighbouring prisms, up to N per fragment (default 0)");
-    app.add_flag("--hlsl", hlsl, "use the HLSL shaders (cross-compiled to GLSL) instead of the GLSL ones");
-    app.add_option("--frames", frames, "frames to render for the timing (median; default 1)");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 1;
-    }
-    int width = 0, height = 0;
-    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0 || width > 8192 || height > 8192) {
-        std::fprintf(stderr, "Error: --size %s is not WIDTHxHEIGHT\n", size.c_str());
-        return 1;
-    }
-    if (!reference) s.method = method == "pom" ? ppom::Method::Pom : method == "base" ? ppom::Method::Base : ppom::Method::Ppom;
-    s.shaders = hlsl ? ppom::ShaderSource::Hlsl : ppom::ShaderSource::Glsl;
-
-    ppom::LoadResult loaded = ppom::loadCookedScene(input);
-    if (!loaded.ok) {
-        std::fprintf(stderr, "Error: %s\n", loaded.error.c_str());
-        return 2;
-    }
-    size_t microTriangles = 0;
-    if (reference) {
-        if (!(texelsPerEdge > 0.0)) {
-            std::fprintf(stderr, "Error: --texels-per-edge must be positive\n");
-            return 1;
-        }
-        loaded.scene = ppom::reference::displacedMicroMesh(loaded.scene, {texelsPerEdge, 512}, &microTriangles);
-        s.method = ppom::Method::Base;
-        method = "reference";
-    }
-    ppom::Camera camera = orbitCamera(loaded.scene, yaw, pitch, distance, fov);
-    if (!eye.empty()) {
-        if (!parseVec3(eye, camera.eye) || (!target.empty() && !parseVec3(target, camera.target))) {
-            std::fprintf(stderr, "Error: --eye/--target take x,y,z\n");
-            return 1;
-        }
-    }
-    if (nearPlane > 0.0f) camera.nearPlane = nearPlane;
-    if (farPlane > 0.0f) camera.farPlane = farPlane;
+    ppom::Camera camera = orbitCamera(scene, o.yaw, o.pitch, o.distance, o.fov);
+    if (!o.eye.empty() && (!parseVec3(o.eye, camera.eye) || (!o.target.empty() && !parseVec3(o.target, camera.target))))
+        fail(Exit::Usage, "--eye/--target take x,y,z");
+    if (o.nearPlane > 0.0f) camera.nearPlane = o.nearPlane;
+    if (o.farPlane > 0.0f) camera.farPlane = o.farPlane;
     if (!(camera.nearPlane < camera.farPlane)) {
-        std::fprintf(stderr, "Error: --near %g must be below --far %g\n", double(camera.nearPlane), double(camera.farPlane));
-        return 1;
+        char message[96];
+        std::snprintf(message, sizeof message, "--near %g must be below --far %g", double(camera.nearPlane), double(camera.farPlane));
+        fail(Exit::Usage, message);
     }
-    ppom::DirectionalLight sun;
-    if (!light.empty() && !parseVec3(light, sun.towardLight)) {
-        std::fprintf(stderr, "Error: --light takes x,y,z\n");
-        return 1;
-    }
+    return camera;
+}
 
+ppom::DirectionalLight makeLight(const Options& o)
+{
+    ppom::DirectionalLight sun;
+    if (!o.light.empty() && !parseVec3(o.light, sun.towardLight)) fail(Exit::Usage, "--light takes x,y,z");
+    return sun;
+}
+
+// ---- frames, images, counters ------------------------------------------------------------------
+
+struct Frames {
+    ppom::FrameStats stats;     // of the last timed frame
+    std::vector<double> times;  // wall milliseconds of the timed frames, sorted
+    double median() const { return times[times.size() / 2]; }
+};
+
+// One untimed warm-up frame, then max(1, --frames) timed ones into the bound framebuffer. The
+// first frame pays for shader compilation and driver set-up (seconds on llvmpipe, far more than a
+// frame), which is not what --frames measures. Every frame draws the same image.
+Frames renderFrames(ppom::GlRenderer& renderer, const Options& o, const ppom::Camera& camera, const ppom::DirectionalLight& sun)
+{
+    Frames frames;
     std::string error;
-    auto context = ppom::tools::HeadlessContext::create(error);
-    if (!context) {
-        std::fprintf(stderr, "Error: %s\n", error.c_str());
-        return 3;
+    if (!renderer.render(camera, sun, o.settings, o.width, o.height, &frames.stats, error)) fail(Exit::Unsupported, error);
+    for (int f = 0; f < std::max(1, o.frames); ++f) {
+        if (!renderer.render(camera, sun, o.settings, o.width, o.height, &frames.stats, error)) fail(Exit::Unsupported, error);
+        frames.times.push_back(frames.stats.wallMilliseconds);
     }
-    auto renderer = ppom::GlRenderer::create(loaded.scene, error);
-    if (!renderer) {
-        std::fprintf(stderr, "Error: %s\n", error.c_str());
-        return 3;
-    }
-    ppom::tools::OffscreenTarget targetBuffer(width, height);
-    targetBuffer.bind();
-    ppom::FrameStats stats;
-    std::vector<double> times;
-    for (int f = 0; f < std::max(1, frames); ++f) {
-        if (!renderer->render(camera, sun, s, width, height, &stats, error)) {
-            std::fprintf(stderr, "Error: %s\n", error.c_str());
-            return 3;
-        }
-        times.push_back(stats.wallMilliseconds);
-    }
-    std::sort(times.begin(), times.end());
-    std::vector<uint8_t> color = targetBuffer.readColor();
-    size_t covered = 0;
-    for (size_t i = 3; i < color.size(); i += 4) covered += color[i] > 0;
-    if ((!colorPath.empty() && !ppom::tools::writeColorPng(colorPath, color, width, height)) ||
-        (!coveragePath.empty() && !ppom::tools::writeCoveragePng(coveragePath, color, width, height)) ||
-        (!depthPath.empty() &&
-         !ppom::tools::writeDepthExr(depthPath, ppom::tools::viewDepth(targetBuffer.readDepth(), camera.nearPlane, camera.farPlane), width, height))) {
-        std::fprintf(stderr, "Error: cannot write the output images\n");
-        return 4;
-    }
-    std::printf("renderer: %s\n", context->renderer().c_str());
-    std::printf("method: %s (%s shaders), %dx%d\n", method.c_str(), hlsl ? "HLSL" : "GLSL", width, height);
+    std::sort(frames.times.begin(), frames.times.end());
+    return frames;
+}
+
+void writeImages(const Options& o, const ppom::tools::OffscreenTarget& target, const std::vector<uint8_t>& color,
+                 const ppom::Camera& camera)
+{
+    namespace tools = ppom::tools;
+    if ((!o.colorPath.empty() && !tools::writeColorPng(o.colorPath, color, o.width, o.height)) ||
+        (!o.coveragePath.empty() && !tools::writeCoveragePng(o.coveragePath, color, o.width, o.height)) ||
+        (!o.depthPath.empty() &&
+         !tools::writeDepthExr(o.depthPath, tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane), o.width, o.height)))
+        fail(Exit::Write, "cannot write the output images");
+}
+
+void printCounters(const Options& o, const std::string& renderer, const Scene& scene, const Frames& frames, size_t covered)
+{
+    const ppom::FrameStats& stats = frames.stats;
+    std::printf("renderer: %s\n", renderer.c_str());
+    std::printf("method: %s (%s shaders), %dx%d\n", o.method.c_str(), o.hlsl ? "HLSL" : "GLSL", o.width, o.height);
     std::printf("prisms drawn: %llu, triangles drawn: %llu\n", (unsigned long long)stats.prismsDrawn,
                 (unsigned long long)stats.trianglesDrawn);
-    if (reference) std::printf("micro-triangles: %zu (edges <= %.3g texels)\n", microTriangles, texelsPerEdge);
+    if (o.reference) std::printf("micro-triangles: %zu (edges <= %.3g texels)\n", scene.microTriangles, o.texelsPerEdge);
     std::printf("fragment shader invocations: %llu (pipeline statistics query: %llu)\n",
                 (unsigned long long)stats.fragmentInvocations, (unsigned long long)stats.pipelineFragmentInvocations);
     std::printf("shaded fragments: %llu, covered pixels: %zu\n", (unsigned long long)stats.shadedFragments, covered);
     std::printf("march steps: %llu (%.2f per shaded fragment)\n", (unsigned long long)stats.marchSteps,
                 stats.shadedFragments ? double(stats.marchSteps) / double(stats.shadedFragments) : 0.0);
-    std::printf("frame time: %.2f ms (wall time to glFinish, median of %zu frames)\n", times[times.size() / 2], times.size());
-    return 0;
+    std::printf("frame time: %.2f ms (wall time to glFinish, median of %zu frames after 1 warm-up frame)\n", frames.median(),
+                frames.times.size());
+}
+
+size_t coveredPixels(const std::vector<uint8_t>& rgba)
+{
+    size_t covered = 0;
+    for (size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0;
+    return covered;
+}
+
+// Everything after the command line; throws StageFailure.
+void render(Options& o)
+{
+    checkOptions(o);
+    Scene scene = loadScene(o);
+    ppom::Camera camera = makeCamera(o, scene.scene);
+    ppom::DirectionalLight sun = makeLight(o);
+
+    std::string error;
+    auto context = ppom::tools::HeadlessContext::create(error);
+    if (!context) fail(Exit::Unsupported, error);
+    auto renderer = ppom::GlRenderer::create(scene.scene, error);
+    if (!renderer) fail(Exit::Unsupported, error);
+    ppom::tools::OffscreenTarget target(o.width, o.height);
+    target.bind();
+    Frames frames = renderFrames(*renderer, o, camera, sun);
+    std::vector<uint8_t> color = target.readColor();
+    writeImages(o, target, color, camera);
+    printCounters(o, context->renderer(), scene, frames, coveredPixels(color));
+}
+
+}  // namespace
+
+int runRenderApp(int argc, char** argv, bool reference)
+{
+    Options options;
+    options.reference = reference;
+    if (std::optional<int> answered = parseCommandLine(argc, argv, options)) return *answered;
+    try {
+        render(options);
+    } catch (const StageFailure& failure) {
+        std::fprintf(stderr, "Error: %s\n", failure.message.c_str());
+        return ppom::cli::exitStatus(failure.exit);
+    }
+    return ppom::cli::exitStatus(Exit::Ok);
 }
