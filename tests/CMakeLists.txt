@@ -8,6 +8,18 @@ gtest_discover_tests(ppom_cooker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS co
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_outputs.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli gltf_validator PROPERTIES LABELS cooker)
+# --version of every tool: the project version and the format version.
+set(_ppom_tools ppom-cook ppom-render ppom-reference ppom-compare ppom-bake)
+if(TARGET ppom-viewer)
+  list(APPEND _ppom_tools ppom-viewer)
+endif()
+set(_ppom_tool_files "")
+foreach(_tool IN LISTS _ppom_tools)
+  list(APPEND _ppom_tool_files $<TARGET_FILE:${_tool}>)
+endforeach()
+add_test(NAME tool_versions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
+         ${_ppom_tool_files})
+set_tests_properties(tool_versions PROPERTIES LABELS cooker)
 add_test(NAME cook_pipeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_test.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cook_pipeline PROPERTIES LABELS cooker)
 

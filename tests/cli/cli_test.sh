@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Command-line behaviour of ppom-cook: exit codes by class, Error: lines naming the file, --help
-# covering every flag, quiet by default, -v statistics, no partial output.
+# covering every flag, quiet by default, -v statistics, no partial output, -o without -i, the -r
+# report of a failed cook.
 # Usage: cli_test.sh PPOM_COOK SOURCE_DIR
 set -u
 cook=$1
@@ -62,6 +63,36 @@ check "no temporaries" bash -c "! ls '$work' | grep -q tmp"
 
 # Unsupported (exit 3): cooking a cooked file.
 check "already cooked" run 3 -i "$work/a.glb" -o "$work/d.glb" --height "$height"
+
+# Without -i, -o is the sample's folder: a glTF file name (or an existing file) there is a
+# forgotten -i, refused as a usage error before anything is created.
+check "-o x.glb without -i" run 1 -o "$work/x.glb"
+check "-o x.glb error names it" grep -q "^Error: .*x.glb" "$work/err"
+check "no x.glb file or folder" test ! -e "$work/x.glb"
+check "-o x.GLTF without -i" run 1 -o "$work/x.GLTF"
+check "no x.GLTF file or folder" test ! -e "$work/x.GLTF"
+echo "a file" >"$work/plain"
+check "-o FILE without -i" run 1 -o "$work/plain"
+check "the file is left alone" grep -q "a file" "$work/plain"
+
+# A failed cook still writes its -r report, with the failure's status and message.
+report_says() {  # report_says FILE STATUS TEXT: the report holds that status and TEXT in its message
+  python3 - "$@" <<'PY'
+import json, sys
+report = json.load(open(sys.argv[1]))
+sys.exit(0 if report.get("status") == int(sys.argv[2]) and sys.argv[3] in report.get("message", "") else 1)
+PY
+}
+check "load failure with -r" run 2 -i "$in" -o "$work/e.glb" --height "$work/none.png" -r "$work/load.json"
+check "load failure report" report_says "$work/load.json" 2 none.png
+check "no output beside the report" test ! -e "$work/e.glb"
+check "unsupported with -r" run 3 -i "$work/a.glb" -o "$work/e.glb" --height "$height" -r "$work/unsupported.json"
+check "unsupported report" report_says "$work/unsupported.json" 3 "already cooked"
+check "write failure with -r" run 4 -i "$in" -o "$work/missing-dir/e.glb" --height "$height" -r "$work/write.json"
+check "write failure report" report_says "$work/write.json" 4 "missing-dir/e.glb"
+check "a successful report has no message" python3 -c \
+  'import json, sys; r = json.load(open(sys.argv[1])); sys.exit(0 if r["status"] == 0 and "message" not in r else 1)' "$work/r.json"
+check "no report temporaries" bash -c "! ls '$work' | grep -q tmp"
 
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ppom-viewer under Xvfb (Mesa llvmpipe, GLX, OpenGL 4.5 core): scripted frames and a screenshot of
-# the built-in sample and of a file given on the command line; exit codes for a missing file, a bad
+# the built-in sample and of a file given on the command line (positional or -i); exit codes for a missing file, a bad
 # file, a bad --size and a context below OpenGL 4.5.
 # Usage: viewer_test.sh PPOM_VIEWER [PPOM_COOK]   (PPOM_COOK cooks the file opened by name)
 # Exits 77, a CTest skip, without xvfb-run or oiiotool.
@@ -67,6 +67,13 @@ if [ -n "$cook" ]; then
     check "cylinder by name renders" run 0 "$work/cooked/cylinder.glb" --frames 2 --screenshot "$work/cylinder.png" --size 320x240
     check "cylinder screenshot is not one colour" not_constant "$work/cylinder.png"
     check "cylinder prisms drawn" positive "$(counter "prisms drawn")"
+    positional_prisms=$(counter "prisms drawn")
+    # -i FILE, like the other tools (the positional form above still works). The screenshots are
+    # not compared: the panel shows timings.
+    check "cylinder by -i renders" run 0 -i "$work/cooked/cylinder.glb" --frames 2 --screenshot "$work/cylinder-i.png" --size 320x240
+    check "cylinder by -i screenshot is not one colour" not_constant "$work/cylinder-i.png"
+    check "-i draws the prisms the positional file drew" test "$(counter "prisms drawn")" = "$positional_prisms"
+    check "-i and a positional file together are a usage error" run 1 -i "$work/cooked/cylinder.glb" "$work/cooked/sphere.glb" --frames 1
   else
     check "ppom-cook writes the sample" false
   fi
@@ -77,6 +84,9 @@ check "help mentions the flags" bash -c "grep -q -- --frames '$work/out' && grep
 # Failures: non-zero exits with an Error: line.
 check "missing file fails" fails "$work/missing.glb" --frames 1
 check "missing file named" grep -q "missing.glb" "$work/err"
+check "missing file by -i fails" fails -i "$work/missing-i.glb" --frames 1
+check "missing file by -i named" grep -q "missing-i.glb" "$work/err"
+check "help mentions -i" bash -c "'$viewer' --help | grep -q -- '-i,--input'"
 echo "not a glTF" >"$work/junk.glb"
 check "junk file fails" fails "$work/junk.glb" --frames 1
 check "junk file named" grep -q "junk.glb" "$work/err"
