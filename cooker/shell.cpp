@@ -211,95 +211,114 @@ bool foldFreeRange(const glm::dvec3 v[3], const glm::dvec3 n[3], double& wBelow,
     return regular;
 }
 
-Shell buildShell(const Geometry& g, const ShellParams& params, const std::string& where, std::vector<std::string>& warnings)
-{
-    Shell shell;
-    const size_t triangleCount = g.indices.size() / 3;
-    shell.triangleCount = uint32_t(triangleCount);
-    if (g.uvs.empty()) fail(Status::Load, where + ": has a height map but no texture coordinates for it");
-    // Neighbour links pack a triangle or prism index with a 2-bit edge into 32 bits.
-    if (triangleCount > format::kMaxPrismCount) fail(Status::Unsupported, where + ": more than 2^30 - 1 triangles");
-    Weld weld = weldDirections(g);
-    shell.zeroDirections = weld.zeroDirections;
-    if (weld.zeroDirections > 0)
-        warnings.push_back(where + ": " + std::to_string(weld.zeroDirections) +
-                           " positions have normals that cancel out; extruded along face normals or not at all");
+namespace {
 
-    // Bounds of every triangle (the expensive part: parallel, written by index, so deterministic).
-    std::vector<HeightBounds> bounds(triangleCount);
-    std::vector<uint8_t> degenerate(triangleCount);
+// Stored texel value -> glTF units of height.
+double texelToUnits(const ShellParams& params, uint16_t t)
+{
+    return params.valueScale * t / double(format::kHeightTexelMax) + params.valueOffset;
+}
+
+// Per triangle, before any is made a prism.
+struct TriangleBounds {
+    std::vector<HeightBounds> bounds;
+    std::vector<uint8_t> degenerate;
+};
+
+// The height bounds of every non-degenerate triangle: the expensive part, so parallel, written
+// by index and therefore deterministic.
+TriangleBounds boundTriangles(const Geometry& g, const Weld& weld, const ShellParams& params, size_t triangleCount)
+{
+    TriangleBounds out;
+    out.bounds.resize(triangleCount);
+    out.degenerate.resize(triangleCount);
     parallelFor(triangleCount, params.threads, [&](size_t begin, size_t end) {
         for (size_t t = begin; t < end; ++t) {
-            degenerate[t] = isDegenerate(g, weld, t);
-            if (degenerate[t]) continue;
+            out.degenerate[t] = isDegenerate(g, weld, t);
+            if (out.degenerate[t]) continue;
             glm::vec2 uv[3];
             for (int k = 0; k < 3; ++k) uv[k] = params.uvTransform.apply(g.uvs[g.indices[t * 3 + size_t(k)]]);
-            bounds[t] = triangleHeightBounds(*params.level0, params.wrapS, params.wrapT, uv[0], uv[1], uv[2]);
+            out.bounds[t] = triangleHeightBounds(*params.level0, params.wrapS, params.wrapT, uv[0], uv[1], uv[2]);
         }
     });
+    return out;
+}
 
-    // Prisms: every triangle whose displacement is not zero. A collapsed range away from zero is
-    // still a prism (a flat surface lifted off the base), of zero thickness.
-    auto toUnits = [&](uint16_t t) { return params.valueScale * t / double(format::kHeightTexelMax) + params.valueOffset; };
+// Prisms: every triangle whose displacement is not zero. A collapsed range away from zero is
+// still a prism (a flat surface lifted off the base), of zero thickness. Returns the prism of
+// each triangle, UINT32_MAX for none.
+std::vector<uint32_t> selectPrisms(const TriangleBounds& triangles, const ShellParams& params, Shell& shell)
+{
+    const size_t triangleCount = triangles.bounds.size();
     std::vector<uint32_t> prismOfTriangle(triangleCount, UINT32_MAX);
     for (size_t t = 0; t < triangleCount; ++t) {
-        if (degenerate[t]) {
+        if (triangles.degenerate[t]) {
             ++shell.degenerateTriangles;
             continue;
         }
-        bool flat = bounds[t].lo == bounds[t].hi && std::abs(toUnits(bounds[t].lo)) <= params.flatTolerance;
+        const HeightBounds& b = triangles.bounds[t];
+        bool flat = b.lo == b.hi && std::abs(texelToUnits(params, b.lo)) <= params.flatTolerance;
         if (flat) {
             ++shell.flatTriangles;
             continue;
         }
         prismOfTriangle[t] = uint32_t(shell.prismTriangles.size());
         shell.prismTriangles.push_back(uint32_t(t));
-        shell.bounds.push_back(bounds[t]);
+        shell.bounds.push_back(b);
     }
-    // Bad prisms: clamp height ranges that cross a fold, flag inverted prisms and slivers.
-    for (size_t p = 0; p < shell.prismTriangles.size(); ++p) {
-        size_t t = shell.prismTriangles[p];
-        glm::dvec3 v[3], n[3];
-        for (int k = 0; k < 3; ++k) {
-            uint32_t i = g.indices[t * 3 + size_t(k)];
-            v[k] = glm::dvec3(g.positions[i]);
-            n[k] = glm::dvec3(weld.directions[i]);
-        }
-        double area2 = glm::length(glm::cross(v[1] - v[0], v[2] - v[0]));
-        double longest = std::max({glm::length(v[1] - v[0]), glm::length(v[2] - v[1]), glm::length(v[0] - v[2])});
-        if (area2 < kSliverRatio * longest * longest) ++shell.sliverTriangles;
-        double wBelow, wAbove;
-        if (!foldFreeRange(v, n, wBelow, wAbove)) {
-            ++shell.invertedPrisms;
-            continue;
-        }
-        HeightBounds& b = shell.bounds[p];
-        double w0 = toUnits(b.lo), w1 = toUnits(b.hi);
-        double lo = std::min(w0, w1), hi = std::max(w0, w1);
-        double limitAbove = kFoldClampFraction * wAbove, limitBelow = kFoldClampFraction * wBelow;
-        if (lo >= limitBelow && hi <= limitAbove) continue;
-        if (params.valueScale == 0.0) {  // every texel value is the same height: nothing to clamp to
-            ++shell.invertedPrisms;
-            continue;
-        }
-        HeightBounds clamped = b;
-        for (uint16_t* texel : {&clamped.lo, &clamped.hi}) {
-            double w = toUnits(*texel);
-            if (w > limitAbove) *texel = texelAtOrInside(limitAbove, params.valueScale, params.valueOffset, true);
-            if (w < limitBelow) *texel = texelAtOrInside(limitBelow, params.valueScale, params.valueOffset, false);
-        }
-        if (clamped.lo > clamped.hi) std::swap(clamped.lo, clamped.hi);
-        double c0 = toUnits(clamped.lo), c1 = toUnits(clamped.hi);
-        if (std::max(c0, c1) > limitAbove || std::min(c0, c1) < limitBelow) {
-            // No stored texel value lies inside the fold-free range (the height map's scale and
-            // offset start past the fold): nothing to clamp to.
-            ++shell.invertedPrisms;
-            continue;
-        }
-        ++shell.foldedPrisms;
-        b = clamped;
-        shell.largestFoldCut = std::max(shell.largestFoldCut, (hi - lo) - std::abs(c1 - c0));
+    return prismOfTriangle;
+}
+
+// Clamps prism p's height range into the range where its prism does not fold, counting slivers,
+// inverted and folded prisms in `shell`.
+void clampToFoldFreeRange(const Geometry& g, const Weld& weld, const ShellParams& params, size_t p, Shell& shell)
+{
+    size_t t = shell.prismTriangles[p];
+    glm::dvec3 v[3], n[3];
+    for (int k = 0; k < 3; ++k) {
+        uint32_t i = g.indices[t * 3 + size_t(k)];
+        v[k] = glm::dvec3(g.positions[i]);
+        n[k] = glm::dvec3(weld.directions[i]);
     }
+    double area2 = glm::length(glm::cross(v[1] - v[0], v[2] - v[0]));
+    double longest = std::max({glm::length(v[1] - v[0]), glm::length(v[2] - v[1]), glm::length(v[0] - v[2])});
+    if (area2 < kSliverRatio * longest * longest) ++shell.sliverTriangles;
+    double wBelow, wAbove;
+    if (!foldFreeRange(v, n, wBelow, wAbove)) {
+        ++shell.invertedPrisms;
+        return;
+    }
+    HeightBounds& b = shell.bounds[p];
+    double w0 = texelToUnits(params, b.lo), w1 = texelToUnits(params, b.hi);
+    double lo = std::min(w0, w1), hi = std::max(w0, w1);
+    double limitAbove = kFoldClampFraction * wAbove, limitBelow = kFoldClampFraction * wBelow;
+    if (lo >= limitBelow && hi <= limitAbove) return;
+    if (params.valueScale == 0.0) {  // every texel value is the same height: nothing to clamp to
+        ++shell.invertedPrisms;
+        return;
+    }
+    HeightBounds clamped = b;
+    for (uint16_t* texel : {&clamped.lo, &clamped.hi}) {
+        double w = texelToUnits(params, *texel);
+        if (w > limitAbove) *texel = texelAtOrInside(limitAbove, params.valueScale, params.valueOffset, true);
+        if (w < limitBelow) *texel = texelAtOrInside(limitBelow, params.valueScale, params.valueOffset, false);
+    }
+    if (clamped.lo > clamped.hi) std::swap(clamped.lo, clamped.hi);
+    double c0 = texelToUnits(params, clamped.lo), c1 = texelToUnits(params, clamped.hi);
+    if (std::max(c0, c1) > limitAbove || std::min(c0, c1) < limitBelow) {
+        // No stored texel value lies inside the fold-free range (the height map's scale and
+        // offset start past the fold): nothing to clamp to.
+        ++shell.invertedPrisms;
+        return;
+    }
+    ++shell.foldedPrisms;
+    b = clamped;
+    shell.largestFoldCut = std::max(shell.largestFoldCut, (hi - lo) - std::abs(c1 - c0));
+}
+
+// One warning per kind of bad prism; degenerate triangles fail the cook unless --skip-degenerate.
+void reportBadPrisms(const Shell& shell, const ShellParams& params, const std::string& where, std::vector<std::string>& warnings)
+{
     if (shell.foldedPrisms > 0) {
         char cut[32];
         std::snprintf(cut, sizeof cut, "%.6g", shell.largestFoldCut);
@@ -324,7 +343,12 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
         if (!params.skipDegenerate) fail(Status::Load, message + " (--skip-degenerate gives them no prism instead)");
         warnings.push_back(message + " get no prism");
     }
+}
 
+// Neighbour links between prisms (a neighbour triangle without a prism is "flat") and each
+// prism's slab diagonals.
+void linkPrisms(const Geometry& g, const Weld& weld, const std::vector<uint32_t>& prismOfTriangle, Shell& shell)
+{
     std::vector<uint32_t> adjacency = triangleAdjacency(g, weld);
     shell.neighbors.reserve(shell.prismTriangles.size() * 3);
     shell.diagonals.reserve(shell.prismTriangles.size());
@@ -341,6 +365,29 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
         }
         shell.diagonals.push_back(slabDiagonals(g, weld, t));
     }
+}
+
+}  // namespace
+
+// Stages: check -> weld -> bound every triangle -> select prisms -> clamp folds -> warn -> link.
+Shell buildShell(const Geometry& g, const ShellParams& params, const std::string& where, std::vector<std::string>& warnings)
+{
+    Shell shell;
+    const size_t triangleCount = g.indices.size() / 3;
+    shell.triangleCount = uint32_t(triangleCount);
+    if (g.uvs.empty()) fail(Status::Load, where + ": has a height map but no texture coordinates for it");
+    // Neighbour links pack a triangle or prism index with a 2-bit edge into 32 bits.
+    if (triangleCount > format::kMaxPrismCount) fail(Status::Unsupported, where + ": more than 2^30 - 1 triangles");
+    Weld weld = weldDirections(g);
+    shell.zeroDirections = weld.zeroDirections;
+    if (weld.zeroDirections > 0)
+        warnings.push_back(where + ": " + std::to_string(weld.zeroDirections) +
+                           " positions have normals that cancel out; extruded along face normals or not at all");
+
+    std::vector<uint32_t> prismOfTriangle = selectPrisms(boundTriangles(g, weld, params, triangleCount), params, shell);
+    for (size_t p = 0; p < shell.prismTriangles.size(); ++p) clampToFoldFreeRange(g, weld, params, p, shell);
+    reportBadPrisms(shell, params, where, warnings);
+    linkPrisms(g, weld, prismOfTriangle, shell);
     shell.extrusion = std::move(weld.directions);
     return shell;
 }
