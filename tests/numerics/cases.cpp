@@ -157,6 +157,39 @@ dvec3 patchPoint(const PatchQuery& q, double u, double v)
     return (1 - v) * ((1 - u) * dv(q.p00) + u * dv(q.p10)) + v * ((1 - u) * dv(q.p01) + u * dv(q.p11));
 }
 
+// PPOM_NUMERICS_DEBUG: the patch, the ray, the core's n hits h and the reference's roots.
+void debugPatch(const PatchQuery& q, int n, const glm::vec3 h[2], const RefPatch& ref)
+{
+    debugVec("p00", q.p00);
+    debugVec("p10", q.p10);
+    debugVec("p01", q.p01);
+    debugVec("p11", q.p11);
+    debugVec("o", q.o);
+    debugVec("d", q.d);
+    std::fprintf(stderr, "\n core %d:", n);
+    for (int i = 0; i < n; ++i) std::fprintf(stderr, " (t=%.9g u=%.9g v=%.9g)", h[i].x, h[i].y, h[i].z);
+    std::fprintf(stderr, "\n ref:");
+    for (const RefPatchRoot& root : ref.roots) std::fprintf(stderr, " (t=%.9g u=%.9g v=%.9g sin=%.3g)", root.t, root.u, root.v, root.sinAngle);
+    std::fprintf(stderr, "\n");
+}
+
+// The core hit nearest in (u, v) to `root` among the n in h not yet claimed (-1: none), and its
+// distance (|du| + |dv|).
+int nearestUnclaimedHit(int n, const glm::vec3 h[2], const bool claimed[2], const RefPatchRoot& root, double& distance)
+{
+    int best = -1;
+    distance = 1e300;
+    for (int i = 0; i < n; ++i) {
+        if (claimed[i]) continue;
+        double dd = std::abs(double(h[i].y) - root.u) + std::abs(double(h[i].z) - root.v);
+        if (dd < distance) {
+            distance = dd;
+            best = i;
+        }
+    }
+    return best;
+}
+
 void judgePatch(const CoreApi& api, const PatchQuery& q, const Judge& j, CaseResult& res)
 {
     ++res.rays;
@@ -168,7 +201,6 @@ void judgePatch(const CoreApi& api, const PatchQuery& q, const Judge& j, CaseRes
             return;
         }
     RefPatch ref = refRayPatch(dv(q.o), dv(q.d), dv(q.p00), dv(q.p10), dv(q.p01), dv(q.p11), 0.05);
-    dvec3 o = dv(q.o), d = dv(q.d);
     // Match each core hit to the nearest reference root (parameters, then t).
     bool claimed[2] = {false, false};
     bool ambiguous = ref.degenerate;
@@ -190,16 +222,8 @@ void judgePatch(const CoreApi& api, const PatchQuery& q, const Judge& j, CaseRes
         if (rulingHere < 1e-3 * rulingMax) tangent = true;
         for (size_t b = 0; b < ref.roots.size(); ++b)
             if (b != a && std::abs(ref.roots[b].u - root.u) + std::abs(ref.roots[b].v - root.v) < 1e3 * r) tangent = true;
-        int best = -1;
-        double bestD = 1e300;
-        for (int i = 0; i < n; ++i) {
-            if (claimed[i]) continue;
-            double dd = std::abs(double(h[i].y) - root.u) + std::abs(double(h[i].z) - root.v);
-            if (dd < bestD) {
-                bestD = dd;
-                best = i;
-            }
-        }
+        double bestD;
+        int best = nearestUnclaimedHit(n, h, claimed, root, bestD);
         bool matched = best >= 0 && bestD < 0.05 && !out;
         if (matched) {
             claimed[best] = true;
@@ -219,7 +243,7 @@ void judgePatch(const CoreApi& api, const PatchQuery& q, const Judge& j, CaseRes
         if (claimed[i]) continue;
         // Not a reference root: a false hit when the claimed point is off the ray.
         dvec3 P = patchPoint(q, double(h[i].y), double(h[i].z));
-        if (offRay(P, o, d) > j.mDist()) falseHit = true;
+        if (offRay(P, dv(q.o), dv(q.d)) > j.mDist()) falseHit = true;
     }
     // With no isolated roots (a ray in a planar patch, a patch without height) only false hits
     // are judged: whatever the core reports must lie on the ray.
@@ -231,17 +255,7 @@ void judgePatch(const CoreApi& api, const PatchQuery& q, const Judge& j, CaseRes
     if (ambiguous && !falseHit) return;
     if ((missed || falseHit || wrong) && debugOn()) {
         std::fprintf(stderr, "patch: missed=%d false=%d wrong=%d", int(missed), int(falseHit), int(wrong));
-        debugVec("p00", q.p00);
-        debugVec("p10", q.p10);
-        debugVec("p01", q.p01);
-        debugVec("p11", q.p11);
-        debugVec("o", q.o);
-        debugVec("d", q.d);
-        std::fprintf(stderr, "\n core %d:", n);
-        for (int i = 0; i < n; ++i) std::fprintf(stderr, " (t=%.9g u=%.9g v=%.9g)", h[i].x, h[i].y, h[i].z);
-        std::fprintf(stderr, "\n ref:");
-        for (const RefPatchRoot& root : ref.roots) std::fprintf(stderr, " (t=%.9g u=%.9g v=%.9g sin=%.3g)", root.t, root.u, root.v, root.sinAngle);
-        std::fprintf(stderr, "\n");
+        debugPatch(q, n, h, ref);
     }
     ++res.judged;
     res.misses += missed;
@@ -919,6 +933,217 @@ bool rayBox(dvec3 o, dvec3 d, const std::array<glm::dvec3, 2>& b)
     return true;
 }
 
+// A ray's stretch [a, b] (in t) inside one prism.
+struct Interval {
+    int prism;
+    double a, b;
+};
+
+// A watertightness ray, as the core gets it (float) and in double for the reference.
+struct WatertightRay {
+    glm::vec3 o, d;
+    dvec3 od, dd;
+};
+
+// Where a ray was aimed, for the debug lines: prisms p and q share edge k of p; u along the edge,
+// height w.
+struct SlabTarget {
+    size_t p;
+    int q, k;
+    double u, w;
+};
+
+// Heights at which rays cross the slab prisms A and B share: both prisms' bottoms and tops (the
+// cap edges) and two random heights within the union of their ranges.
+std::vector<double> slabHeights(const CorePrism& A, const CorePrism& B, Rng& g)
+{
+    std::vector<double> ws = {A.wlo, A.whi, B.wlo, B.whi};
+    double wl = std::min(A.wlo, B.wlo), wh = std::max(A.whi, B.whi);
+    ws.push_back(uni(g, wl, wh));
+    ws.push_back(uni(g, wl, wh));
+    return ws;
+}
+
+// A ray through slab point X (slab direction n there), from outside the whole mesh: grazing rays
+// 1e-3 .. 3e-2 rad off the surface, others 0.1 .. 1.5 rad.
+WatertightRay aimThroughSlab(const CookedMesh& mesh, dvec3 X, dvec3 n, bool grazing, Rng& g)
+{
+    dvec3 e1, e2;
+    basis(n, e1, e2);
+    double el = grazing ? logUni(g, 1e-3, 3e-2) : uni(g, 0.1, 1.5);
+    double az = uni(g, 0, 2 * kPi);
+    dvec3 dir = -(std::sin(el) * n) + std::cos(el) * (std::cos(az) * e1 + std::sin(az) * e2);
+    double D = std::max(2.0 * mesh.extent, 4.0 * mesh.hmax / std::sin(el));
+    WatertightRay ray;
+    ray.o = f3(X - D * dir);
+    ray.d = fnorm(f3(dir));
+    ray.od = dv(ray.o);
+    ray.dd = dv(ray.d);
+    return ray;
+}
+
+// The core's and the reference's segment of every prism whose box the ray meets; counts
+// non-finite answers and the t error where both hit.
+void traceAllPrisms(const CoreApi& api, const CookedMesh& mesh, const WatertightRay& ray, CaseResult& res,
+                    std::vector<Interval>& core, std::vector<Interval>& ref)
+{
+    for (size_t c = 0; c < mesh.prisms.size(); ++c) {
+        if (!rayBox(ray.od, ray.dd, mesh.box[c])) continue;
+        CorePoint ce, cx;
+        bool hit = api.prismSegment(mesh.prisms[c], ray.o, ray.d, &ce, &cx);
+        if (hit && (!finitePoint(ce) || !finitePoint(cx))) {
+            ++res.nonFinite;
+            hit = false;
+        }
+        RefSegment rs = refPrismSegment(mesh.prisms[c], ray.od, ray.dd, false);
+        if (hit) core.push_back({int(c), ce.t, cx.t});
+        if (rs.hit) ref.push_back({int(c), rs.entry, rs.exit});
+        if (hit && rs.hit) {
+            res.tErr.add(std::max(std::abs(ce.t - rs.entry), std::abs(cx.t - rs.exit)) / mesh.L);
+        }
+    }
+}
+
+// Gaps: stretches of the reference union that no core interval covers, judged by how deep they
+// lie inside the prism the reference puts there (a stretch at a boundary is rounding of where two
+// segments meet). The deepest, in units of L.
+double deepestGap(const CookedMesh& mesh, const WatertightRay& ray, const std::vector<Interval>& core,
+                  const std::vector<Interval>& ref)
+{
+    std::vector<Interval> merged = core;
+    std::sort(merged.begin(), merged.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
+    double gapWidth = 0.0;
+    auto judgeGap = [&](const Interval& iv, double a, double b) {
+        if (b <= a) return;
+        double depth = refPrismDepth(mesh.prisms[size_t(iv.prism)], ray.od + 0.5 * (a + b) * ray.dd);
+        gapWidth = std::max(gapWidth, depth / mesh.L);
+    };
+    for (const Interval& iv : ref) {
+        double at = iv.a;
+        for (const Interval& c : merged) {
+            if (c.b <= at) continue;
+            if (c.a >= iv.b) break;
+            if (c.a > at) judgeGap(iv, at, c.a);
+            at = std::max(at, c.b);
+            if (at >= iv.b) break;
+        }
+        if (at < iv.b) judgeGap(iv, at, iv.b);
+    }
+    return gapWidth;
+}
+
+// Double hits: a stretch two core segments share beyond what their reference segments share,
+// judged by how far it lies outside the prism that should not claim it. The furthest, in units of L.
+double furthestOverlap(const CookedMesh& mesh, const WatertightRay& ray, const std::vector<Interval>& core,
+                       const std::vector<Interval>& ref)
+{
+    double overlapWidth = 0.0;
+    for (size_t x = 0; x < core.size(); ++x)
+        for (size_t y = x + 1; y < core.size(); ++y) {
+            double a = std::max(core[x].a, core[y].a), b = std::min(core[x].b, core[y].b);
+            if (b <= a) continue;
+            const Interval *rx = nullptr, *ry = nullptr;
+            for (const Interval& iv : ref) {
+                if (iv.prism == core[x].prism) rx = &iv;
+                if (iv.prism == core[y].prism) ry = &iv;
+            }
+            // The part of [a, b] outside the reference overlap: its longest piece.
+            double ra = 0.0, rb = 0.0;
+            if (rx && ry) {
+                ra = std::max(rx->a, ry->a);
+                rb = std::min(rx->b, ry->b);
+            }
+            double pa = a, pb = b;
+            if (rb > ra) {
+                if (ra - a >= b - rb) {
+                    pb = std::min(b, ra);
+                } else {
+                    pa = std::max(a, rb);
+                }
+            }
+            if (pb <= pa) continue;
+            dvec3 m = ray.od + 0.5 * (pa + pb) * ray.dd;
+            double outside = -std::min(refPrismDepth(mesh.prisms[size_t(core[x].prism)], m),
+                                       refPrismDepth(mesh.prisms[size_t(core[y].prism)], m));
+            overlapWidth = std::max(overlapWidth, std::min(outside, 1e3 * mesh.L) / mesh.L);
+        }
+    return overlapWidth;
+}
+
+void debugIntervals(const char* label, const std::vector<Interval>& intervals)
+{
+    std::fprintf(stderr, "%s", label);
+    for (const Interval& iv : intervals) std::fprintf(stderr, " %d[%.9g, %.9g]", iv.prism, iv.a, iv.b);
+}
+
+// PPOM_NUMERICS_DEBUG: a failing watertightness ray, both interval lists, and every prism of
+// `shown` whose interval differs from its counterpart in `other` (gaps show the reference's
+// prisms, double hits the core's).
+void debugWatertightRay(const char* what, double width, const SlabTarget& at, const CoreApi& api, const CookedMesh& mesh,
+                        const WatertightRay& ray, const std::vector<Interval>& core, const std::vector<Interval>& ref,
+                        const std::vector<Interval>& shown, const std::vector<Interval>& other)
+{
+    std::fprintf(stderr, "%s %.3g (prisms %zu|%d edge %d u=%g w=%g):", what, width, at.p, at.q, at.k, at.u, at.w);
+    debugVec("o", ray.o);
+    debugVec("d", ray.d);
+    debugIntervals("\n  core:", core);
+    debugIntervals("\n  ref: ", ref);
+    std::fprintf(stderr, "\n");
+    for (const Interval& iv : shown) {
+        const Interval* c = nullptr;
+        for (const Interval& x : other)
+            if (x.prism == iv.prism) c = &x;
+        if (c && std::abs(c->a - iv.a) + std::abs(c->b - iv.b) < 1e-3 * mesh.L) continue;
+        CorePoint ce, cx;
+        bool hit = api.prismSegment(mesh.prisms[size_t(iv.prism)], ray.o, ray.d, &ce, &cx);
+        PrismQuery pq{mesh.prisms[size_t(iv.prism)], ray.o, ray.d, false};
+        debugPrism(pq, hit, ce, cx, refPrismSegment(pq.p, ray.od, ray.dd, false));
+    }
+}
+
+// One ray against every prism: a gap or a double hit deeper than tauWidth (units of L) counts.
+void judgeWatertightRay(const CoreApi& api, const CookedMesh& mesh, const WatertightRay& ray, const SlabTarget& at,
+                        double tauWidth, CaseResult& res)
+{
+    std::vector<Interval> core, ref;
+    traceAllPrisms(api, mesh, ray, res, core, ref);
+    ++res.rays;
+    ++res.judged;
+    double gapWidth = deepestGap(mesh, ray, core, ref);
+    res.worstGap = std::max(res.worstGap, gapWidth);
+    if (gapWidth > tauWidth) ++res.gaps;
+    if (gapWidth > tauWidth && debugOn()) debugWatertightRay("gap", gapWidth, at, api, mesh, ray, core, ref, ref, core);
+    double overlapWidth = furthestOverlap(mesh, ray, core, ref);
+    res.worstOverlap = std::max(res.worstOverlap, overlapWidth);
+    if (overlapWidth > tauWidth) ++res.doubleHits;
+    if (overlapWidth > tauWidth && debugOn())
+        debugWatertightRay("double hit", overlapWidth, at, api, mesh, ray, core, ref, core, ref);
+}
+
+// Rays through the slab over edge k of prism p, shared with prism q: 9 points along the edge (the
+// end ones on the shared vertices' rulings) at every height of slabHeights, dirsPerTarget rays each.
+void raysThroughSharedSlab(const CoreApi& api, const CookedMesh& mesh, size_t p, int k, int dirsPerTarget, bool grazingOnly,
+                           double tauWidth, Rng& g, CaseResult& res)
+{
+    int q = mesh.neighbor[p][size_t(k)];
+    const CorePrism& A = mesh.prisms[p];
+    const CorePrism& B = mesh.prisms[size_t(q)];
+    int k1 = (k + 1) % 3;
+    dvec3 va = dv(A.v[k]), vb = dv(A.v[k1]), na = dv(A.n[k]), nb = dv(A.n[k1]);
+    std::vector<double> ws = slabHeights(A, B, g);
+    for (int iu = 0; iu <= 8; ++iu) {
+        double u = iu / 8.0;
+        for (double w : ws) {
+            dvec3 X = (1 - u) * (va + w * na) + u * (vb + w * nb);
+            dvec3 n = glm::normalize((1 - u) * na + u * nb);
+            for (int r = 0; r < dirsPerTarget; ++r) {
+                bool grazing = grazingOnly || r % 3 == 2;
+                judgeWatertightRay(api, mesh, aimThroughSlab(mesh, X, n, grazing, g), {p, q, k, u, w}, tauWidth, res);
+            }
+        }
+    }
+}
+
 // Rays through the shared slabs (u in 0..1 along the edge: u = 0, 1 are the shared vertices'
 // rulings) at heights spanning both prisms' ranges, including each range's ends (the cap edges).
 CaseResult runWatertight(const CoreApi& api, const CookedMesh& mesh, int dirsPerTarget, bool grazingOnly, uint64_t seed)
@@ -935,160 +1160,12 @@ CaseResult runWatertight(const CoreApi& api, const CookedMesh& mesh, int dirsPer
     // as half its chord.
     // Far from the origin the float grid itself is coarser: 16 roundings of the coordinates.
     const double tauWidth = std::max(1e-4, j.kRound * j.floor());
-    struct Interval {
-        int prism;
-        double a, b;
-    };
-    std::vector<Interval> core, ref;
-    for (size_t p = 0; p < mesh.prisms.size(); ++p) {
+    for (size_t p = 0; p < mesh.prisms.size(); ++p)
         for (int k = 0; k < 3; ++k) {
             int q = mesh.neighbor[p][size_t(k)];
             if (q < int(p)) continue;  // each shared edge once (and not boundaries)
-            const CorePrism& A = mesh.prisms[p];
-            const CorePrism& B = mesh.prisms[size_t(q)];
-            int k1 = (k + 1) % 3;
-            dvec3 va = dv(A.v[k]), vb = dv(A.v[k1]), na = dv(A.n[k]), nb = dv(A.n[k1]);
-            std::vector<double> ws = {A.wlo, A.whi, B.wlo, B.whi};
-            double wl = std::min(A.wlo, B.wlo), wh = std::max(A.whi, B.whi);
-            ws.push_back(uni(g, wl, wh));
-            ws.push_back(uni(g, wl, wh));
-            for (int iu = 0; iu <= 8; ++iu) {
-                double u = iu / 8.0;
-                for (double w : ws) {
-                    dvec3 X = (1 - u) * (va + w * na) + u * (vb + w * nb);
-                    dvec3 n = glm::normalize((1 - u) * na + u * nb);
-                    for (int r = 0; r < dirsPerTarget; ++r) {
-                        dvec3 e1, e2;
-                        basis(n, e1, e2);
-                        bool grazing = grazingOnly || r % 3 == 2;
-                        double el = grazing ? logUni(g, 1e-3, 3e-2) : uni(g, 0.1, 1.5);
-                        double az = uni(g, 0, 2 * kPi);
-                        dvec3 dir = -(std::sin(el) * n) + std::cos(el) * (std::cos(az) * e1 + std::sin(az) * e2);
-                        double D = std::max(2.0 * mesh.extent, 4.0 * mesh.hmax / std::sin(el));
-                        glm::vec3 o = f3(X - D * dir), d = fnorm(f3(dir));
-                        dvec3 od = dv(o), dd = dv(d);
-                        core.clear();
-                        ref.clear();
-                        for (size_t c = 0; c < mesh.prisms.size(); ++c) {
-                            if (!rayBox(od, dd, mesh.box[c])) continue;
-                            CorePoint ce, cx;
-                            bool hit = api.prismSegment(mesh.prisms[c], o, d, &ce, &cx);
-                            if (hit && (!finitePoint(ce) || !finitePoint(cx))) {
-                                ++res.nonFinite;
-                                hit = false;
-                            }
-                            RefSegment rs = refPrismSegment(mesh.prisms[c], od, dd, false);
-                            if (hit) core.push_back({int(c), ce.t, cx.t});
-                            if (rs.hit) ref.push_back({int(c), rs.entry, rs.exit});
-                            if (hit && rs.hit) {
-                                res.tErr.add(std::max(std::abs(ce.t - rs.entry), std::abs(cx.t - rs.exit)) / mesh.L);
-                            }
-                        }
-                        ++res.rays;
-                        ++res.judged;
-                        // Gaps: stretches of the reference union that no core interval covers, judged by
-                        // how deep they lie inside the prism the reference puts there (a stretch at a
-                        // boundary is rounding of where two segments meet).
-                        std::vector<Interval> merged = core;
-                        std::sort(merged.begin(), merged.end(), [](const Interval& x, const Interval& y) { return x.a < y.a; });
-                        double gapWidth = 0.0;
-                        auto judgeGap = [&](const Interval& iv, double a, double b) {
-                            if (b <= a) return;
-                            double depth = refPrismDepth(mesh.prisms[size_t(iv.prism)], od + 0.5 * (a + b) * dd);
-                            gapWidth = std::max(gapWidth, depth / mesh.L);
-                        };
-                        for (const Interval& iv : ref) {
-                            double at = iv.a;
-                            for (const Interval& c : merged) {
-                                if (c.b <= at) continue;
-                                if (c.a >= iv.b) break;
-                                if (c.a > at) judgeGap(iv, at, c.a);
-                                at = std::max(at, c.b);
-                                if (at >= iv.b) break;
-                            }
-                            if (at < iv.b) judgeGap(iv, at, iv.b);
-                        }
-                        res.worstGap = std::max(res.worstGap, gapWidth);
-                        if (gapWidth > tauWidth) ++res.gaps;
-                        if (gapWidth > tauWidth && debugOn()) {
-                            std::fprintf(stderr, "gap %.3g (prisms %zu|%d edge %d u=%g w=%g):", gapWidth, p, q, k, u, w);
-                            debugVec("o", o);
-                            debugVec("d", d);
-                            std::fprintf(stderr, "\n  core:");
-                            for (const Interval& iv : core) std::fprintf(stderr, " %d[%.9g, %.9g]", iv.prism, iv.a, iv.b);
-                            std::fprintf(stderr, "\n  ref: ");
-                            for (const Interval& iv : ref) std::fprintf(stderr, " %d[%.9g, %.9g]", iv.prism, iv.a, iv.b);
-                            std::fprintf(stderr, "\n");
-                            for (const Interval& iv : ref) {
-                                const Interval* c = nullptr;
-                                for (const Interval& x : core)
-                                    if (x.prism == iv.prism) c = &x;
-                                if (c && std::abs(c->a - iv.a) + std::abs(c->b - iv.b) < 1e-3 * mesh.L) continue;
-                                CorePoint ce, cx;
-                                bool hit = api.prismSegment(mesh.prisms[size_t(iv.prism)], o, d, &ce, &cx);
-                                PrismQuery pq{mesh.prisms[size_t(iv.prism)], o, d, false};
-                                debugPrism(pq, hit, ce, cx, refPrismSegment(pq.p, od, dd, false));
-                            }
-                        }
-                        // Double hits: a stretch two core segments share beyond what their reference
-                        // segments share, judged by how far it lies outside the prism that should not claim it.
-                        double overlapWidth = 0.0;
-                        for (size_t x = 0; x < core.size(); ++x)
-                            for (size_t y = x + 1; y < core.size(); ++y) {
-                                double a = std::max(core[x].a, core[y].a), b = std::min(core[x].b, core[y].b);
-                                if (b <= a) continue;
-                                const Interval *rx = nullptr, *ry = nullptr;
-                                for (const Interval& iv : ref) {
-                                    if (iv.prism == core[x].prism) rx = &iv;
-                                    if (iv.prism == core[y].prism) ry = &iv;
-                                }
-                                // The part of [a, b] outside the reference overlap: its longest piece.
-                                double ra = 0.0, rb = 0.0;
-                                if (rx && ry) {
-                                    ra = std::max(rx->a, ry->a);
-                                    rb = std::min(rx->b, ry->b);
-                                }
-                                double pa = a, pb = b;
-                                if (rb > ra) {
-                                    if (ra - a >= b - rb) {
-                                        pb = std::min(b, ra);
-                                    } else {
-                                        pa = std::max(a, rb);
-                                    }
-                                }
-                                if (pb <= pa) continue;
-                                dvec3 m = od + 0.5 * (pa + pb) * dd;
-                                double outside = -std::min(refPrismDepth(mesh.prisms[size_t(core[x].prism)], m),
-                                                           refPrismDepth(mesh.prisms[size_t(core[y].prism)], m));
-                                overlapWidth = std::max(overlapWidth, std::min(outside, 1e3 * mesh.L) / mesh.L);
-                            }
-                        res.worstOverlap = std::max(res.worstOverlap, overlapWidth);
-                        if (overlapWidth > tauWidth) ++res.doubleHits;
-                        if (overlapWidth > tauWidth && debugOn()) {
-                            std::fprintf(stderr, "double hit %.3g (prisms %zu|%d edge %d u=%g w=%g):", overlapWidth, p, q, k, u, w);
-                            debugVec("o", o);
-                            debugVec("d", d);
-                            std::fprintf(stderr, "\n  core:");
-                            for (const Interval& iv : core) std::fprintf(stderr, " %d[%.9g, %.9g]", iv.prism, iv.a, iv.b);
-                            std::fprintf(stderr, "\n  ref: ");
-                            for (const Interval& iv : ref) std::fprintf(stderr, " %d[%.9g, %.9g]", iv.prism, iv.a, iv.b);
-                            std::fprintf(stderr, "\n");
-                            for (const Interval& iv : core) {
-                                const Interval* c = nullptr;
-                                for (const Interval& x : ref)
-                                    if (x.prism == iv.prism) c = &x;
-                                if (c && std::abs(c->a - iv.a) + std::abs(c->b - iv.b) < 1e-3 * mesh.L) continue;
-                                CorePoint ce, cx;
-                                bool hit = api.prismSegment(mesh.prisms[size_t(iv.prism)], o, d, &ce, &cx);
-                                PrismQuery pq{mesh.prisms[size_t(iv.prism)], o, d, false};
-                                debugPrism(pq, hit, ce, cx, refPrismSegment(pq.p, od, dd, false));
-                            }
-                        }
-                    }
-                }
-            }
+            raysThroughSharedSlab(api, mesh, p, k, dirsPerTarget, grazingOnly, tauWidth, g, res);
         }
-    }
     return res;
 }
 
