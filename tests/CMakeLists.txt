@@ -8,6 +8,18 @@ gtest_discover_tests(ppom_cooker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS co
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_outputs.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli gltf_validator PROPERTIES LABELS cooker)
+# --version of every tool: the project version and the format version.
+set(_ppom_tools ppom-cook ppom-render ppom-reference ppom-compare ppom-bake)
+if(TARGET ppom-viewer)
+  list(APPEND _ppom_tools ppom-viewer)
+endif()
+set(_ppom_tool_files "")
+foreach(_tool IN LISTS _ppom_tools)
+  list(APPEND _ppom_tool_files $<TARGET_FILE:${_tool}>)
+endforeach()
+add_test(NAME tool_versions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
+         ${_ppom_tool_files})
+set_tests_properties(tool_versions PROPERTIES LABELS cooker)
 add_test(NAME cook_pipeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_test.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cook_pipeline PROPERTIES LABELS cooker)
 
@@ -45,7 +57,7 @@ add_executable(ppom_runtime_tests test_runtime.cpp)
 target_link_libraries(ppom_runtime_tests PRIVATE ppom::runtime ppom::cooker GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
 add_test(NAME find_package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh ${PROJECT_BINARY_DIR}
-  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook>)
+  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook> ${PROJECT_VERSION})
 set_tests_properties(find_package_consumer PROPERTIES LABELS runtime)
 add_test(NAME ppom_validate_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_test.sh $<TARGET_FILE:ppom-cook>
   $<TARGET_FILE:ppom-validate>)

@@ -13,17 +13,19 @@ add_library(ppom_compare STATIC compare/compare.cpp)
 target_include_directories(ppom_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compare)
 target_link_libraries(ppom_compare PRIVATE OpenImageIO::OpenImageIO ppom_warnings)
 
+# The command line shared by ppom-render and ppom-reference (render_app.h).
 add_library(ppom_render_app STATIC render/render_app.cpp)
-target_link_libraries(ppom_render_app PUBLIC ppom::gl ppom_offscreen ppom_micromesh PRIVATE CLI11::CLI11 ppom_warnings)
+target_include_directories(ppom_render_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(ppom_render_app PUBLIC ppom::gl ppom_offscreen ppom_micromesh PRIVATE ppom::cli CLI11::CLI11 ppom_warnings)
 
 add_executable(ppom-render render/main.cpp)
 target_link_libraries(ppom-render PRIVATE ppom_render_app ppom_warnings)
 add_executable(ppom-reference reference/main.cpp)
 target_link_libraries(ppom-reference PRIVATE ppom_render_app ppom_warnings)
 add_executable(ppom-compare compare/main.cpp)
-target_link_libraries(ppom-compare PRIVATE ppom_compare CLI11::CLI11 ppom_warnings)
+target_link_libraries(ppom-compare PRIVATE ppom_compare ppom::cli CLI11::CLI11 ppom_warnings)
 add_executable(ppom-bake reference/bake.cpp)
-target_link_libraries(ppom-bake PRIVATE ppom_micromesh ppom::cooker CLI11::CLI11 ppom_warnings)
+target_link_libraries(ppom-bake PRIVATE ppom_micromesh ppom::cooker ppom::cli CLI11::CLI11 ppom_warnings)
 install(TARGETS ppom-render ppom-reference ppom-compare ppom-bake RUNTIME DESTINATION bin)
 
 # Cooked files checked as the runtime loads them, every problem named.
