@@ -1,8 +1,12 @@
 // speed_error: speed against error per scene and method, in one run on this machine's GL.
-// Methods: prism POM at several step densities, with neighbour traversal, max-mip skipping,
-// shadows and AO (4 and 8 directions); classic POM at several step densities; tessellated
-// displacement (the displaced micro-mesh at several edge lengths, drawn as plain geometry); the
-// base mesh. Cost: median frame wall time over the base mesh's in the same run, plus counters.
+// Methods: prism POM as it is now (the shell's boundary rasterized, the ray walked through the
+// prisms; linear march at several step densities, and the exact first hit), prism POM's first
+// version (every prism's whole hull) for comparison, shadows and AO (4 and 8 directions); classic
+// POM at several step densities; tessellated displacement (the displaced micro-mesh at several
+// edge lengths down to 1 texel, drawn as plain geometry); the base mesh. Cost: median frame wall
+// time with the shader counters compiled out, over the base mesh's in the same run; counts
+// (invocations, texel reads per covered pixel) from one more frame with the counters in. Memory:
+// bytes per object that the method draws from (shell streams and height levels, or the mesh).
 // Error: against the converged reference (ppom-reference's micro-mesh) of the same view.
 // Writes a markdown table and a gnuplot data file; bench/speed_error.sh makes the plot.
 #include <algorithm>
@@ -35,8 +39,9 @@ struct Variant {
 
 struct Frame {
     compare::Render render;
-    FrameStats stats;
-    double medianMs = 0;
+    FrameStats stats;    // of the counted frame
+    double medianMs = 0; // of the uncounted ones
+    size_t covered = 0;
 };
 
 Frame renderFrames(const CookedScene& scene, const Camera& camera, const RenderSettings& s, int size, int frames)
@@ -51,16 +56,25 @@ Frame renderFrames(const CookedScene& scene, const Camera& camera, const RenderS
     target.bind();
     Frame f;
     std::vector<double> times;
-    for (int i = 0; i < frames; ++i) {
-        if (!renderer->render(camera, DirectionalLight{}, s, size, size, &f.stats, error)) {
+    RenderSettings timed = s;
+    timed.counters = false;
+    FrameStats stats;
+    // Frame 0 compiles the shaders: a warm-up, not timed.
+    for (int i = 0; i <= frames; ++i) {
+        if (!renderer->render(camera, DirectionalLight{}, timed, size, size, &stats, error)) {
             std::fprintf(stderr, "Error: %s\n", error.c_str());
             std::exit(3);
         }
-        times.push_back(f.stats.wallMilliseconds);
+        if (i > 0) times.push_back(stats.wallMilliseconds);
     }
     std::sort(times.begin(), times.end());
     f.medianMs = times[times.size() / 2];
+    if (!renderer->render(camera, DirectionalLight{}, s, size, size, &f.stats, error)) {
+        std::fprintf(stderr, "Error: %s\n", error.c_str());
+        std::exit(3);
+    }
     f.render = {size, size, target.readColor(), tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane)};
+    for (size_t i = 0; i < size_t(size) * size_t(size); ++i) f.covered += f.render.covered(i);
     return f;
 }
 
@@ -117,12 +131,13 @@ std::vector<Variant> variants()
         add("pom", "pom " + std::to_string(spt).substr(0, 4) + " steps/texel", p);
     }
     RenderSettings d;
-    RenderSettings t = d;
-    t.neighborTraversal = 4;
-    add("ppom-traverse", "ppom traverse 4", t);
-    RenderSettings k = d;
-    k.maxMipSkipping = true;
-    add("ppom-skip", "ppom max-mip skip", k);
+    RenderSettings exact = d;
+    exact.exactHit = true;
+    add("ppom-exact", "ppom exact hit", exact);
+    RenderSettings v1 = d;
+    v1.boundaryHull = false;
+    v1.neighborTraversal = 0;
+    add("ppom-v1", "ppom v1 (every hull, no walk)", v1);
     RenderSettings sh = d;
     sh.shadows = true;
     add("ppom-shadows", "ppom shadows", sh);
@@ -135,8 +150,34 @@ std::vector<Variant> variants()
     add("ppom-ao8", "ppom AO 8 dirs", a8);
     RenderSettings base;
     base.method = Method::Base;
-    for (double texels : {16.0, 8.0, 4.0, 2.0}) add("tessellation", "tessellation " + std::to_string(int(texels)) + " texels/edge", base, texels);
+    for (double texels : {16.0, 8.0, 4.0, 2.0, 1.0})
+        add("tessellation", "tessellation " + std::to_string(int(texels)) + " texels/edge", base, texels);
     return out;
+}
+
+// One-texel spikes on a flat base, one every 8 texels: the features a fixed-step march steps over.
+samples::Height spikes(int width, int height)
+{
+    samples::Height h;
+    h.width = width, h.height = height;
+    h.texels.assign(size_t(width) * size_t(height), 0);
+    for (int y = 4; y < height; y += 8)
+        for (int x = 4; x < width; x += 8) h.texels[size_t(y) * size_t(width) + size_t(x)] = 65535;
+    return h;
+}
+
+// Bytes the method reads to draw the object: the shell streams and every height level (prism
+// POM, classic POM), or the mesh (positions, normals, UVs as floats, 32-bit indices).
+size_t objectBytes(const CookedScene& scene, bool withHeightLevels)
+{
+    size_t bytes = 0;
+    for (const Primitive& p : scene.primitives)
+        bytes += 4 * (p.positions.size() + p.normals.size() + p.uvs.size() + p.indices.size() + p.extrusion.size() +
+                      p.prismTriangles.size() + p.bounds.size() + p.neighbors.size()) + p.diagonals.size();
+    if (withHeightLevels)
+        for (const HeightMap& m : scene.heightMaps)
+            for (const HeightLevel& l : m.levels) bytes += 2 * l.texels.size();
+    return bytes;
 }
 
 }  // namespace
@@ -159,12 +200,16 @@ int main(int argc, char** argv)
         {"cylinder-thin", samples::cylinder(70, 50, 0.5f, 2.0f), samples::thinFeatures(128, 128), 0.05, 0.0, 0.25},
         {"torus-noise", samples::torus(48, 24, 0.75f, 0.3f), samples::noise(256, 256, 7), 0.06, -0.03, 1.0},
         {"lowpoly-sphere-tall", samples::uvSphere(12, 6, 1.0f), samples::bricks(256, 256, 4, 8), 0.3, -0.1, 1.0},
+        // Shell about as thick as a triangle edge (edges ~0.2, relief 0.2): rays cross many prisms.
+        {"torus-bricks-thick", samples::torus(32, 16, 0.75f, 0.3f), samples::bricks(256, 256, 8, 8), 0.2, -0.1, 1.0},
+        // One-texel spikes: what falls between two march samples.
+        {"plane-spikes", samples::plane(16, 1.0f), spikes(128, 128), 0.08, 0.0, 0.25},
     };
     std::ofstream md(outMarkdown), dat(outData);
     md << "# Speed against error\n\nGenerated by `bench/speed_error.sh` on " << context->renderer() << ", " << size << "x" << size
        << ", 45-degree view; cost = median frame wall time (" << frames << " frames) / the base mesh's in the same run.\n\n";
-    md << "| scene | method | cost (x base) | frame ms | fragment invocations | march steps | triangles | mismatch / silhouette px | depth p95 (height scales) | PSNR dB |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| scene | method | cost (x base) | frame ms | invocations / covered px | height reads / covered px | triangles | bytes | mismatch / silhouette px | depth p95 (height scales) | PSNR dB |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     dat << "# scene method cost mismatchPerSilhouette depthP95 psnr\n";
     for (const SceneSpec& spec : specs) {
         CookedScene scene = cookScene(spec, folder);
@@ -179,17 +224,20 @@ int main(int argc, char** argv)
                           : renderFrames(scene, camera, v.settings, size, frames);
             compare::Metrics m = compare::compareRenders(reference.render, f.render, spec.scale);
             double cost = f.medianMs / std::max(base.medianMs, 1e-3);
+            double covered = double(std::max<size_t>(f.covered, 1));
+            size_t bytes = v.tessellationTexels > 0 ? objectBytes(reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}), false)
+                                                    : objectBytes(scene, true);
             char row[512];
-            std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.1f | %llu | %llu | %llu | %.3f | %.4f | %.2f |\n", spec.name,
-                          v.label.c_str(), cost, f.medianMs, (unsigned long long)f.stats.fragmentInvocations,
-                          (unsigned long long)f.stats.marchSteps, (unsigned long long)f.stats.trianglesDrawn, m.mismatchPerSilhouette,
-                          m.depthP95, m.psnr);
+            std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.1f | %.2f | %.1f | %llu | %zu | %.3f | %.4f | %.2f |\n", spec.name,
+                          v.label.c_str(), cost, f.medianMs, double(f.stats.fragmentInvocations) / covered,
+                          double(f.stats.marchSteps) / covered, (unsigned long long)f.stats.trianglesDrawn, bytes,
+                          m.mismatchPerSilhouette, m.depthP95, m.psnr);
             md << row;
             dat << spec.name << " " << v.method << " " << cost << " " << m.mismatchPerSilhouette << " " << m.depthP95 << " " << m.psnr << "\n";
             std::fputs(row, stdout);
             std::fflush(stdout);
         }
-        md << "| " << spec.name << " | base mesh | 1.00 | " << base.medianMs << " | | | | | | |\n";
+        md << "| " << spec.name << " | base mesh | 1.00 | " << base.medianMs << " | | | | | | | |\n";
     }
     std::string cleanup = std::string("rm -rf ") + folder;
     return std::system(cleanup.c_str()) == 0 ? 0 : 4;

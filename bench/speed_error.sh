@@ -8,16 +8,16 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$root/docs/images"
 # One panel per scene: coverage mismatch per silhouette pixel against cost, one curve per method.
 gnuplot <<GP
-set terminal pngcairo size 1400,1000 font ",11" noenhanced
+set terminal pngcairo size 1800,1000 font ",11" noenhanced
 set output "$root/docs/images/speed-vs-error.png"
-set multiplot layout 2,2 title "error against cost (256x256, llvmpipe): lower left is better"
+set multiplot layout 2,3 title "error against cost (256x256, llvmpipe): lower left is better"
 set logscale xy
 set xlabel "frame cost, x base mesh"
 set ylabel "coverage mismatch per silhouette pixel"
 set key top right
-do for [scene in "sphere-bricks cylinder-thin torus-noise lowpoly-sphere-tall"] {
+do for [scene in "sphere-bricks cylinder-thin torus-noise lowpoly-sphere-tall torus-bricks-thick plane-spikes"] {
   set title scene
-  plot for [method in "ppom pom tessellation ppom-traverse ppom-skip ppom-shadows ppom-ao4 ppom-ao8"] \
+  plot for [method in "ppom ppom-exact ppom-v1 pom tessellation ppom-shadows ppom-ao4 ppom-ao8"] \
     "< grep '^".scene." ".method." ' $work/data.dat" using 3:(\$4 > 0 ? \$4 : 0.001) with linespoints title method
 }
 unset multiplot

@@ -93,7 +93,12 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
     app.add_option("--horizon-samples", s.horizonSamples, "max-mip samples per horizon (default 6)");
     app.add_option("--shadow-softness", s.shadowSoftness, "penumbra in radians (default 0.1)");
     app.add_flag("--max-mip-skip", s.maxMipSkipping, "empty-space skipping with the max-mip chain");
-    app.add_option("--traverse", s.neighborTraversal, "follow rays into neighbouring prisms, up to N per fragment (default 0)");
+    app.add_option("--traverse", s.neighborTraversal, "hop cap of the walk into neighbouring prisms per fragment (default 64)");
+    app.add_flag("--full-hulls", [&s](int64_t) { s.boundaryHull = false; },
+                 "rasterize every prism's whole hull (the first version: a pixel shaded once per prism it crosses) instead of "
+                 "the shell's boundary");
+    app.add_flag("--exact-hit", s.exactHit, "exact first hit (max-mip traversal, ray/bilinear-patch per texel) instead of the march");
+    app.add_flag("--no-counters", [&s](int64_t) { s.counters = false; }, "shaders without the statistics counters (for timings)");
     app.add_flag("--hlsl", o.hlsl, "use the HLSL shaders (cross-compiled to GLSL) instead of the GLSL ones");
     app.add_option("--frames", o.frames,
                    "timed frames (the median is printed; default 1), after one untimed warm-up frame that pays for "
@@ -246,7 +251,10 @@ void printCounters(const Options& o, const std::string& renderer, const Scene& s
     if (o.reference) std::printf("micro-triangles: %zu (edges <= %.3g texels)\n", scene.microTriangles, o.texelsPerEdge);
     std::printf("fragment shader invocations: %llu (pipeline statistics query: %llu)\n",
                 (unsigned long long)stats.fragmentInvocations, (unsigned long long)stats.pipelineFragmentInvocations);
-    std::printf("shaded fragments: %llu, covered pixels: %zu\n", (unsigned long long)stats.shadedFragments, covered);
+    std::printf("shaded fragments: %llu, covered pixels: %zu (%.2f invocations per covered pixel)\n",
+                (unsigned long long)stats.shadedFragments, covered,
+                covered ? double(stats.fragmentInvocations) / double(covered) : 0.0);
+    std::printf("neighbour hops: %llu\n", (unsigned long long)stats.neighborHops);
     std::printf("march steps: %llu (%.2f per shaded fragment)\n", (unsigned long long)stats.marchSteps,
                 stats.shadedFragments ? double(stats.marchSteps) / double(stats.shadedFragments) : 0.0);
     std::printf("frame time: %.2f ms (wall time to glFinish, median of %zu frames after 1 warm-up frame)\n", frames.median(),
