@@ -118,3 +118,30 @@ TEST(Render, HlslPathMatchesGlsl)
 }
 
 }  // namespace
+
+namespace {
+
+// Only the shell's outer boundary is rasterized and the ray walks from prism to prism: about one
+// fragment-shader invocation per covered pixel instead of one per prism crossed, and the same
+// picture as every prism rasterizing its whole hull (the first version) on a closed shell.
+TEST(Render, BoundaryHullShadesAboutOncePerPixelAndDrawsWhatEveryHullDraws)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    for (float yaw : {10.0f, 70.0f}) {
+        Camera camera = test::sampleCamera(scene, yaw, 25);
+        RenderSettings boundary, everyHull;
+        everyHull.boundaryHull = false;
+        everyHull.neighborTraversal = 0;
+        test::Image b = test::render(scene, camera, boundary), e = test::render(scene, camera, everyHull);
+        double perPixelBoundary = double(b.stats.fragmentInvocations) / double(b.coverage());
+        double perPixelEveryHull = double(e.stats.fragmentInvocations) / double(e.coverage());
+        std::printf("yaw %.0f: invocations per covered pixel %.3f (every hull %.3f), covered %zu vs %zu, hops %llu\n", yaw,
+                    perPixelBoundary, perPixelEveryHull, b.coverage(), e.coverage(), (unsigned long long)b.stats.neighborHops);
+        EXPECT_LE(perPixelBoundary, 1.3);  // measured 1.05 at 512^2 (docs/speed-vs-error.md)
+        EXPECT_GT(perPixelEveryHull, 2.0);
+        EXPECT_GT(b.stats.neighborHops, 0u) << "the walk never left the rasterized prism";
+        EXPECT_LE(coverageMismatch(b, e), b.coverage() / 1000) << "yaw " << yaw;
+    }
+}
+
+}  // namespace
