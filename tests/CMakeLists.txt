@@ -9,7 +9,7 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_F
 add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_outputs.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli gltf_validator PROPERTIES LABELS cooker)
 # --version of every tool: the project version and the format version.
-set(_ppom_tools ppom-cook ppom-render ppom-reference ppom-compare ppom-bake)
+set(_ppom_tools ppom-cook ppom-render ppom-reference ppom-compare ppom-bake ppom-validate)
 if(TARGET ppom-viewer)
   list(APPEND _ppom_tools ppom-viewer)
 endif()

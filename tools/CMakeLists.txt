@@ -30,5 +30,5 @@ install(TARGETS ppom-render ppom-reference ppom-compare ppom-bake RUNTIME DESTIN
 
 # Cooked files checked as the runtime loads them, every problem named.
 add_executable(ppom-validate validate/main.cpp)
-target_link_libraries(ppom-validate PRIVATE ppom::runtime CLI11::CLI11 ppom_warnings)
+target_link_libraries(ppom-validate PRIVATE ppom::runtime ppom::cli CLI11::CLI11 ppom_warnings)
 install(TARGETS ppom-validate RUNTIME DESTINATION bin)

@@ -9,13 +9,16 @@
 #include <ppom/format.h>
 #include <ppom/runtime.h>
 
+#include "ppom_cli/exit_codes.h"
+#include "ppom_cli/version.h"
+
 namespace {
 
-// ppom-cook's exit-code classes (cooker/cook.h, Status), repeated until the tools share one header.
-constexpr int kExitOk = 0;
-constexpr int kExitUsage = 1;
-constexpr int kExitLoad = 2;         // a file that is missing, malformed or inconsistent
-constexpr int kExitUnsupported = 3;  // a file that needs a glTF feature the loader lacks
+using ppom::cli::Exit;
+constexpr int kExitOk = ppom::cli::exitStatus(Exit::Ok);
+constexpr int kExitUsage = ppom::cli::exitStatus(Exit::Usage);
+constexpr int kExitLoad = ppom::cli::exitStatus(Exit::Load);                // missing, malformed or inconsistent
+constexpr int kExitUnsupported = ppom::cli::exitStatus(Exit::Unsupported);  // needs a glTF feature the loader lacks
 
 // Returns the file's exit class; prints each problem as "Error: FILE: problem" on stderr.
 int validateFile(const std::string& path, bool verbose)
@@ -44,6 +47,7 @@ int main(int argc, char** argv)
                  ") as the runtime loads them and names every problem. Exit code 0: all valid."};
     app.add_option("files", files, "cooked .gltf or .glb files")->required()->type_name("FILE");
     app.add_flag("-v,--verbose", verbose, "print a summary line for each valid file");
+    app.set_version_flag("--version", ppom::cli::versionText("ppom-validate"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
