@@ -98,16 +98,6 @@ PPOM_INLINE int ppomWrap(int i, int n, int mode)
 
 PPOM_INLINE float ppomSampleHeight(vec2 uv) { return PPOM_SAMPLE_LOD(uHeightMap, uv, 0.0f).r; }
 
-// Level-k texels are bounds over their footprint: read them unfiltered.
-PPOM_INLINE float ppomFetchMaxHeight(vec2 uv, int level)
-{
-    ivec2 size;
-    PPOM_TEXTURE_SIZE(uHeightMap, level, size);
-    ivec2 texel = ivec2(floor(uv * vec2(size)));
-    texel = ivec2(ppomWrap(texel.x, size.x, ppomFrame.wrap.x), ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
-    return PPOM_TEXEL_FETCH(uHeightMap, texel, level).r;
-}
-
 PPOM_INLINE float ppomFilteredMaxHeight(vec2 uv, int level) { return PPOM_SAMPLE_LOD(uHeightMap, uv, float(level)).r; }
 
 PPOM_INLINE ivec2 ppomLevelSize(int level)
@@ -127,6 +117,12 @@ PPOM_INLINE float ppomHeightTexel(ivec2 texel, int level)
     ivec2 t = ivec2(ppomWrap(texel.x, size.x, ppomFrame.wrap.x), ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
     if (level == 0) return PPOM_TEXEL_FETCH(uHeightMap, t, 0).r;
     return PPOM_SAMPLE_LOD(uHeightMap, (vec2(t) + PPOM_VEC2(0.5f)) / vec2(size), float(level)).r;
+}
+
+// Level-k texels are bounds over their footprint: the texel containing uv, unfiltered.
+PPOM_INLINE float ppomFetchMaxHeight(vec2 uv, int level)
+{
+    return ppomHeightTexel(ivec2(floor(uv * vec2(ppomLevelSize(level)))), level);
 }
 
 // ---- march, shading, fade ----
