@@ -172,7 +172,7 @@ TEST(ExactHit, FindsWhatADenseMarchFinds)
         float lo = m.heightOffset, hi = m.heightScale + m.heightOffset;
         int both = 0, denseOnly = 0, exactOnly = 0, far = 0;
         for (int i = 0; i < 4000; ++i) {
-            glm::vec2 a(u(rng), u(rng)), b = a + glm::vec2(u(rng) - 0.5f, u(rng) - 0.5f) * 0.05f;
+            glm::vec2 a(u(rng), u(rng)), b = a + glm::vec2(u(rng) - 0.5f, u(rng) - 0.5f) * (i % 2 ? 0.05f : 1.5f);
             float wa = lo + (hi - lo) * (0.5f + 0.5f * u(rng)), wb = lo + (hi - lo) * 0.5f * u(rng);
             int steps = 0;
             float e = core::ppomExactHit(a, wa, b, wb, m, steps);
