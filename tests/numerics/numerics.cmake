@@ -32,7 +32,8 @@ set(PPOM_NUMERICS_NOFMA_FLAGS -ffp-contract=off)
 set(PPOM_NUMERICS_CORE_HEADER "" CACHE FILEPATH "numerics suite: measure this ppom_core.h instead of shaders/core's")
 
 # Reference, cases and statistics: ordinary flags (the reference is double precision).
-add_library(ppom_numerics_common STATIC ${CMAKE_CURRENT_LIST_DIR}/reference.cpp ${CMAKE_CURRENT_LIST_DIR}/cases.cpp)
+add_library(ppom_numerics_common STATIC ${CMAKE_CURRENT_LIST_DIR}/reference.cpp ${CMAKE_CURRENT_LIST_DIR}/cases.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cases_queries.cpp ${CMAKE_CURRENT_LIST_DIR}/cases_watertight.cpp)
 target_include_directories(ppom_numerics_common PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(ppom_numerics_common PUBLIC ppom::cooker glm::glm PRIVATE ppom_warnings)
 
