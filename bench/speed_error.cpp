@@ -219,14 +219,14 @@ int main(int argc, char** argv)
         Frame reference = renderFrames(reference::displacedMicroMesh(scene, {spec.referenceTexels, 1024}), camera, baseSettings, size, 1);
         Frame base = renderFrames(scene, camera, baseSettings, size, frames);
         for (const Variant& v : variants()) {
-            Frame f = v.tessellationTexels > 0
-                          ? renderFrames(reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}), camera, v.settings, size, frames)
-                          : renderFrames(scene, camera, v.settings, size, frames);
+            // Tessellation draws the displaced micro-mesh as plain geometry; the rest draw the cooked scene.
+            bool tessellated = v.tessellationTexels > 0;
+            CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}) : CookedScene{};
+            Frame f = renderFrames(tessellated ? drawn : scene, camera, v.settings, size, frames);
             compare::Metrics m = compare::compareRenders(reference.render, f.render, spec.scale);
             double cost = f.medianMs / std::max(base.medianMs, 1e-3);
             double covered = double(std::max<size_t>(f.covered, 1));
-            size_t bytes = v.tessellationTexels > 0 ? objectBytes(reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}), false)
-                                                    : objectBytes(scene, true);
+            size_t bytes = tessellated ? objectBytes(drawn, false) : objectBytes(scene, true);
             char row[512];
             std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.1f | %.2f | %.1f | %llu | %zu | %.3f | %.4f | %.2f |\n", spec.name,
                           v.label.c_str(), cost, f.medianMs, double(f.stats.fragmentInvocations) / covered,
