@@ -11,7 +11,7 @@
 //   float ppomSampleHeight(vec2 uv);          bilinear sample of level 0, 0..1
 //   float ppomFetchMaxHeight(vec2 uv, int k); max-mip level k texel containing uv, 0..1
 //   float ppomFilteredMaxHeight(vec2 uv, int k); level k sampled bilinearly (horizons), 0..1
-//   float ppomHeightTexel(ivec2 texel, int k);   level k texel, wrapped (the exact first hit), 0..1
+//   float ppomHeightTexel(ivec2 texel, int k, ivec2 size); level k (of that size) texel, wrapped, 0..1
 //   ivec2 ppomLevelSize(int k);                  level k size in texels
 #ifndef PPOM_CORE_H
 #define PPOM_CORE_H
@@ -24,7 +24,7 @@ PPOM_CORE_BEGIN
 float ppomSampleHeight(vec2 uv);
 float ppomFetchMaxHeight(vec2 uv, int level);
 float ppomFilteredMaxHeight(vec2 uv, int level);
-float ppomHeightTexel(ivec2 texel, int level);  // texel of level `level`, wrapped, 0..1, unfiltered
+float ppomHeightTexel(ivec2 texel, int level, ivec2 size);  // texel of level `level` (`size` texels), wrapped, 0..1
 ivec2 ppomLevelSize(int level);                 // size of level `level` in texels
 
 // ---- slab diagonals (used by the cooker) ----------------------------------------------------
@@ -738,13 +738,14 @@ PPOM_INLINE float ppomPatchHit(vec2 uv0, float w0, vec2 uv1, float w1, float sA,
 {
     // Patch cells have texel centres at their corners: level-0 texel coordinates minus 1/2.
     vec2 q = uv0 * m.texSize - PPOM_VEC2(0.5f), dq = (uv1 - uv0) * m.texSize;
+    ivec2 size0 = ivec2(m.texSize);
     float s = sA;
     for (int i = 0; i < 16 && s < sB; ++i) {
         vec2 cell = ppomCellAt(q, dq, s);
         float sExit = min(ppomCellExit(q, dq, cell), sB);
         ivec2 c = ivec2(cell);
-        float h00 = ppomHeightTexel(c, 0), h10 = ppomHeightTexel(c + ivec2(1, 0), 0);
-        float h01 = ppomHeightTexel(c + ivec2(0, 1), 0), h11 = ppomHeightTexel(c + ivec2(1, 1), 0);
+        float h00 = ppomHeightTexel(c, 0, size0), h10 = ppomHeightTexel(c + ivec2(1, 0), 0, size0);
+        float h01 = ppomHeightTexel(c + ivec2(0, 1), 0, size0), h11 = ppomHeightTexel(c + ivec2(1, 1), 0, size0);
         steps += 4;
         // Along the segment from s: a = a0 + da t, b = b0 + db t in the patch; H quadratic in t.
         vec2 ab = q + dq * s - cell;
@@ -773,11 +774,12 @@ PPOM_INLINE float ppomExactHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarch
     int k = clamp(int(ceil(log2(max(texels, 1.0f)))), 1, top);
     float s = 0.0f;
     for (int i = 0; i < 4096 && s < 1.0f; ++i) {
-        vec2 size = vec2(ppomLevelSize(k));
+        ivec2 levelSize = ppomLevelSize(k);
+        vec2 size = vec2(levelSize);
         vec2 p = uv0 * size, dp = (uv1 - uv0) * size;
         vec2 cell = ppomCellAt(p, dp, s);
         float sExit = min(ppomCellExit(p, dp, cell), 1.0f);
-        float bound = m.heightScale * (ppomHeightTexel(ivec2(cell), k) + 1.0f / 256.0f) + m.heightOffset;
+        float bound = m.heightScale * (ppomHeightTexel(ivec2(cell), k, levelSize) + 1.0f / 256.0f) + m.heightOffset;
         steps += 1;
         if (min(mix(w0, w1, s), mix(w0, w1, sExit)) - m.hitTolerance > bound) {
             s = sExit;  // above the whole cell: skip it, and try the coarser level next

@@ -111,9 +111,8 @@ PPOM_INLINE ivec2 ppomLevelSize(int level)
 // read at the texel's centre: texelFetch of those levels returned wrong values on llvmpipe (Mesa
 // 22.3; the cause of the old max-mip skipping's lost coverage), and the filtered read may carry
 // 8-bit precision, so the exact hit widens those bounds by a 1/256 margin (ppomExactHit).
-PPOM_INLINE float ppomHeightTexel(ivec2 texel, int level)
+PPOM_INLINE float ppomHeightTexel(ivec2 texel, int level, ivec2 size)
 {
-    ivec2 size = ppomLevelSize(level);
     ivec2 t = ivec2(ppomWrap(texel.x, size.x, ppomFrame.wrap.x), ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
     if (level == 0) return PPOM_TEXEL_FETCH(uHeightMap, t, 0).r;
     return PPOM_SAMPLE_LOD(uHeightMap, (vec2(t) + PPOM_VEC2(0.5f)) / vec2(size), float(level)).r;
@@ -122,7 +121,8 @@ PPOM_INLINE float ppomHeightTexel(ivec2 texel, int level)
 // Level-k texels are bounds over their footprint: the texel containing uv, unfiltered.
 PPOM_INLINE float ppomFetchMaxHeight(vec2 uv, int level)
 {
-    return ppomHeightTexel(ivec2(floor(uv * vec2(ppomLevelSize(level)))), level);
+    ivec2 size = ppomLevelSize(level);
+    return ppomHeightTexel(ivec2(floor(uv * vec2(size))), level, size);
 }
 
 // ---- march, shading, fade ----

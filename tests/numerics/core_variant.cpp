@@ -52,7 +52,7 @@ float ppomSampleHeight(vec2 uv)
 }
 float ppomFetchMaxHeight(vec2, int) { return 0.75f; }
 float ppomFilteredMaxHeight(vec2, int) { return 0.75f; }
-float ppomHeightTexel(ivec2, int) { return 0.75f; }  // not called: the suite checks the march
+float ppomHeightTexel(ivec2, int, ivec2) { return 0.75f; }  // not called: the suite checks the march
 ivec2 ppomLevelSize(int level) { return ivec2(64 >> level); }
 }  // namespace PPOM_NUMERICS_CORE_NS::core
 
