@@ -137,7 +137,7 @@ TEST(Render, BoundaryHullShadesAboutOncePerPixelAndDrawsWhatEveryHullDraws)
         double perPixelEveryHull = double(e.stats.fragmentInvocations) / double(e.coverage());
         std::printf("yaw %.0f: invocations per covered pixel %.3f (every hull %.3f), covered %zu vs %zu, hops %llu\n", yaw,
                     perPixelBoundary, perPixelEveryHull, b.coverage(), e.coverage(), (unsigned long long)b.stats.neighborHops);
-        EXPECT_LE(perPixelBoundary, 1.3);  // measured 1.05 at 512^2 (docs/speed-vs-error.md)
+        EXPECT_LE(perPixelBoundary, 1.3);  // measured 1.056 and 1.052 for these two views
         EXPECT_GT(perPixelEveryHull, 2.0);
         EXPECT_GT(b.stats.neighborHops, 0u) << "the walk never left the rasterized prism";
         EXPECT_LE(coverageMismatch(b, e), b.coverage() / 1000) << "yaw " << yaw;
