@@ -13,16 +13,47 @@ namespace ppom::cook {
 
 namespace {
 
-// Opens `path` positioned after its first 8 bytes when they start with `magic` (its first `n`
-// bytes), with the file's size; false for any other file (OpenImageIO reports what it cannot read).
-bool openWithMagic(const std::string& path, const char* magic, size_t n, std::ifstream& in, char (&start)[8],
-                   uint64_t& fileSize)
+// The height-map formats the cooker reads (README: PNG, OpenEXR, TIFF, JPEG), told apart by their
+// first bytes, never by the file's name. OpenImageIO's ImageInput::open tries every reader it has
+// (28 in Debian 12's OpenImageIO 2.4: LibRaw, FFmpeg, DICOM and OpenJPEG among them) on a file its
+// extension's reader refuses: that made fuzz_heightmap run at 20 to 150 inputs a second, and put
+// each of those decoders, and the sizes they allocate, between a build farm and a malformed file.
+struct HeightFormat {
+    enum Kind { Png, OpenExr, Jpeg, Tiff } kind;
+    const char* reader;  // OpenImageIO's format name
+    const char* magic;
+    size_t magicSize;
+};
+constexpr HeightFormat kHeightFormats[] = {
+    {HeightFormat::Png, "png", "\x89PNG\r\n\x1a\n", 8},
+    {HeightFormat::OpenExr, "openexr", "\x76\x2f\x31\x01", 4},
+    {HeightFormat::Jpeg, "jpeg", "\xff\xd8\xff", 3},
+    {HeightFormat::Tiff, "tiff", "II*\0", 4}, {HeightFormat::Tiff, "tiff", "MM\0*", 4},  // little, big endian
+    {HeightFormat::Tiff, "tiff", "II+\0", 4}, {HeightFormat::Tiff, "tiff", "MM\0+", 4},  // BigTIFF
+};
+
+// The format `path` holds, by its first bytes; refuses anything else before a decoder sees it.
+const HeightFormat& sniffHeightFormat(const std::string& path)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        fail(Status::Load, path + ": cannot read height map: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
+    std::ifstream in(path, std::ios::binary);
+    char start[8] = {};
+    in.read(start, sizeof start);
+    const size_t got = size_t(in.gcount());
+    for (const HeightFormat& format : kHeightFormats)
+        if (got >= format.magicSize && std::memcmp(start, format.magic, format.magicSize) == 0) return format;
+    fail(Status::Load, path + ": cannot read height map: not a PNG, OpenEXR, TIFF or JPEG file (by its first bytes)");
+}
+
+// Opens `path` positioned after its first 8 bytes, with the file's size (its format is known).
+void openHeader(const std::string& path, std::ifstream& in, char (&start)[8], uint64_t& fileSize)
 {
     in.open(path, std::ios::binary);
-    if (!in.read(start, 8) || std::memcmp(start, magic, n) != 0) return false;
     std::error_code ec;
     fileSize = std::filesystem::file_size(path, ec);
-    return !ec;
+    if (!in.read(start, 8) || ec) fail(Status::Load, path + ": cannot read height map: cut off");
 }
 
 // OpenEXR 3.1 allocates every header attribute at the size the file declares before reading it:
@@ -36,7 +67,7 @@ void checkExrHeader(const std::string& path)
     std::ifstream in;
     char start[8];
     uint64_t fileSize = 0;
-    if (!openWithMagic(path, "\x76\x2f\x31\x01", 4, in, start, fileSize)) return;  // not OpenEXR
+    openHeader(path, in, start, fileSize);
     uint32_t version;
     std::memcpy(&version, start + 4, 4);
     const bool multipart = (version & 0x1000u) != 0;
@@ -66,6 +97,19 @@ void checkExrHeader(const std::string& path)
     }
 }
 
+// OpenEXR's C++ reader reads a typed attribute (chlist, box2i, preview, ...) by its type's own
+// layout, not by the size the file declares, so after a malformed one it reads the next
+// attribute's size from the middle of a name: a 752-byte file (a chlist short of its end) had it
+// allocate 1,852,402,688 bytes ("trin" of "string") as an opaque attribute, past
+// checkExrHeader's walk (fuzz_heightmap, the out-of-memory left open in round one). OpenEXR's C
+// core library checks every attribute against its declared size and the file; OpenImageIO uses it
+// for reading when asked (once per process: a global attribute).
+void useOpenExrCore()
+{
+    static const bool set = OIIO::attribute("openexr:core", 1);
+    (void)set;
+}
+
 // libpng (through OpenImageIO) allocates a text or other ancillary chunk at its declared length
 // before reading it, with no limit in Debian's build: a 642-byte PNG whose tEXt chunk claims
 // 1.7 GB allocated 1.7 GB (found by fuzz_heightmap). Every chunk's length is checked against the
@@ -76,7 +120,7 @@ void checkPngChunks(const std::string& path)
     std::ifstream in;
     char signature[8];
     uint64_t fileSize = 0;
-    if (!openWithMagic(path, "\x89PNG\r\n\x1a\n", 8, in, signature, fileSize)) return;  // not PNG
+    openHeader(path, in, signature, fileSize);
     const std::string malformed = path + ": cannot read height map: malformed PNG";
     for (uint64_t at = 8;;) {
         unsigned char head[8];
@@ -92,15 +136,67 @@ void checkPngChunks(const std::string& path)
     }
 }
 
+// Bytes a decoder may hold per texel besides ours: libjpeg keeps a progressive JPEG's whole
+// coefficient array (2 bytes per component) and OpenImageIO reads every channel (at most 8 bytes)
+// before handing one over. Ours: the decoded channel as float and the 16-bit copy.
+constexpr uint64_t kOurBytesPerTexel = 6;
+
+void checkBudget(const std::string& path, uint64_t width, uint64_t height, uint64_t decoderBytesPerTexel,
+                 const Settings& settings)
+{
+    const uint64_t texels = width * height;
+    if (texels > (1ull << 31) || texels * (kOurBytesPerTexel + decoderBytesPerTexel) > settings.memoryBudget)
+        fail(Status::Load, path + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                               " height map exceeds the memory budget");
+}
+
+// libjpeg allocates at the frame size the SOF marker declares when decoding starts, which
+// OpenImageIO does inside open(): a 200-byte progressive JPEG claiming 65,500 x 65,500 texels
+// would take 25 GB. The frame header is found and checked first. Layout (ITU T.81, B.2): SOI, then
+// segments FF xx, big-endian length (itself included); SOFn (C0-CF except C4, C8, CC) holds
+// precision, height, width, component count.
+void checkJpegFrame(const std::string& path, const Settings& settings)
+{
+    std::ifstream in;
+    char start[8];
+    uint64_t fileSize = 0;
+    openHeader(path, in, start, fileSize);
+    in.seekg(2);
+    const std::string malformed = path + ": cannot read height map: malformed JPEG";
+    for (unsigned char head[4]; in.read(reinterpret_cast<char*>(head), 4);) {
+        if (head[0] != 0xFF) fail(Status::Load, malformed + ": no marker where one belongs");
+        const unsigned marker = head[1], length = unsigned(head[2]) << 8 | head[3];
+        if (marker == 0xD9 || marker == 0xDA) break;  // end of image, or scan data before any frame
+        if (length < 2) fail(Status::Load, malformed + ": segment shorter than its length field");
+        const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+        if (frame) {
+            unsigned char sof[6];
+            if (length < 8 || !in.read(reinterpret_cast<char*>(sof), 6)) fail(Status::Load, malformed + ": frame header cut off");
+            const uint64_t height = unsigned(sof[1]) << 8 | sof[2], width = unsigned(sof[3]) << 8 | sof[4];
+            checkBudget(path, width, height, 2ull * sof[5] + 8, settings);
+            return;
+        }
+        in.seekg(std::streamoff(length - 2), std::ios::cur);
+    }
+    fail(Status::Load, malformed + ": no frame header");
+}
+
 }  // namespace
 
 HeightImage loadHeightImage(const std::string& path, int channel, const Settings& settings)
 {
-    checkExrHeader(path);
-    checkPngChunks(path);
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) {
-        std::string why = OIIO::geterror();
+    const HeightFormat& format = sniffHeightFormat(path);
+    switch (format.kind) {  // what each reader would allocate from the header, checked first
+    case HeightFormat::Png: checkPngChunks(path); break;
+    case HeightFormat::OpenExr: checkExrHeader(path); useOpenExrCore(); break;
+    case HeightFormat::Jpeg: checkJpegFrame(path, settings); break;
+    case HeightFormat::Tiff: break;  // libtiff bounds a directory's allocations by the file's size
+    }
+    // Only the reader of the format the bytes hold, with no fallback to the others.
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(format.reader);
+    OIIO::ImageSpec opened;
+    if (!input || !input->open(path, opened)) {
+        std::string why = input ? input->geterror() : OIIO::geterror();
         fail(Status::Load, path + ": cannot read height map" + (why.empty() ? "" : ": " + why));
     }
     const OIIO::ImageSpec& spec = input->spec();
@@ -109,11 +205,9 @@ HeightImage loadHeightImage(const std::string& path, int channel, const Settings
     if (channel < 0 || channel >= spec.nchannels)
         fail(Status::Usage, path + ": height channel " + std::to_string(channel) + " does not exist (the image has " +
                                 std::to_string(spec.nchannels) + ")");
-    // Refuse before allocating: decoded texels (as float, the widest we read) and the 16-bit copy.
-    uint64_t texels = uint64_t(spec.width) * uint64_t(spec.height);
-    if (texels > (1ull << 31) || texels * 6 > settings.memoryBudget)
-        fail(Status::Load, path + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                               " height map exceeds the memory budget");
+    // Refuse before decoding: the reader's copy of every channel, then ours.
+    checkBudget(path, uint64_t(spec.width), uint64_t(spec.height), uint64_t(spec.nchannels) * spec.format.size(), settings);
+    const uint64_t texels = uint64_t(spec.width) * uint64_t(spec.height);
 
     HeightImage image;
     image.path = path;

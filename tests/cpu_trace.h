@@ -14,7 +14,15 @@
 
 namespace ppom::test {
 
-// Binds primitive `p` of `scene` (with its material's height map and `settings`) as the frame
+// The transform of the first instance of `p` (an element of scene.primitives); identity if none.
+inline glm::mat4 firstInstanceModel(const CookedScene& scene, const Primitive& p)
+{
+    for (const Instance& instance : scene.instances)
+        if (&scene.primitives[instance.primitive] == &p) return glm::make_mat4(instance.model);
+    return glm::mat4(1.0f);
+}
+
+// Binds primitive `p` of `scene` (at its first instance's transform) (with its material's height map and `settings`) as the frame
 // layer's resources on this thread (the buffers point into the scene: keep it alive). eyeObj:
 // the camera in object space (read by the fragment functions, not by the trace).
 inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const RenderSettings& settings,
@@ -38,7 +46,7 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     uHeightMap.wrapT = int(map.wrapT);
     HeightMapShape shape = shapeOf(map);
     FrameInputs in;
-    in.model = glm::make_mat4(p.model);
+    in.model = firstInstanceModel(scene, p);
     in.eye = glm::vec3(in.model * glm::vec4(eyeObj, 1.0f));
     in.material = &m;
     in.map = &shape;

@@ -49,10 +49,14 @@ struct GpuPrimitive {
     GLuint allTriangles = 0, flatTriangles = 0;
     GLsizei prismCount = 0, triangleCount = 0, flatCount = 0;
     int material = -1;
-    glm::mat4 model{1.0f};
     // Object-space box of the shell (every prism at its full heights, and the base): a camera in
     // it may be inside a prism, whose front faces then lie behind it.
     glm::vec3 shellMin{0.0f}, shellMax{-1.0f};
+};
+
+struct GpuInstance {
+    uint32_t primitive = 0;  // index into the uploaded primitives
+    glm::mat4 model{1.0f};
 };
 
 struct GpuHeightMap {
@@ -147,7 +151,8 @@ public:
         glCreateTextures(GL_TEXTURE_2D, 1, &flatTexture_);
         glTextureStorage2D(flatTexture_, 1, GL_R16, 1, 1);
         glTextureSubImage2D(flatTexture_, 0, 0, 0, 1, 1, GL_RED, GL_UNSIGNED_SHORT, &zero);
-        for (const Primitive& p : scene.primitives) primitives_.push_back(upload(p));
+        for (const Primitive& p : scene.primitives) primitives_.push_back(upload(p));  // once, whatever the instances
+        for (const Instance& i : scene.instances) instances_.push_back({i.primitive, glm::make_mat4(i.model)});
         glCreateBuffers(1, &frame_);
         glNamedBufferStorage(frame_, sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
         const uint32_t zeros[PPOM_COUNTER_SLOTS] = {};
@@ -188,10 +193,11 @@ public:
         auto start = std::chrono::steady_clock::now();
         glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
         glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
-        for (const GpuPrimitive& p : primitives_) {
-            setFrame(p, proj * view, camera, light, settings);
+        for (const GpuInstance& instance : instances_) {
+            const GpuPrimitive& p = primitives_[instance.primitive];
+            setFrame(p, instance.model, proj * view, camera, light, settings);
             bindPrimitive(p);
-            if (!drawPrimitive(p, camera, settings, programs, frame, error)) return false;
+            if (!drawPrimitive(p, instance.model, camera, settings, programs, frame, error)) return false;
         }
         glEndQuery(GL_TIME_ELAPSED);
         glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
@@ -238,8 +244,8 @@ private:
 
     // The prism hulls (and, for a camera in the shell, their back faces), then the base
     // triangles: every triangle for the baselines, those without a prism for prism POM.
-    bool drawPrimitive(const GpuPrimitive& p, const Camera& camera, const RenderSettings& s, Programs& programs,
-                       FrameStats& frame, std::string& error)
+    bool drawPrimitive(const GpuPrimitive& p, const glm::mat4& model, const Camera& camera, const RenderSettings& s,
+                       Programs& programs, FrameStats& frame, std::string& error)
     {
         bool prismPass = s.method == Method::Ppom && p.prismCount > 0;
         if (prismPass) {
@@ -248,7 +254,7 @@ private:
             frame.prismsDrawn += uint64_t(p.prismCount);
             frame.trianglesDrawn += uint64_t(p.prismCount) * 8;
         }
-        if (prismPass && !s.showHull && cameraInShellBox(p, camera)) {
+        if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
             if (!programs.inside && !(programs.inside = program({"prism", "PPOM_USE_INSIDE_PASS", s.counters}, s.shaders, error)))
                 return false;
             glUseProgram(programs.inside);
@@ -309,7 +315,6 @@ private:
         g.triangleCount = GLsizei(all.size());
         g.flatCount = GLsizei(flat.size());
         g.material = p.material;
-        g.model = glm::make_mat4(p.model);
         shellBox(p, g);
         return g;
     }
@@ -335,9 +340,9 @@ private:
         }
     }
 
-    static bool cameraInShellBox(const GpuPrimitive& p, const Camera& camera)
+    static bool cameraInShellBox(const GpuPrimitive& p, const glm::mat4& model, const Camera& camera)
     {
-        glm::vec3 eye = glm::vec3(glm::inverse(p.model) * glm::vec4(glm::make_vec3(camera.eye), 1.0f));
+        glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(glm::make_vec3(camera.eye), 1.0f));
         glm::vec3 pad = 1e-3f * (p.shellMax - p.shellMin);
         return glm::all(glm::greaterThanEqual(eye, p.shellMin - pad)) && glm::all(glm::lessThanEqual(eye, p.shellMax + pad));
     }
@@ -354,11 +359,11 @@ private:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_NEIGHBORS, p.neighbors);
     }
 
-    void setFrame(const GpuPrimitive& p, const glm::mat4& viewProj, const Camera& camera, const DirectionalLight& light,
-                  const RenderSettings& s)
+    void setFrame(const GpuPrimitive& p, const glm::mat4& model, const glm::mat4& viewProj, const Camera& camera,
+                  const DirectionalLight& light, const RenderSettings& s)
     {
         FrameInputs in;
-        in.model = p.model;
+        in.model = model;
         in.viewProj = viewProj;
         in.eye = glm::make_vec3(camera.eye);
         in.towardLight = glm::make_vec3(light.towardLight);
@@ -392,6 +397,7 @@ private:
     std::vector<Material> materials_;
     std::vector<GpuHeightMap> maps_;
     std::vector<GpuPrimitive> primitives_;
+    std::vector<GpuInstance> instances_;
     std::map<std::string, GLuint> programs_;
     GLuint flatTexture_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
 };

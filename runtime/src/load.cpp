@@ -236,30 +236,55 @@ std::vector<std::pair<size_t, glm::mat4>> meshInstances(const Json& doc)
     return out;
 }
 
-void extendBounds(CookedScene& scene, const Primitive& p, bool& first)
+// Object-space box of a primitive's vertices, moved along their normals by the height range
+// either way (the displaced surface and the shell lie inside).
+struct Box {
+    glm::vec3 lo{INFINITY}, hi{-INFINITY};
+};
+Box objectBox(const CookedScene& scene, const Primitive& p)
 {
     float reach = 0.0f;
     if (p.material >= 0 && !p.prismTriangles.empty()) {
         const Material& m = scene.materials[size_t(p.material)];
         reach = std::max(std::abs(m.heightOffset), std::abs(m.heightScale + m.heightOffset));
     }
-    glm::mat4 model = glm::make_mat4(p.model);
+    Box box;
     for (size_t v = 0; v < p.vertexCount(); ++v) {
-        for (int corner = 0; corner < 2; ++corner) {
-            glm::vec3 pos(p.positions[v * 3], p.positions[v * 3 + 1], p.positions[v * 3 + 2]);
-            glm::vec3 dir(p.normals[v * 3], p.normals[v * 3 + 1], p.normals[v * 3 + 2]);
-            glm::vec3 w = glm::vec3(model * glm::vec4(pos + (corner ? reach : -reach) * dir, 1.0f));
-            for (int c = 0; c < 3; ++c) {
-                scene.boundsMin[c] = first ? w[c] : std::min(scene.boundsMin[c], w[c]);
-                scene.boundsMax[c] = first ? w[c] : std::max(scene.boundsMax[c], w[c]);
-            }
-            first = false;
+        glm::vec3 pos(p.positions[v * 3], p.positions[v * 3 + 1], p.positions[v * 3 + 2]);
+        glm::vec3 dir(p.normals[v * 3], p.normals[v * 3 + 1], p.normals[v * 3 + 2]);
+        for (glm::vec3 corner : {pos - reach * dir, pos + reach * dir}) {
+            box.lo = glm::min(box.lo, corner);
+            box.hi = glm::max(box.hi, corner);
         }
     }
+    return box;
+}
+
+// The scene's world box from each instance's transformed object box: 8 corners per instance, so
+// a file with many nodes on one large mesh costs nodes + vertices, not their product.
+void sceneBounds(CookedScene& scene)
+{
+    std::vector<Box> boxes;
+    for (const Primitive& p : scene.primitives) boxes.push_back(objectBox(scene, p));
+    Box world;
+    for (const Instance& instance : scene.instances) {
+        const Box& box = boxes[instance.primitive];
+        if (box.lo.x > box.hi.x) continue;  // no vertices
+        glm::mat4 model = glm::make_mat4(instance.model);
+        for (int corner = 0; corner < 8; ++corner) {
+            glm::vec3 c(corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y, corner & 4 ? box.hi.z : box.lo.z);
+            glm::vec3 w = glm::vec3(model * glm::vec4(c, 1.0f));
+            world.lo = glm::min(world.lo, w);
+            world.hi = glm::max(world.hi, w);
+        }
+    }
+    if (world.lo.x > world.hi.x) world = Box{glm::vec3(0.0f), glm::vec3(0.0f)};
+    std::memcpy(scene.boundsMin, glm::value_ptr(world.lo), sizeof scene.boundsMin);
+    std::memcpy(scene.boundsMax, glm::value_ptr(world.hi), sizeof scene.boundsMax);
 }
 
 Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size_t mesh, size_t p,
-                        const glm::mat4& world, const std::string& where)
+                        const std::string& where)
 {
     const Json& primitive = asset.doc["meshes"][mesh]["primitives"][p];
     Primitive out;
@@ -275,7 +300,6 @@ Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size
     if (out.uvs.empty()) out.uvs.assign(g.positions.size() * 2, 0.0f);
     out.indices = std::move(g.indices);
     if (out.normals.empty()) computeNormals(out);
-    std::memcpy(out.model, glm::value_ptr(world), sizeof out.model);
     const Json& ext = member(member(primitive, "extensions"), format::kExtensionName);
     if (!ext.is_null()) {
         if (out.material < 0 || scene.materials[size_t(out.material)].heightMap < 0)
@@ -285,12 +309,64 @@ Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size
     return out;
 }
 
+bool isTriangles(const Json& primitive) { return !member(primitive, "mode").is_number() || primitive["mode"] == 4; }
+
+// What the budget counts for one accessor: count x components x 4 bytes (every array the scene
+// holds has 4-byte elements). A malformed accessor counts 0 here and is refused when read.
+uint64_t accessorBytes(const Json& doc, const Json& index, uint64_t components)
+{
+    if (!index.is_number_unsigned() || index.get<uint64_t>() >= arraySize(doc, "accessors")) return 0;
+    const Json& count = member(doc["accessors"][index.get<size_t>()], "count");
+    return count.is_number_unsigned() ? count.get<uint64_t>() * components * 4 : 0;
+}
+
+// Bytes of the arrays one primitive decodes into: positions, normals, UVs (and the extrusion
+// when it has a shell) per vertex, indices (3 per vertex without them), the shell's streams.
+uint64_t primitiveBytes(const Json& doc, const Json& primitive)
+{
+    const Json& ext = member(member(primitive, "extensions"), format::kExtensionName);
+    const uint64_t perVertex = ext.is_null() ? 3 + 3 + 2 : 3 + 3 + 2 + 3;
+    const Json& position = member(member(primitive, "attributes"), "POSITION");
+    uint64_t bytes = accessorBytes(doc, position, perVertex);
+    bytes += primitive.contains("indices") ? accessorBytes(doc, primitive["indices"], 1) : accessorBytes(doc, position, 1);
+    for (const format::StreamLayout& layout : format::kPrimitiveStreams)
+        if (layout.stream != format::Stream::Extrusion) bytes += accessorBytes(doc, member(ext, layout.key), layout.components());
+    return bytes;
+}
+
+// Refuses a file whose decoded arrays would exceed the budget, from what it declares, before any
+// array is decoded. Decoding holds a transient copy of each array, so they count twice.
+void checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::mat4>>& instances, uint64_t budget)
+{
+    uint64_t bytes = 0;
+    const Json& root = member(member(doc, "extensions"), format::kExtensionName);
+    for (const Json& map : member(root, key::kHeightMaps)) {
+        const Json &w = member(map, key::kWidth), &h = member(map, key::kHeight);
+        if (w.is_number_unsigned() && h.is_number_unsigned() && w.get<uint64_t>() < (1u << 16) && h.get<uint64_t>() < (1u << 16))
+            bytes += w.get<uint64_t>() * h.get<uint64_t>() * 2 * 4 / 3 + 2 * 17;  // the chain: < 4/3 of level 0
+    }
+    std::vector<uint8_t> counted(arraySize(doc, "meshes"), 0);
+    for (const auto& [mesh, world] : instances) {
+        const Json& primitives = member(doc["meshes"][mesh], "primitives");
+        bytes += primitives.size() * sizeof(Instance);
+        if (counted[mesh]++) continue;
+        for (const Json& primitive : primitives)
+            if (isTriangles(primitive)) bytes += 2 * primitiveBytes(doc, primitive);
+    }
+    if (bytes > budget)
+        bad("needs " + std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB of decoded arrays, over the memory budget of " +
+            std::to_string(budget >> 20) + " MiB (LoadOptions::memoryBudget, --memory-budget)");
+}
+
 // Problems local to one primitive's extension are collected in `problems` (the primitive is left
-// out) so that one load names them all; anything else stops the load.
-CookedScene loadScene(const gltf::Asset& asset, std::vector<std::string>& problems)
+// out) so that one load names them all; anything else stops the load. Each mesh primitive is
+// decoded once, at its first instance, so primitives come in the order of first use.
+CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std::string>& problems)
 {
     CookedScene scene;
     const Json& doc = asset.doc;
+    const std::vector<std::pair<size_t, glm::mat4>> instances = meshInstances(doc);
+    checkBudget(doc, instances, budget);
     const Json& root = member(member(doc, "extensions"), format::kExtensionName);
     if (!root.is_null()) {
         if (member(root, key::kVersion) != format::kFormatVersion) bad("unsupported PPOM_prism_shell version");
@@ -299,33 +375,47 @@ CookedScene loadScene(const gltf::Asset& asset, std::vector<std::string>& proble
     }
     for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
         scene.materials.push_back(readMaterial(doc["materials"][m], scene.heightMaps.size(), "materials[" + std::to_string(m) + "]"));
-    bool first = true;
-    for (const auto& [mesh, world] : meshInstances(doc)) {
+    constexpr uint32_t kNotRead = ~0u, kLeftOut = ~0u - 1;
+    std::vector<std::vector<uint32_t>> decoded(arraySize(doc, "meshes"));  // per mesh primitive: index in scene.primitives
+    for (const auto& [mesh, world] : instances) {
         const Json& primitives = member(doc["meshes"][mesh], "primitives");
+        decoded[mesh].resize(primitives.size(), kNotRead);
         for (size_t p = 0; p < primitives.size(); ++p) {
-            if (member(primitives[p], "mode").is_number() && primitives[p]["mode"] != 4) continue;
-            std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
-            try {
-                Primitive out = readPrimitive(asset, scene, mesh, p, world, where);
-                extendBounds(scene, out, first);
-                scene.primitives.push_back(std::move(out));
-            } catch (const Bad& e) {
-                problems.push_back(e.message);
+            uint32_t& slot = decoded[mesh][p];
+            if (slot == kNotRead) {
+                slot = kLeftOut;
+                std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
+                try {
+                    if (isTriangles(primitives[p])) {
+                        scene.primitives.push_back(readPrimitive(asset, scene, mesh, p, where));
+                        slot = uint32_t(scene.primitives.size() - 1);
+                    }
+                } catch (const Bad& e) {
+                    problems.push_back(e.message);
+                }
             }
+            if (slot == kLeftOut) continue;
+            Instance instance;
+            instance.primitive = slot;
+            std::memcpy(instance.model, glm::value_ptr(world), sizeof instance.model);
+            scene.instances.push_back(instance);
         }
     }
+    sceneBounds(scene);
     return scene;
 }
 
 }  // namespace
 
-LoadResult loadCookedScene(const std::string& path)
+LoadResult loadCookedScene(const std::string& path, const LoadOptions& options)
 {
     LoadResult result;
     try {
-        gltf::Asset asset = gltf::loadAsset(path, gltf::LoadOptions{});
+        gltf::LoadOptions gltfOptions;
+        gltfOptions.memoryBudget = options.memoryBudget;
+        gltf::Asset asset = gltf::loadAsset(path, gltfOptions);
         std::vector<std::string> problems;
-        result.scene = loadScene(asset, problems);
+        result.scene = loadScene(asset, options.memoryBudget, problems);
         for (std::string& problem : sceneProblems(result.scene)) problems.push_back(std::move(problem));
         for (const std::string& problem : problems) result.problems.push_back(path + ": " + problem);
     } catch (const gltf::Error& e) {

@@ -1,6 +1,9 @@
 // validate.cpp - the invariants runtime.h promises, checked on a loaded or hand-built scene. Every
 // problem is reported, not only the first (ppom-validate names them all); a problem found in many
 // elements is one line naming the first of them and how many there are.
+#include <algorithm>
+#include <cmath>
+
 #include <ppom/format.h>
 #include <ppom/runtime.h>
 
@@ -148,6 +151,18 @@ void checkHeightMap(const HeightMap& map, size_t i, std::vector<std::string>& ou
     }
 }
 
+// Instances index the primitives; a transform with NaN or infinity would draw nothing or garbage.
+void checkInstances(const CookedScene& scene, std::vector<std::string>& out)
+{
+    size_t badIndex = 0, badMatrix = 0;
+    for (const Instance& instance : scene.instances) {
+        badIndex += instance.primitive >= scene.primitives.size();
+        badMatrix += !std::all_of(std::begin(instance.model), std::end(instance.model), [](float v) { return std::isfinite(v); });
+    }
+    if (badIndex) out.push_back(std::to_string(badIndex) + " instances name a primitive out of range");
+    if (badMatrix) out.push_back(std::to_string(badMatrix) + " instances have a transform that is not finite");
+}
+
 }  // namespace
 
 std::vector<std::string> sceneProblems(const CookedScene& scene)
@@ -155,6 +170,7 @@ std::vector<std::string> sceneProblems(const CookedScene& scene)
     std::vector<std::string> problems;
     for (size_t i = 0; i < scene.primitives.size(); ++i) checkPrimitive(scene, i, problems);
     for (size_t i = 0; i < scene.heightMaps.size(); ++i) checkHeightMap(scene.heightMaps[i], i, problems);
+    checkInstances(scene, problems);
     return problems;
 }
 

@@ -107,9 +107,9 @@ bool loadView(const std::string& path, View& view, std::string& error)
     view.scene = std::move(loaded.scene);
     view.renderer.reset();
     view.triangles = view.prisms = 0;
-    for (const ppom::Primitive& p : view.scene.primitives) {
-        view.triangles += p.triangleCount();
-        view.prisms += p.prismCount();
+    for (const ppom::Instance& instance : view.scene.instances) {  // as drawn: once per instance
+        view.triangles += view.scene.primitives[instance.primitive].triangleCount();
+        view.prisms += view.scene.primitives[instance.primitive].prismCount();
     }
     return true;
 }

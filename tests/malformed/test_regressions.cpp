@@ -270,8 +270,8 @@ TEST(Regression, NodeGraphWalkWasExponentialAndRecursive)
     writeBytes(dir.file("chain.glb"), glb.bytes());
     r = loadCookedScene(dir.file("chain.glb"));
     ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_EQ(r.scene.primitives.size(), 1u);
-    EXPECT_EQ(r.scene.primitives[0].model[14], float(n - 1));  // integer steps: exact in float
+    ASSERT_EQ(r.scene.instances.size(), 1u);
+    EXPECT_EQ(r.scene.instances[0].model[14], float(n - 1));  // integer steps: exact in float
 
     // Depth-first order is kept: instances come in the order the recursive walk gave.
     glb.doc["meshes"].push_back(glb.doc["meshes"][0]);
@@ -280,10 +280,14 @@ TEST(Regression, NodeGraphWalkWasExponentialAndRecursive)
     writeBytes(dir.file("order.glb"), glb.bytes());
     r = loadCookedScene(dir.file("order.glb"));
     ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_EQ(r.scene.primitives.size(), 3u);
+    // Each mesh decoded once, in the order of its first instance.
+    ASSERT_EQ(r.scene.primitives.size(), 2u);
     EXPECT_EQ(r.scene.primitives[0].mesh, 1);
     EXPECT_EQ(r.scene.primitives[1].mesh, 0);
-    EXPECT_EQ(r.scene.primitives[2].mesh, 1);
+    ASSERT_EQ(r.scene.instances.size(), 3u);
+    EXPECT_EQ(r.scene.instances[0].primitive, 0u);
+    EXPECT_EQ(r.scene.instances[1].primitive, 1u);
+    EXPECT_EQ(r.scene.instances[2].primitive, 0u);
 }
 
 // OpenEXR 3.1 (through OpenImageIO) allocated a header attribute at its declared size before

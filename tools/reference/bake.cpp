@@ -36,8 +36,9 @@ int main(int argc, char** argv)
     // One mesh in world space: every primitive's micro-mesh with its node transform applied.
     ppom::samples::Mesh mesh;
     glm::vec4 color(0.8f, 0.8f, 0.8f, 1.0f);
-    for (const ppom::Primitive& p : micro.primitives) {
-        glm::mat4 model = glm::make_mat4(p.model);
+    for (const ppom::Instance& instance : micro.instances) {
+        const ppom::Primitive& p = micro.primitives[instance.primitive];
+        glm::mat4 model = glm::make_mat4(instance.model);
         glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
         uint32_t base = uint32_t(mesh.positions.size());
         for (size_t v = 0; v < p.vertexCount(); ++v) {

@@ -132,12 +132,12 @@ CookedScene displacedMicroMesh(const CookedScene& cooked, const MicroMeshOptions
         micro.mesh = p.mesh;
         micro.primitive = p.primitive;
         micro.material = p.material;
-        std::copy(p.model, p.model + 16, micro.model);
         for (size_t t = 0; t < p.triangleCount(); ++t) appendTriangle(p, m, map, t, options, micro);
         micro.extrusion = micro.normals;  // the base shader reads its normal from here
         count += micro.triangleCount();
         out.primitives.push_back(std::move(micro));
     }
+    out.instances = cooked.instances;  // micro primitive k replaces cooked primitive k
     if (triangles) *triangles = count;
     return out;
 }

@@ -43,15 +43,15 @@ struct Material {
     UvTransform uvTransform;
 };
 
-// One triangle primitive, with its prism shell when it has one (prism arrays empty otherwise).
-// Invariants checked by the loader: every index < vertexCount(); every prism triangle < the
+// One triangle primitive of a mesh, with its prism shell when it has one (prism arrays empty
+// otherwise), decoded once however many nodes instance it (see Instance). Invariants checked by
+// the loader (and sceneProblems): every index < vertexCount(); every prism triangle < the
 // triangle count and ascending; bounds lo <= hi; neighbour links in range and symmetric;
 // diagonal bytes < 8; extrusion.size() == positions.size().
 struct Primitive {
     int mesh = 0;
     int primitive = 0;
     int material = -1;             // index into CookedScene::materials; -1: glTF default material
-    float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // column-major object -> world
     std::vector<float> positions;  // 3 per vertex
     std::vector<float> normals;    // 3 per vertex (computed from faces when the file has none)
     std::vector<float> uvs;        // 2 per vertex: the material's height texCoord set (zeros if none)
@@ -68,12 +68,28 @@ struct Primitive {
     size_t prismCount() const { return prismTriangles.size(); }
 };
 
+// One node's instance of a primitive: draw primitives[primitive] with this transform.
+struct Instance {
+    uint32_t primitive = 0;  // index into CookedScene::primitives
+    float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // column-major object -> world
+};
+
 struct CookedScene {
     std::vector<HeightMap> heightMaps;
     std::vector<Material> materials;
-    std::vector<Primitive> primitives;  // one per (node instance of a) mesh primitive
-    float boundsMin[3] = {0, 0, 0};     // world-space box of all primitives, displacement included
+    std::vector<Primitive> primitives;  // the triangle primitives the scene draws, each decoded once
+    std::vector<Instance> instances;    // one per node instance of a primitive, depth-first node order
+    // World-space box containing every instance, displacement included: each primitive's
+    // object-space box, transformed (exact when the transforms are axis-aligned).
+    float boundsMin[3] = {0, 0, 0};
     float boundsMax[3] = {0, 0, 0};
+};
+
+struct LoadOptions {
+    // Bytes: the decoded arrays a file declares (vertices, indices, shell streams, height levels,
+    // instances), counted from its accessor counts and sizes before any is decoded. Larger files
+    // are refused. The tools take --memory-budget in MiB.
+    uint64_t memoryBudget = 4ull << 30;
 };
 
 struct LoadResult {
@@ -87,7 +103,7 @@ struct LoadResult {
 // Loads a cooked .gltf/.glb (any glTF loads; primitives without the extension come without
 // prisms). Every reference, count and range in the extension is checked before use. A file that
 // is not valid glTF stops at its first problem; problems in the extension's data are all listed.
-LoadResult loadCookedScene(const std::string& path);
+LoadResult loadCookedScene(const std::string& path, const LoadOptions& options = {});
 
 // The same checks on a scene built or edited in memory: every problem found, one line each
 // (a problem repeated over many prisms is one line); empty when consistent.
