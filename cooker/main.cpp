@@ -10,6 +10,7 @@
 
 #include "cook.h"
 #include "ppom_cli/exit_codes.h"
+#include "ppom_cli/memory_budget.h"
 #include "ppom_cli/version.h"
 #include "report.h"
 
@@ -70,7 +71,6 @@ int main(int argc, char** argv)
     Settings settings;
     std::vector<std::string> heights;
     std::string wrap, wrapS, wrapT;
-    double budgetMiB = double(settings.memoryBudget >> 20);
     bool noUvInherit = false;
 
     CLI::App app{"ppom-cook: cooks glTF 2.0 assets and height maps into a prism shell for prism parallax occlusion "
@@ -96,7 +96,7 @@ int main(int argc, char** argv)
     app.add_flag("--draco", settings.dracoOutput,
                  "compress the base meshes with KHR_draco_mesh_compression (lossless: no quantization, so the shell stays exact)");
     app.add_flag("--allow-external-uris", settings.allowExternalUris, "allow input URIs that point outside the input's folder");
-    app.add_option("--memory-budget", budgetMiB, "MiB; inputs that declare more are refused before allocating (default 4096)");
+    ppom::cli::addMemoryBudgetOption(app, settings.memoryBudget);
     app.add_option("-j,--threads", settings.threads, "worker threads (default: all cores; the output does not depend on it)");
     app.add_flag("-v,--verbose", settings.verbose, "print input:/output: statistics and time per stage");
     app.add_option("-r,--report", settings.reportPath,
@@ -114,11 +114,6 @@ int main(int argc, char** argv)
     if (!wrapS.empty()) settings.wrapS = kWraps.at(wrapS);
     if (!wrapT.empty()) settings.wrapT = kWraps.at(wrapT);
     settings.inheritUvTransform = !noUvInherit;
-    if (budgetMiB <= 0) {
-        std::fprintf(stderr, "Error: --memory-budget must be positive\n");
-        return exitStatus(Exit::Usage);
-    }
-    settings.memoryBudget = uint64_t(budgetMiB * 1048576.0);
     if (std::string problem = checkSettings(settings); !problem.empty()) {
         std::fprintf(stderr, "Error: %s\n", problem.c_str());
         return exitStatus(Exit::Usage);

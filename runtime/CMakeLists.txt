@@ -8,7 +8,7 @@ target_include_directories(ppom_format INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # API-agnostic loader: cooked glTF -> CookedScene.
-add_library(ppom_runtime STATIC src/load.cpp src/validate.cpp)
+add_library(ppom_runtime STATIC src/load.cpp src/validate.cpp src/draw_lists.cpp)
 add_library(ppom::runtime ALIAS ppom_runtime)
 target_include_directories(ppom_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -222,4 +222,55 @@ TEST(Runtime, RejectsTruncatedFiles)
     }
 }
 
+// Nodes that instance one mesh share its decoded arrays: each instance is a transform.
+TEST(Runtime, InstancesShareOneDecodedMesh)
+{
+    CookedSphere s;
+    const int n = 10000;
+    s.doc["nodes"] = Json::array();
+    for (int i = 0; i < n; ++i) s.doc["nodes"].push_back({{"mesh", 0}, {"translation", {3.0 * i, 0.0, 0.0}}});
+    s.doc["scenes"] = Json::array({{{"nodes", Json::array()}}});
+    for (int i = 0; i < n; ++i) s.doc["scenes"][0]["nodes"].push_back(i);
+    s.saveJson();
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.scene.primitives.size(), 1u);
+    ASSERT_EQ(r.scene.instances.size(), size_t(n));
+    for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(r.scene.instances[size_t(i)].primitive, 0u);
+        ASSERT_EQ(r.scene.instances[size_t(i)].model[12], 3.0f * float(i));
+    }
+    // The box holds every instance: the last sphere (radius 1 plus the shell) ends past 3 (n - 1) + 1.
+    EXPECT_GT(r.scene.boundsMax[0], 3.0f * float(n - 1) + 1.0f);
+    EXPECT_LT(r.scene.boundsMin[0], -1.0f);
+    EXPECT_EQ(validateScene(r.scene), "");
+}
+
+// The budget counts what a file declares (vertices, indices, shell streams, height levels,
+// instances) and refuses it before decoding anything.
+TEST(Runtime, FilesOverTheMemoryBudgetAreRefusedBeforeDecoding)
+{
+    CookedSphere s;
+    ASSERT_TRUE(loadCookedScene(s.gltf, LoadOptions{1ull << 20}).ok);  // the sphere: under 1 MiB decoded
+    // 100,000 instances of it: 100,000 x 68 bytes of transforms.
+    s.doc["nodes"] = Json::array();
+    for (int i = 0; i < 100000; ++i) s.doc["nodes"].push_back({{"mesh", 0}});
+    s.doc["scenes"] = Json::array({{{"nodes", Json::array()}}});
+    for (int i = 0; i < 100000; ++i) s.doc["scenes"][0]["nodes"].push_back(i);
+    s.saveJson();
+    LoadResult r = loadCookedScene(s.gltf, LoadOptions{4ull << 20});
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find(s.gltf + ": needs 8 MiB of decoded arrays, over the memory budget of 4 MiB"), std::string::npos) << r.error;
+    EXPECT_TRUE(r.scene.primitives.empty());
+    EXPECT_TRUE(loadCookedScene(s.gltf).ok);  // the default budget, 4 GiB
+    // A vertex count far beyond the file: refused by the budget, not by a failed allocation.
+    s.doc["nodes"] = Json::array({{{"mesh", 0}}});
+    s.doc["scenes"] = Json::array({{{"nodes", {0}}}});
+    s.doc["accessors"][s.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<size_t>()]["count"] = 1ull << 40;
+    s.saveJson();
+    r = loadCookedScene(s.gltf);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find("over the memory budget of 4096 MiB"), std::string::npos) << r.error;
+}
+
 }  // namespace

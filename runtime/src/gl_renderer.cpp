@@ -151,7 +151,7 @@ public:
         glCreateTextures(GL_TEXTURE_2D, 1, &flatTexture_);
         glTextureStorage2D(flatTexture_, 1, GL_R16, 1, 1);
         glTextureSubImage2D(flatTexture_, 0, 0, 0, 1, 1, GL_RED, GL_UNSIGNED_SHORT, &zero);
-        for (const Primitive& p : scene.primitives) primitives_.push_back(upload(p));  // once, whatever the instances
+        for (const Primitive& p : scene.primitives) primitives_.push_back(upload(scene, p));  // once, whatever the instances
         for (const Instance& i : scene.instances) instances_.push_back({i.primitive, glm::make_mat4(i.model)});
         glCreateBuffers(1, &frame_);
         glNamedBufferStorage(frame_, sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -290,7 +290,7 @@ private:
         frame.neighborHops = counters[PPOM_COUNTER_HOPS];
     }
 
-    GpuPrimitive upload(const Primitive& p)
+    GpuPrimitive upload(const CookedScene& scene, const Primitive& p)
     {
         GpuPrimitive g;
         g.positions = makeBuffer(p.positions);
@@ -302,42 +302,16 @@ private:
         g.bounds = makeBuffer(p.bounds);
         g.diagonals = makeBuffer(p.diagonals);
         g.neighbors = makeBuffer(p.neighbors);
-        std::vector<uint32_t> all(p.triangleCount()), flat;
-        std::vector<bool> hasPrism(p.triangleCount(), false);
-        for (uint32_t t : p.prismTriangles) hasPrism[t] = true;
-        for (uint32_t t = 0; t < all.size(); ++t) {
-            all[t] = t;
-            if (!hasPrism[t]) flat.push_back(t);
-        }
-        g.allTriangles = makeBuffer(all);
-        g.flatTriangles = makeBuffer(flat);
+        DrawLists lists = drawLists(scene, p);
+        g.allTriangles = makeBuffer(lists.allTriangles);
+        g.flatTriangles = makeBuffer(lists.flatTriangles);
         g.prismCount = GLsizei(p.prismCount());
-        g.triangleCount = GLsizei(all.size());
-        g.flatCount = GLsizei(flat.size());
+        g.triangleCount = GLsizei(lists.allTriangles.size());
+        g.flatCount = GLsizei(lists.flatTriangles.size());
         g.material = p.material;
-        shellBox(p, g);
+        g.shellMin = glm::make_vec3(lists.shellMin);
+        g.shellMax = glm::make_vec3(lists.shellMax);
         return g;
-    }
-
-    void shellBox(const Primitive& p, GpuPrimitive& g) const
-    {
-        const Material* m = p.material >= 0 ? &materials_[size_t(p.material)] : nullptr;
-        float scale = m ? m->heightScale : 0.0f, offset = m ? m->heightOffset : 0.0f;
-        g.shellMin = glm::vec3(std::numeric_limits<float>::max());
-        g.shellMax = glm::vec3(-std::numeric_limits<float>::max());
-        for (size_t k = 0; k < p.prismCount(); ++k) {
-            uint32_t b = p.bounds[k];
-            // As the shader turns texels into units; w = 0 for a faded-out height.
-            float ws[3] = {format::heightOfTexel(scale, offset, b & 0xFFFFu), format::heightOfTexel(scale, offset, b >> 16), 0.0f};
-            for (int c = 0; c < 3; ++c) {
-                uint32_t v = p.indices[p.prismTriangles[k] * 3 + uint32_t(c)];
-                glm::vec3 pos = glm::make_vec3(&p.positions[v * 3]), dir = glm::make_vec3(&p.extrusion[v * 3]);
-                for (float w : ws) {
-                    g.shellMin = glm::min(g.shellMin, pos + w * dir);
-                    g.shellMax = glm::max(g.shellMax, pos + w * dir);
-                }
-            }
-        }
     }
 
     static bool cameraInShellBox(const GpuPrimitive& p, const glm::mat4& model, const Camera& camera)

@@ -349,7 +349,8 @@ void checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::mat4>
     for (const auto& [mesh, world] : instances) {
         const Json& primitives = member(doc["meshes"][mesh], "primitives");
         bytes += primitives.size() * sizeof(Instance);
-        if (counted[mesh]++) continue;
+        if (counted[mesh]) continue;
+        counted[mesh] = 1;
         for (const Json& primitive : primitives)
             if (isTriangles(primitive)) bytes += 2 * primitiveBytes(doc, primitive);
     }

@@ -25,6 +25,7 @@
 
 #include "cook.h"
 #include "ppom_cli/exit_codes.h"
+#include "ppom_cli/memory_budget.h"
 #include "ppom_cli/version.h"
 
 namespace fs = std::filesystem;
@@ -49,6 +50,7 @@ struct Options {
     int frames = 0;     // > 0: render this many frames, then exit
     std::string screenshot;
     int width = 1280, height = 800;
+    ppom::LoadOptions load;  // --memory-budget
 };
 
 // ---- scenes -------------------------------------------------------------------------------------
@@ -89,6 +91,7 @@ private:
 
 // What is on screen: the loaded scene and the renderer that holds its GPU copy.
 struct View {
+    ppom::LoadOptions load;  // kept when the view switches files
     std::string path;
     ppom::CookedScene scene;
     std::unique_ptr<ppom::GlRenderer> renderer;
@@ -98,7 +101,7 @@ struct View {
 // Reads and checks a cooked file; needs no GL context.
 bool loadView(const std::string& path, View& view, std::string& error)
 {
-    ppom::LoadResult loaded = ppom::loadCookedScene(path);
+    ppom::LoadResult loaded = ppom::loadCookedScene(path, view.load);
     if (!loaded.ok) {
         error = loaded.error;
         return false;
@@ -125,6 +128,7 @@ bool uploadView(View& view, std::string& error)
 bool switchView(const std::string& path, View& view, std::string& error)
 {
     View next;
+    next.load = view.load;
     if (!loadView(path, next, error) || !uploadView(next, error)) return false;
     view = std::move(next);
     return true;
@@ -560,6 +564,7 @@ int main(int argc, char** argv)
     app.add_option("--frames", options.frames, "render this many frames, then exit (for scripts)")->check(CLI::PositiveNumber);
     app.add_option("--screenshot", options.screenshot, "after the last frame, write the window to this PNG");
     app.add_option("--size", size, "window WIDTHxHEIGHT (default 1280x800)");
+    ppom::cli::addMemoryBudgetOption(app, options.load.memoryBudget);
     app.set_version_flag("--version", ppom::cli::versionText("ppom-viewer"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
@@ -584,6 +589,7 @@ int main(int argc, char** argv)
         path = sample->file(0);
     }
     View view;
+    view.load = options.load;
     std::string error;
     if (!loadView(path, view, error)) {
         printError(error);

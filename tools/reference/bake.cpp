@@ -7,6 +7,7 @@
 
 #include "micromesh.h"
 #include "ppom_cli/exit_codes.h"
+#include "ppom_cli/memory_budget.h"
 #include "ppom_cli/version.h"
 #include "sample.h"
 
@@ -21,13 +22,15 @@ int main(int argc, char** argv)
     app.add_option("-i,--input", input, "cooked .gltf or .glb")->required();
     app.add_option("-o,--output", output, "output .glb or .gltf")->required();
     app.add_option("--texels-per-edge", texelsPerEdge, "micro-triangle edge length in height texels (default 1)");
+    ppom::LoadOptions options;
+    ppom::cli::addMemoryBudgetOption(app, options.memoryBudget);
     app.set_version_flag("--version", ppom::cli::versionText("ppom-bake"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return exitStatus(app.exit(e) == 0 ? Exit::Ok : Exit::Usage);
     }
-    ppom::LoadResult loaded = ppom::loadCookedScene(input);
+    ppom::LoadResult loaded = ppom::loadCookedScene(input, options);
     if (!loaded.ok) {
         std::fprintf(stderr, "Error: %s\n", loaded.error.c_str());
         return exitStatus(Exit::Load);

@@ -17,6 +17,7 @@
 #include "micromesh.h"
 #include "offscreen.h"
 #include "ppom_cli/exit_codes.h"
+#include "ppom_cli/memory_budget.h"
 #include "ppom_cli/version.h"
 #include "render_app.h"
 
@@ -42,6 +43,7 @@ struct Options {
     bool hlsl = false;
     double texelsPerEdge = 1.0;
     ppom::RenderSettings settings;
+    ppom::LoadOptions load;     // --memory-budget
     int width = 0, height = 0;  // from size
 };
 
@@ -55,6 +57,7 @@ bool parseVec3(const std::string& text, float out[3])
 void addInputOutputOptions(CLI::App& app, Options& o)
 {
     app.add_option("-i,--input", o.input, "cooked .gltf or .glb")->required();
+    ppom::cli::addMemoryBudgetOption(app, o.load.memoryBudget);
     app.add_option("-o,--output", o.colorPath, "colour PNG (RGBA, alpha = coverage)");
     app.add_option("--depth", o.depthPath, "depth image (.exr: view-space depth along the camera axis, 0 = empty)");
     app.add_option("--coverage", o.coveragePath, "coverage PNG (255 where something was drawn)");
@@ -148,7 +151,7 @@ struct Scene {
 // The cooked file; for the reference, its displaced micro-mesh drawn as a base mesh.
 Scene loadScene(Options& o)
 {
-    ppom::LoadResult loaded = ppom::loadCookedScene(o.input);
+    ppom::LoadResult loaded = ppom::loadCookedScene(o.input, o.load);
     if (!loaded.ok) fail(Exit::Load, loaded.error);
     Scene out;
     out.scene = std::move(loaded.scene);

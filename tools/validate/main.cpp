@@ -10,6 +10,7 @@
 #include <ppom/runtime.h>
 
 #include "ppom_cli/exit_codes.h"
+#include "ppom_cli/memory_budget.h"
 #include "ppom_cli/version.h"
 
 namespace {
@@ -21,15 +22,15 @@ constexpr int kExitLoad = ppom::cli::exitStatus(Exit::Load);                // m
 constexpr int kExitUnsupported = ppom::cli::exitStatus(Exit::Unsupported);  // needs a glTF feature the loader lacks
 
 // Returns the file's exit class; prints each problem as "Error: FILE: problem" on stderr.
-int validateFile(const std::string& path, bool verbose)
+int validateFile(const std::string& path, const ppom::LoadOptions& options, bool verbose)
 {
-    ppom::LoadResult loaded = ppom::loadCookedScene(path);
+    ppom::LoadResult loaded = ppom::loadCookedScene(path, options);
     if (loaded.ok) {
         if (verbose) {
             size_t prisms = 0;
             for (const ppom::Primitive& p : loaded.scene.primitives) prisms += p.prismCount();
-            std::printf("%s: valid: %zu primitives, %zu prisms, %zu height maps\n", path.c_str(),
-                        loaded.scene.primitives.size(), prisms, loaded.scene.heightMaps.size());
+            std::printf("%s: valid: %zu primitives (%zu instances), %zu prisms, %zu height maps\n", path.c_str(),
+                        loaded.scene.primitives.size(), loaded.scene.instances.size(), prisms, loaded.scene.heightMaps.size());
         }
         return kExitOk;
     }
@@ -47,6 +48,8 @@ int main(int argc, char** argv)
                  ") as the runtime loads them and names every problem. Exit code 0: all valid."};
     app.add_option("files", files, "cooked .gltf or .glb files")->required()->type_name("FILE");
     app.add_flag("-v,--verbose", verbose, "print a summary line for each valid file");
+    ppom::LoadOptions options;
+    ppom::cli::addMemoryBudgetOption(app, options.memoryBudget);
     app.set_version_flag("--version", ppom::cli::versionText("ppom-validate"), "print the tool and format versions");
     try {
         app.parse(argc, argv);
@@ -56,7 +59,7 @@ int main(int argc, char** argv)
     // Over several files, a broken file outranks one that is merely unsupported.
     bool anyBroken = false, anyUnsupported = false;
     for (const std::string& file : files) {
-        int status = validateFile(file, verbose);
+        int status = validateFile(file, options, verbose);
         anyBroken |= status == kExitLoad;
         anyUnsupported |= status == kExitUnsupported;
     }

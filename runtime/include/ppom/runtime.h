@@ -112,4 +112,17 @@ std::vector<std::string> sceneProblems(const CookedScene& scene);
 // The first of sceneProblems(), or an empty string when consistent.
 std::string validateScene(const CookedScene& scene);
 
+// What a GPU backend uploads for a primitive besides its own arrays: the triangle lists the base
+// pass draws (every triangle for classic POM and the base mesh; those without a prism for prism
+// POM) and the object-space box of its shell (every prism at its full height range, and the base;
+// empty, min > max, without prisms): a camera inside it may be inside a prism, whose front faces
+// then lie behind it. `p` must belong to a scene that validateScene accepts.
+struct DrawLists {
+    std::vector<uint32_t> allTriangles;
+    std::vector<uint32_t> flatTriangles;
+    float shellMin[3] = {0, 0, 0};
+    float shellMax[3] = {-1, -1, -1};
+};
+DrawLists drawLists(const CookedScene& scene, const Primitive& p);
+
 }  // namespace ppom
