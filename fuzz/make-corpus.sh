@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
-# Seed corpora for the fuzz targets, generated from the cooker's built-in sample (nothing binary
-# is committed). Small seeds keep libFuzzer fast: 32x32 and smaller height maps, the 500-triangle
-# sphere only.
-# Usage: fuzz/make-corpus.sh PPOM_COOK OUT_DIR   (writes OUT_DIR/{gltf,heightmap,runtime}/)
+# Seed corpora for the fuzz targets, generated (the committed inputs are in fuzz/regressions and
+# fuzz/corpus): from the cooker's built-in sample for fuzz_gltf and fuzz_heightmap, and from every
+# sample and test scene (ppom_fuzz_seeds, fuzz/make_seeds.cpp) for fuzz_cook and fuzz_load. Small
+# seeds keep libFuzzer fast: 32x32 and smaller height maps.
+# Usage: fuzz/make-corpus.sh PPOM_COOK PPOM_FUZZ_SEEDS OUT_DIR   (writes OUT_DIR/{gltf,heightmap,cook,load}/)
 set -euo pipefail
-cook=$1 out=$2
+cook=$1 scene_seeds=$2 out=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$cook" -o "$work/sample"
+"$cook" -o "$work/sample" >/dev/null
 rm -rf "$out"
-mkdir -p "$out/gltf" "$out/heightmap" "$out/runtime"
+mkdir -p "$out/gltf" "$out/heightmap" "$out/load"
+"$scene_seeds" "$out"  # OUT_DIR/cook and more of OUT_DIR/load
 
 # Height maps: 16- and 8-bit PNG, float and half EXR, a non-square map, the sample's thin.png.
 oiiotool "$work/sample/bricks.png" --resize 32x32 -d uint16 -o "$work/h16.png"
@@ -27,7 +29,7 @@ common=(--height "$work/h16.png" --height-scale 0.08 --height-offset -0.04)
 "$cook" -i "$src" -o "$work/cooked-embedded.gltf" --embed "${common[@]}"
 "$cook" -i "$src" -o "$work/cooked-draco.glb" --draco "${common[@]}"
 "$cook" -i "$src" -o "$work/cooked-odd.glb" --height "$work/odd.png" --wrap mirror --height-scale 0.05
-cp "$work/cooked.glb" "$work/cooked-embedded.gltf" "$work/cooked-draco.glb" "$work/cooked-odd.glb" "$src" "$out/runtime/"
+cp "$work/cooked.glb" "$work/cooked-embedded.gltf" "$work/cooked-draco.glb" "$work/cooked-odd.glb" "$src" "$out/load/"
 
 # glTF inputs (the cooker's input): the source GLB, the same mesh as JSON with a data URI (a flat
 # map gives no prisms, so the output is the input re-written), Draco, and a small hand-made file
@@ -83,5 +85,5 @@ doc["bufferViews"] = views
 doc["buffers"] = [{"byteLength": len(b), "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(b)).decode()}]
 open(sys.argv[1], "w").write(json.dumps(doc))
 PY
-cp "$out/gltf/features.gltf" "$out/runtime/"
+cp "$out/gltf/features.gltf" "$out/load/"
 du -sh "$out"/* | sed 's/^/make-corpus: /'

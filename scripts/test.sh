@@ -43,10 +43,10 @@ if [ "${PPOM_TEST_FUZZ:-1}" != 0 ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DPPOM_FUZZ=ON \
     -DPPOM_BUILD_TESTS=OFF -DPPOM_BUILD_SAMPLES=OFF -DPPOM_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-fuzz --parallel 2 --target fuzzers
-  fuzz/make-corpus.sh build/bin/ppom-cook build-fuzz/seeds >/dev/null
+  fuzz/make-corpus.sh build/bin/ppom-cook build/bin/ppom_fuzz_seeds build-fuzz/seeds >/dev/null
   # A randomised search: a finding is reported loudly with its reproducer, but does not fail the
-  # run (it would fail CI at random); turn each finding into a regression test and a fix.
-  # Known open finding: fuzz_heightmap out-of-memory (> 2 GB) on a 16x16 PNG, seen once in CI.
+  # run (it would fail CI at random); each finding becomes a fix and a file in fuzz/regressions,
+  # which the fuzz_replay_* tests above replay on every run (they do fail CI).
   fuzz/run-fuzzers.sh build-fuzz/bin build-fuzz/seeds build-fuzz/fuzz-out "${PPOM_FUZZ_SECONDS:-30}" ||
     echo "test.sh: WARNING: a fuzz target found an input; reproducers in build-fuzz/fuzz-out/artifacts"
   echo "test.sh: fuzzing build and runs took $((SECONDS - start)) s"

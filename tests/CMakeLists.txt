@@ -79,6 +79,41 @@ gtest_discover_tests(ppom_malformed_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 add_test(NAME malformed_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_corpus.sh $<TARGET_FILE:ppom-cook>)
 set_tests_properties(malformed_corpus PROPERTIES LABELS malformed TIMEOUT 900)
 
+# Fuzz replay (fuzz/): every libFuzzer target built as a plain program (fuzz/replay_main.cpp) and
+# run over its reproducers, the committed campaign corpus and the generated seeds: no randomness,
+# so a fixed finding that comes back fails here. Random exploration stays in scripts/test.sh.
+add_executable(ppom_fuzz_seeds ${PROJECT_SOURCE_DIR}/fuzz/make_seeds.cpp)
+target_include_directories(ppom_fuzz_seeds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ppom_fuzz_seeds PRIVATE ppom::cooker ppom::sample_scenes GTest::gtest ppom_warnings)
+set(fuzz_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz-seeds)
+add_test(NAME fuzz_seeds COMMAND ${PROJECT_SOURCE_DIR}/fuzz/make-corpus.sh $<TARGET_FILE:ppom-cook>
+  $<TARGET_FILE:ppom_fuzz_seeds> ${fuzz_seeds})
+set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS malformed)
+set(replay_libraries_gltf ppom::gltf)
+set(replay_libraries_heightmap ppom::cooker OpenImageIO::OpenImageIO)
+set(replay_libraries_cook ppom::cooker ppom::runtime)
+set(replay_libraries_load ppom::runtime)
+foreach(target gltf heightmap cook load)
+  add_executable(replay_${target} ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${target}.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  target_include_directories(replay_${target} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  target_link_libraries(replay_${target} PRIVATE ${replay_libraries_${target}} ppom_warnings)
+  set(inputs ${fuzz_seeds}/${target})
+  foreach(kind regressions corpus)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/${kind}/${target})
+      list(APPEND inputs ${PROJECT_SOURCE_DIR}/fuzz/${kind}/${target})
+    endif()
+  endforeach()
+  add_test(NAME fuzz_replay_${target} COMMAND replay_${target} ${inputs})
+  # OpenImageIO's PNG reader leaks on corrupt files (fuzz/run-fuzzers.sh): no leak checks where
+  # height maps are decoded. Under ASan, one allocation over 1 GiB is a finding, as in replay_main.
+  set(leaks 1)
+  if(target STREQUAL heightmap OR target STREQUAL cook)
+    set(leaks 0)
+  endif()
+  set_tests_properties(fuzz_replay_${target} PROPERTIES FIXTURES_REQUIRED fuzz_seeds LABELS malformed TIMEOUT 900
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=${leaks}:max_allocation_size_mb=1024:allocator_may_return_null=0")
+endforeach()
+
 # External reference (tests/external/): the Khronos glTF Sample Viewer (npm @khronosgroup/gltf-viewer) in
 # headless Chromium renders the baked sample; its coverage must match ppom-render's prism POM, and the
 # cooked file must render there exactly like its input. Skipped (77) without chromium or the npm packages.
