@@ -4,8 +4,10 @@
 // rest the height map.
 //
 // Properties: cook() never throws; a failure has a message and leaves no output file; a success
-// writes a file that loadCookedScene accepts (or calls unsupported) with every invariant
-// validateScene checks, and no more prisms than the cook reported.
+// from an input the runtime loads writes a file that it loads too (the cooker adds no problem the
+// input did not have), with every invariant validateScene checks and no more prisms than the cook
+// reported. (An input the runtime refuses, e.g. a node graph with a cycle, passes through the
+// cooker's JSON as it is: refusing it is the runtime's part.)
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -44,6 +46,7 @@ void checkCooked(const cook::Settings& s, const cook::CookResult& r)
 {
     ppom::LoadOptions options;
     options.memoryBudget = s.memoryBudget;
+    if (!ppom::loadCookedScene(s.input, options).ok) return;
     ppom::LoadResult loaded = ppom::loadCookedScene(s.output, options);
     if (!loaded.ok) {
         if (!loaded.unsupported) __builtin_trap();  // the cooker wrote a file its runtime refuses

@@ -369,4 +369,59 @@ TEST(Regression, PngChunkLargerThanTheFile)
     }
 }
 
+// OpenImageIO tried each of its 28 readers on a file its extension's reader refused, so every
+// decoder it has (LibRaw, FFmpeg, OpenJPEG, DICOM, ...) was between a build farm and a malformed
+// file. The first bytes now pick the reader (PNG, OpenEXR, TIFF, JPEG) and nothing else is read.
+TEST(Regression, HeightMapReaderComesFromTheFirstBytes)
+{
+    test::TempDir dir;
+    auto out = OIIO::ImageOutput::create(dir.file("ok.png"));
+    std::vector<uint8_t> texels(8 * 8, 200);
+    ASSERT_TRUE(out && out->open(dir.file("ok.png"), OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+    // A PNG named .exr (or anything) loads as the PNG it is.
+    fs::copy_file(dir.file("ok.png"), dir.file("named.exr"));
+    EXPECT_EQ(cook::loadHeightImage(dir.file("named.exr"), 0, cook::Settings{}).texels[0], 200 * 257);
+    // Formats OpenImageIO reads but the cooker does not take: a BMP and a TGA named .png.
+    for (const char* format : {"bmp", "tga"}) {
+        const std::string other = dir.file(std::string("other.") + format), named = dir.file(std::string(format) + ".png");
+        auto o = OIIO::ImageOutput::create(other);
+        ASSERT_TRUE(o && o->open(other, OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(o->write_image(OIIO::TypeDesc::UINT8, texels.data()) && o->close());
+        fs::copy_file(other, named);
+        try {
+            cook::loadHeightImage(named, 0, cook::Settings{});
+            ADD_FAILURE() << format << " loaded as a height map";
+        } catch (const cook::CookError& e) {
+            EXPECT_NE(e.message.find(named + ": cannot read height map: not a PNG, OpenEXR, TIFF or JPEG file"), std::string::npos)
+                << e.message;
+        }
+    }
+}
+
+// libjpeg allocates at the frame size the SOF marker declares when decoding starts (inside
+// OpenImageIO's open): a progressive JPEG header claiming 65,500 x 65,500 texels is refused by
+// the budget before any decoder runs.
+TEST(Regression, JpegFrameLargerThanTheBudget)
+{
+    test::TempDir dir;
+    // SOI, APP0 (JFIF, 16 bytes), SOF2 (progressive): 8-bit, 65500 x 65500, 3 components.
+    const uint8_t jpeg[] = {0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x10, 'J', 'F', 'I', 'F', 0, 1, 1, 0, 0, 1, 0, 1, 0, 0,
+                            0xFF, 0xC2, 0x00, 0x11, 8, 0xFF, 0xDC, 0xFF, 0xDC, 3, 1, 0x22, 0, 2, 0x11, 1, 3, 0x11, 1};
+    writeBytes(dir.file("big.jpg"), std::vector<uint8_t>(std::begin(jpeg), std::end(jpeg)));
+    try {
+        cook::loadHeightImage(dir.file("big.jpg"), 0, cook::Settings{});
+        ADD_FAILURE() << "a 65500x65500 JPEG header loaded";
+    } catch (const cook::CookError& e) {
+        EXPECT_NE(e.message.find(dir.file("big.jpg") + ": 65500x65500 height map exceeds the memory budget"), std::string::npos)
+            << e.message;
+    }
+    // A real JPEG still loads.
+    auto out = OIIO::ImageOutput::create(dir.file("ok.jpg"));
+    std::vector<uint8_t> texels(16 * 16, 128);
+    ASSERT_TRUE(out && out->open(dir.file("ok.jpg"), OIIO::ImageSpec(16, 16, 1, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+    EXPECT_EQ(cook::loadHeightImage(dir.file("ok.jpg"), 0, cook::Settings{}).width, 16);
+}
+
 }  // namespace
