@@ -2,7 +2,7 @@
 # ppom-validate on the cooked sample (valid: exit 0, silent) and on a copy with four problems in one
 # primitive (a short stream, a triangle and a neighbour link out of range, inverted height bounds):
 # exit 2 and every problem named on stderr as "Error: FILE: ...". Then the usage and missing-file
-# exit codes, the same classes as ppom-cook's.
+# exit codes, the same classes as ppom-cook's, and --memory-budget.
 # Usage: validate_test.sh PPOM_COOK PPOM_VALIDATE
 set -u
 cook=$1 validate=$2
@@ -45,6 +45,19 @@ check "no arguments: exit 1 (got $rc)" '[ $rc -eq 1 ]'
 rc=$?
 check "missing file: exit 2 (got $rc)" '[ $rc -eq 2 ]'
 check "missing file: named" 'grep -qF "Error: $work/missing.glb" "$work/err"'
+
+# --memory-budget: the sphere decodes to about 0.75 MiB (its 512x512 map's chain); 0.5 MiB refuses it
+# with the budget in the message, 1 MiB loads it.
+"$validate" --memory-budget 0.5 "$work/sample/sphere.glb" 2>"$work/err"
+rc=$?
+check "over budget: exit 2 (got $rc)" '[ $rc -eq 2 ]'
+check "over budget: named with the budget" 'grep -qF "Error: $work/sample/sphere.glb: " "$work/err" && grep -q "memory budget" "$work/err"'
+"$validate" --memory-budget 1 "$work/sample/sphere.glb" 2>"$work/err"
+rc=$?
+check "within budget: exit 0 (got $rc)" '[ $rc -eq 0 ]'
+"$validate" --memory-budget 0 "$work/sample/sphere.glb" 2>/dev/null
+rc=$?
+check "budget 0: usage error, exit 1 (got $rc)" '[ $rc -eq 1 ]'
 
 [ $fail -eq 0 ] && echo "PASS: ppom-validate"
 exit $fail
