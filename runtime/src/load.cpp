@@ -359,27 +359,16 @@ void checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::mat4>
             std::to_string(budget >> 20) + " MiB (LoadOptions::memoryBudget, --memory-budget)");
 }
 
-// Problems local to one primitive's extension are collected in `problems` (the primitive is left
-// out) so that one load names them all; anything else stops the load. Each mesh primitive is
-// decoded once, at its first instance, so primitives come in the order of first use.
-CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std::string>& problems)
+// Each mesh primitive decoded once, at its first instance (so primitives come in the order of
+// first use), and one Instance per (node, triangle primitive). Problems local to one primitive's
+// extension are collected in `problems` (the primitive is left out) so one load names them all.
+void addInstances(const gltf::Asset& asset, const std::vector<std::pair<size_t, glm::mat4>>& instances, CookedScene& scene,
+                  std::vector<std::string>& problems)
 {
-    CookedScene scene;
-    const Json& doc = asset.doc;
-    const std::vector<std::pair<size_t, glm::mat4>> instances = meshInstances(doc);
-    checkBudget(doc, instances, budget);
-    const Json& root = member(member(doc, "extensions"), format::kExtensionName);
-    if (!root.is_null()) {
-        if (member(root, key::kVersion) != format::kFormatVersion) bad("unsupported PPOM_prism_shell version");
-        const Json& maps = member(root, key::kHeightMaps);
-        for (size_t i = 0; i < maps.size(); ++i) scene.heightMaps.push_back(readHeightMap(asset, maps[i], "heightMaps[" + std::to_string(i) + "]"));
-    }
-    for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
-        scene.materials.push_back(readMaterial(doc["materials"][m], scene.heightMaps.size(), "materials[" + std::to_string(m) + "]"));
     constexpr uint32_t kNotRead = ~0u, kLeftOut = ~0u - 1;
-    std::vector<std::vector<uint32_t>> decoded(arraySize(doc, "meshes"));  // per mesh primitive: index in scene.primitives
+    std::vector<std::vector<uint32_t>> decoded(arraySize(asset.doc, "meshes"));  // per mesh primitive: index in scene.primitives
     for (const auto& [mesh, world] : instances) {
-        const Json& primitives = member(doc["meshes"][mesh], "primitives");
+        const Json& primitives = member(asset.doc["meshes"][mesh], "primitives");
         decoded[mesh].resize(primitives.size(), kNotRead);
         for (size_t p = 0; p < primitives.size(); ++p) {
             uint32_t& slot = decoded[mesh][p];
@@ -402,6 +391,24 @@ CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std
             scene.instances.push_back(instance);
         }
     }
+}
+
+// Anything but a problem local to one primitive stops the load (a Bad or gltf::Error).
+CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std::string>& problems)
+{
+    CookedScene scene;
+    const Json& doc = asset.doc;
+    const std::vector<std::pair<size_t, glm::mat4>> instances = meshInstances(doc);
+    checkBudget(doc, instances, budget);
+    const Json& root = member(member(doc, "extensions"), format::kExtensionName);
+    if (!root.is_null()) {
+        if (member(root, key::kVersion) != format::kFormatVersion) bad("unsupported PPOM_prism_shell version");
+        const Json& maps = member(root, key::kHeightMaps);
+        for (size_t i = 0; i < maps.size(); ++i) scene.heightMaps.push_back(readHeightMap(asset, maps[i], "heightMaps[" + std::to_string(i) + "]"));
+    }
+    for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
+        scene.materials.push_back(readMaterial(doc["materials"][m], scene.heightMaps.size(), "materials[" + std::to_string(m) + "]"));
+    addInstances(asset, instances, scene, problems);
     sceneBounds(scene);
     return scene;
 }
