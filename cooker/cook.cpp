@@ -180,13 +180,13 @@ private:
             ++stats.primitivesPassedThrough;
             return std::nullopt;
         }
-        if (smallIntOr(primitive, "mode", 4) != 4) {
-            result_.warnings.push_back(where + ": not a triangle list; passed through without a prism shell");
+        const Json* materialJson = material == kNoMaterial ? nullptr : &asset_.doc["materials"][material];
+        UvSource uv = uvSourceOf(materialJson, settings_.inheritUvTransform);
+        if (std::string reason = passThroughReason(primitive, uv.texCoord); !reason.empty()) {
+            result_.warnings.push_back(where + ": " + reason + "; passed through without a prism shell");
             ++stats.primitivesPassedThrough;
             return std::nullopt;
         }
-        const Json* materialJson = material == kNoMaterial ? nullptr : &asset_.doc["materials"][material];
-        UvSource uv = uvSourceOf(materialJson, settings_.inheritUvTransform);
         Geometry geometry = loadGeometry(asset_, int(m), int(p), uv.texCoord);
         if (geometry.normals.empty())
             result_.warnings.push_back(where + ": has no normals; extruding along computed vertex normals");
@@ -202,6 +202,30 @@ private:
         }
         ++stats.primitivesCooked;
         return CookedPrimitive{m, p, material, size_t(mapIndex), uv, params.valueScale, params.valueOffset, std::move(shell)};
+    }
+
+    // Why a primitive with a height map cannot have a shell although it is valid glTF (the
+    // validator at most warns), or "" when it can.
+    std::string passThroughReason(const Json& primitive, int texCoord) const
+    {
+        if (smallIntOr(primitive, "mode", 4) != 4) return "not a triangle list";
+        const Json* attributes = primitive.contains("attributes") ? &primitive["attributes"] : nullptr;
+        if (!attributes || !attributes->is_object() || !attributes->contains("POSITION")) return "has no POSITION";
+        std::string uvName = "TEXCOORD_" + std::to_string(texCoord);
+        if (!attributes->contains(uvName)) return "has no " + uvName + " (the height map's UV set)";
+        // The validator warns about a triangle list whose index count is not a multiple of 3 (a GPU
+        // drops the rest); a shell of its first triangles would disagree with other readers.
+        if (primitive.contains("indices") && primitive["indices"].is_number_unsigned()) {
+            size_t index = primitive["indices"].get<size_t>();
+            auto accessors = asset_.doc.find("accessors");  // find: operator[] would add the key
+            if (accessors != asset_.doc.end() && accessors->is_array() && index < accessors->size() &&
+                (*accessors)[index].is_object() && (*accessors)[index].value("type", "") == "SCALAR") {
+                // (Indices of another type are malformed: loadGeometry refuses them.)
+                uint64_t count = (*accessors)[index].value("count", uint64_t(0));
+                if (count % 3 != 0) return "index count " + std::to_string(count) + " is not a multiple of 3";
+            }
+        }
+        return "";
     }
 
     size_t materialOf(const Json& primitive, const std::string& where) const
@@ -244,6 +268,7 @@ void cookInto(const Settings& settings, CookResult& result)
     StageTimer timer(stats);
     const int threads = resolveThreads(settings.threads);
     Asset asset = loadUncookedAsset(settings);
+    result.warnings.insert(result.warnings.end(), asset.warnings.begin(), asset.warnings.end());
     timer.lap("load");
 
     std::vector<std::string> heightPaths;
@@ -263,6 +288,10 @@ void cookInto(const Settings& settings, CookResult& result)
         timer.lap("draco");
     }
 
+    // Every warning is known by now (writing adds none): --strict stops before anything is written.
+    if (settings.strict && !result.warnings.empty())
+        fail(Status::Unsupported, settings.input + ": --strict: " + std::to_string(result.warnings.size()) +
+                                      (result.warnings.size() == 1 ? " warning" : " warnings") + " count as errors");
     std::vector<OutputFile> files = assembleOutput(asset, maps, cooked, draco, settings, stats);
     for (const auto& f : files) stats.bytesOutput += f.size();
     writeOutputFiles(files);

@@ -47,7 +47,8 @@ struct Settings {
     Wrap wrapT = Wrap::Repeat;
     bool inheritUvTransform = true;  // take texCoord/KHR_texture_transform from baseColorTexture
     double flatTolerance = -1.0;     // glTF units; < 0: half a step of the source map's bit depth
-    bool skipDegenerate = false;     // degenerate triangles: warning and no prism instead of an error
+    bool skipDegenerate = true;      // degenerate triangles: warning and no prism (false: an error)
+    bool strict = false;             // every warning is an error: nothing is written
     bool embedBuffers = false;       // .gltf output: data URIs instead of a .bin file
     bool dracoOutput = false;        // compress the base meshes with KHR_draco_mesh_compression
     bool allowExternalUris = false;  // let input URIs leave the input's folder
@@ -136,7 +137,12 @@ Weld weldDirections(const Geometry& geometry);
 
 // Triangle adjacency over welded positions: per triangle edge k (corner k -> k+1), the
 // neighbouring triangle and its edge packed as format::packNeighbor, or a format sentinel.
-std::vector<uint32_t> triangleAdjacency(const Geometry& geometry, const Weld& weld);
+// Triangles marked in `excluded` (one flag per triangle, or empty for none) take no part in edge
+// matching and get only boundary sentinels: a degenerate triangle has no prism and no surface, and
+// counting its edges made the real triangles beside it non-manifold (a UV sphere's collapsed pole
+// quads, issue 12).
+std::vector<uint32_t> triangleAdjacency(const Geometry& geometry, const Weld& weld,
+                                        const std::vector<uint8_t>& excluded = {});
 
 struct Shell {
     std::vector<uint32_t> prismTriangles;
@@ -177,7 +183,7 @@ struct ShellParams {
     UvTransform uvTransform;
     double valueScale = 1.0, valueOffset = 0.0;  // texel -> glTF units: format::heightOfTexel
     double flatTolerance = 0.0;
-    bool skipDegenerate = false;
+    bool skipDegenerate = true;  // false: a degenerate triangle fails the cook
     int threads = 1;
 };
 

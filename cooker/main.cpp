@@ -91,7 +91,11 @@ int main(int argc, char** argv)
     app.add_option("--flat-tolerance", settings.flatTolerance,
                    "glTF units within which a constant-height triangle counts as undisplaced and gets no prism "
                    "(default: half a step of the height map's bit depth)");
-    app.add_flag("--skip-degenerate", settings.skipDegenerate, "give degenerate triangles no prism (with a warning) instead of failing");
+    bool skipDegenerate = false;  // the default now; the flag stays for scripts that pass it
+    app.add_flag("--skip-degenerate", skipDegenerate, "(the default) degenerate triangles get no prism, with a warning");
+    app.add_flag("--strict", settings.strict,
+                 "every warning is an error (exit 3, nothing written): degenerate triangles, primitives passed through, "
+                 "images of no known format, bad prisms");
     app.add_flag("--embed", settings.embedBuffers, ".gltf output: embed the buffer as a data URI instead of writing a .bin");
     app.add_flag("--draco", settings.dracoOutput,
                  "compress the base meshes with KHR_draco_mesh_compression (lossless: no quantization, so the shell stays exact)");

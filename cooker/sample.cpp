@@ -64,7 +64,7 @@ Asset meshAsset(const samples::Mesh& mesh, const std::string& materialName, glm:
 void writeAsset(Asset asset, const std::string& path)
 {
     OutputBuilder out(asset, path);
-    writeOutputFiles(out.finish(false));
+    writeOutputFiles(out.finish());
 }
 
 namespace {

@@ -104,7 +104,7 @@ Weld weldDirections(const Geometry& g)
     return weld;
 }
 
-std::vector<uint32_t> triangleAdjacency(const Geometry& g, const Weld& weld)
+std::vector<uint32_t> triangleAdjacency(const Geometry& g, const Weld& weld, const std::vector<uint8_t>& excluded)
 {
     struct HalfEdge {
         uint64_t key;   // (min position id, max position id)
@@ -113,13 +113,15 @@ std::vector<uint32_t> triangleAdjacency(const Geometry& g, const Weld& weld)
     const size_t triangleCount = g.indices.size() / 3;
     std::vector<HalfEdge> edges;
     edges.reserve(triangleCount * 3);
-    for (uint32_t t = 0; t < triangleCount; ++t)
+    for (uint32_t t = 0; t < triangleCount; ++t) {
+        if (!excluded.empty() && excluded[t]) continue;
         for (uint32_t k = 0; k < 3; ++k) {
             uint32_t a = weld.vertexToPosition[g.indices[t * 3 + k]];
             uint32_t b = weld.vertexToPosition[g.indices[t * 3 + (k + 1) % 3]];
             if (a == b) continue;  // collapsed edge of a degenerate triangle: no neighbour
             edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), t * 3 + k});
         }
+    }
     std::sort(edges.begin(), edges.end(),
               [](const HalfEdge& x, const HalfEdge& y) { return x.key != y.key ? x.key < y.key : x.slot < y.slot; });
 
@@ -316,7 +318,8 @@ void clampToFoldFreeRange(const Geometry& g, const Weld& weld, const ShellParams
     shell.largestFoldCut = std::max(shell.largestFoldCut, (hi - lo) - std::abs(c1 - c0));
 }
 
-// One warning per kind of bad prism; degenerate triangles fail the cook unless --skip-degenerate.
+// One warning per kind of bad prism; degenerate triangles too (valid glTF: the validator only
+// reports them), or an error where params.skipDegenerate is off.
 void reportBadPrisms(const Shell& shell, const ShellParams& params, const std::string& where, std::vector<std::string>& warnings)
 {
     if (shell.foldedPrisms > 0) {
@@ -340,16 +343,17 @@ void reportBadPrisms(const Shell& shell, const ShellParams& params, const std::s
     if (shell.degenerateTriangles > 0) {
         std::string message = where + ": " + std::to_string(shell.degenerateTriangles) +
                               " degenerate triangles (repeated or coincident corners, or zero area)";
-        if (!params.skipDegenerate) fail(Status::Load, message + " (--skip-degenerate gives them no prism instead)");
+        if (!params.skipDegenerate) fail(Status::Load, message);
         warnings.push_back(message + " get no prism");
     }
 }
 
 // Neighbour links between prisms (a neighbour triangle without a prism is "flat") and each
 // prism's slab diagonals.
-void linkPrisms(const Geometry& g, const Weld& weld, const std::vector<uint32_t>& prismOfTriangle, Shell& shell)
+void linkPrisms(const Geometry& g, const Weld& weld, const std::vector<uint8_t>& degenerate,
+                const std::vector<uint32_t>& prismOfTriangle, Shell& shell)
 {
-    std::vector<uint32_t> adjacency = triangleAdjacency(g, weld);
+    std::vector<uint32_t> adjacency = triangleAdjacency(g, weld, degenerate);
     shell.neighbors.reserve(shell.prismTriangles.size() * 3);
     shell.diagonals.reserve(shell.prismTriangles.size());
     for (uint32_t t : shell.prismTriangles) {
@@ -375,6 +379,7 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
     Shell shell;
     const size_t triangleCount = g.indices.size() / 3;
     shell.triangleCount = uint32_t(triangleCount);
+    // cook.cpp passes a primitive without its UV set through; a caller that does not is wrong.
     if (g.uvs.empty()) fail(Status::Load, where + ": has a height map but no texture coordinates for it");
     // Neighbour links pack a triangle or prism index with a 2-bit edge into 32 bits.
     if (triangleCount > format::kMaxPrismCount) fail(Status::Unsupported, where + ": more than 2^30 - 1 triangles");
@@ -384,10 +389,11 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
         warnings.push_back(where + ": " + std::to_string(weld.zeroDirections) +
                            " positions have normals that cancel out; extruded along face normals or not at all");
 
-    std::vector<uint32_t> prismOfTriangle = selectPrisms(boundTriangles(g, weld, params, triangleCount), params, shell);
+    TriangleBounds triangles = boundTriangles(g, weld, params, triangleCount);
+    std::vector<uint32_t> prismOfTriangle = selectPrisms(triangles, params, shell);
     for (size_t p = 0; p < shell.prismTriangles.size(); ++p) clampToFoldFreeRange(g, weld, params, p, shell);
     reportBadPrisms(shell, params, where, warnings);
-    linkPrisms(g, weld, prismOfTriangle, shell);
+    linkPrisms(g, weld, triangles.degenerate, prismOfTriangle, shell);
     shell.extrusion = std::move(weld.directions);
     return shell;
 }

@@ -41,20 +41,6 @@ std::string base64(const uint8_t* data, size_t size)
     return out;
 }
 
-std::string percentDecode(const std::string& uri)
-{
-    std::string out;
-    for (size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '%' && i + 2 < uri.size() && isxdigit(uri[i + 1]) && isxdigit(uri[i + 2])) {
-            out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            out += uri[i];
-        }
-    }
-    return out;
-}
-
 std::string percentEncodePath(const std::string& path)
 {
     std::string out;
@@ -69,21 +55,11 @@ std::string percentEncodePath(const std::string& path)
     return out;
 }
 
-bool isDataUri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
-
 std::vector<uint8_t> readFile(const fs::path& path)
 {
     std::ifstream file(path, std::ios::binary);
     if (!file) fail(Status::Load, path.string() + ": cannot read image");
     return std::vector<uint8_t>(std::istreambuf_iterator<char>(file), {});
-}
-
-std::string mimeTypeOf(const std::vector<uint8_t>& bytes)
-{
-    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8) return "image/jpeg";
-    if (bytes.size() >= 12 && std::memcmp(bytes.data() + 8, "WEBP", 4) == 0) return "image/webp";
-    if (bytes.size() >= 8 && bytes[0] == 0xAB && bytes[1] == 'K') return "image/ktx2";
-    return "image/png";
 }
 
 void appendGlbChunk(std::vector<uint8_t>& out, uint32_t type, const uint8_t* data, size_t size, uint8_t pad)
@@ -98,14 +74,16 @@ void appendGlbChunk(std::vector<uint8_t>& out, uint32_t type, const uint8_t* dat
 
 }  // namespace
 
-OutputBuilder::OutputBuilder(Asset& asset, const std::string& outputPath) : asset_(asset), outputPath_(outputPath)
+OutputBuilder::OutputBuilder(Asset& asset, const std::string& outputPath, bool embed)
+    : asset_(asset), outputPath_(outputPath), embed_(embed)
 {
     glb_ = fs::path(outputPath).extension() == ".glb";
     // Merge every input buffer into one, keeping each at a 16-byte aligned offset so the
     // alignment of the accessors inside it is preserved.
     std::vector<size_t> base;
     for (const auto& buffer : asset_.buffers) {
-        bin_.resize(alignUp(bin_.size(), 16));
+        // An unused buffer was not read (gltf::loadAsset): it adds no bytes, not even padding.
+        if (!buffer.empty()) bin_.resize(alignUp(bin_.size(), 16));
         base.push_back(bin_.size());
         bin_.insert(bin_.end(), buffer.begin(), buffer.end());
     }
@@ -120,30 +98,75 @@ OutputBuilder::OutputBuilder(Asset& asset, const std::string& outputPath) : asse
     carryImages();
 }
 
+// Images are carried, never decoded. Into a GLB every image moves into the BIN chunk (a data URI
+// there draws the validator's DATA_URI_GLB warning), except an external one of no known format
+// and no declared mimeType, which keeps its URI: a bufferView image needs a true mimeType. Into a
+// .gltf, external images are re-pointed from the output's folder, or with --embed become data URIs.
 void OutputBuilder::carryImages()
 {
     Json& doc = asset_.doc;
     if (!doc.contains("images")) return;
-    fs::path inDir = asset_.baseDir.empty() ? fs::path(".") : fs::path(asset_.baseDir);
-    fs::path outDir = fs::path(outputPath_).parent_path();
-    if (outDir.empty()) outDir = ".";
-    for (Json& image : doc["images"]) {
+    const size_t count = doc["images"].size();
+    for (size_t i = 0; i < count; ++i) {
+        // By index, not by reference: adding a bufferView may insert "bufferViews" into the
+        // document and move the images array.
+        const Json& image = doc["images"][i];
         if (!image.contains("uri") || !image["uri"].is_string()) continue;
         std::string uri = image["uri"];
-        if (isDataUri(uri)) continue;
-        fs::path source = inDir / percentDecode(uri);
-        if (glb_) {
-            // A GLB is one file: external images move into the BIN chunk.
-            std::vector<uint8_t> bytes = readFile(source);
-            image.erase("uri");
-            image["mimeType"] = mimeTypeOf(bytes);
-            image["bufferView"] = addBufferView(bytes.data(), bytes.size(), 0);
+        if (gltf::isDataUri(uri)) {
+            if (glb_) embedDataUri(i, uri);
+        } else if (glb_ || embed_) {
+            embedExternal(i, uri);
         } else {
-            std::error_code ec;
-            fs::path relative = fs::relative(fs::absolute(source), fs::absolute(outDir), ec);
-            if (!ec && !relative.empty()) image["uri"] = percentEncodePath(relative.generic_string());
+            doc["images"][i]["uri"] = repointed(uri);
         }
     }
+}
+
+std::string OutputBuilder::repointed(const std::string& uri) const
+{
+    fs::path source = inputDir() / gltf::percentDecode(uri);
+    fs::path outDir = fs::path(outputPath_).parent_path();
+    if (outDir.empty()) outDir = ".";
+    std::error_code ec;
+    fs::path relative = fs::relative(fs::absolute(source), fs::absolute(outDir), ec);
+    return !ec && !relative.empty() ? percentEncodePath(relative.generic_string()) : uri;
+}
+
+fs::path OutputBuilder::inputDir() const { return asset_.baseDir.empty() ? fs::path(".") : fs::path(asset_.baseDir); }
+
+void OutputBuilder::embedDataUri(size_t i, const std::string& uri)
+{
+    gltf::DataUri data;
+    if (!gltf::decodeDataUri(uri, data)) fail(Status::Load, asset_.path + ": image " + std::to_string(i) + ": data URI is not base64 data");
+    int view = addBufferView(data.bytes.data(), data.bytes.size(), 0);
+    Json& image = asset_.doc["images"][i];
+    image.erase("uri");
+    image["mimeType"] = data.mimeType;
+    image["bufferView"] = view;
+}
+
+void OutputBuilder::embedExternal(size_t i, const std::string& uri)
+{
+    std::vector<uint8_t> bytes = readFile(inputDir() / gltf::percentDecode(uri));
+    std::string sniffed = gltf::imageMimeType(bytes.data(), bytes.size());
+    Json& image = asset_.doc["images"][i];
+    if (!glb_) {
+        // A data URI must hold the format it declares; one of no known format stays external.
+        if (sniffed.empty()) image["uri"] = repointed(uri);
+        else image["uri"] = "data:" + sniffed + ";base64," + base64(bytes.data(), bytes.size());
+        return;
+    }
+    std::string mime = image.contains("mimeType") && image["mimeType"].is_string() ? image["mimeType"].get<std::string>() : sniffed;
+    if (mime.empty()) {
+        image["uri"] = repointed(uri);
+        return;
+    }
+    int view = addBufferView(bytes.data(), bytes.size(), 0);
+    Json& moved = asset_.doc["images"][i];
+    moved.erase("uri");
+    moved["mimeType"] = mime;
+    moved["bufferView"] = view;
 }
 
 int OutputBuilder::addBufferView(const void* data, size_t size, int target)
@@ -235,14 +258,17 @@ void OutputBuilder::dropUnreferencedBufferViews()
     });
 }
 
-std::vector<OutputFile> OutputBuilder::finish(bool embedBuffers)
+std::vector<OutputFile> OutputBuilder::finish()
 {
     Json& doc = asset_.doc;
     Json buffer = Json::object();
     buffer["byteLength"] = bin_.size();
     std::vector<OutputFile> files;
+    // No bytes, no buffer: glTF requires byteLength >= 1 (an input without binary data, or whose
+    // only buffers were unused placeholders).
+    if (bin_.empty()) doc.erase("buffers");
+    else doc["buffers"] = Json::array({buffer});
     if (glb_) {
-        doc["buffers"] = Json::array({buffer});
         std::string json = doc.dump();
         std::vector<uint8_t> head(12);
         appendGlbChunk(head, 0x4E4F534A, reinterpret_cast<const uint8_t*>(json.data()), json.size(), ' ');
@@ -265,16 +291,14 @@ std::vector<OutputFile> OutputBuilder::finish(bool embedBuffers)
         return files;
     }
     if (!bin_.empty()) {
-        if (embedBuffers) {
-            buffer["uri"] = "data:application/octet-stream;base64," + base64(bin_.data(), bin_.size());
+        Json& out = doc["buffers"][0];
+        if (embed_) {
+            out["uri"] = "data:application/octet-stream;base64," + base64(bin_.data(), bin_.size());
         } else {
             fs::path binPath = fs::path(outputPath_).replace_extension(".bin");
-            buffer["uri"] = percentEncodePath(binPath.filename().string());
+            out["uri"] = percentEncodePath(binPath.filename().string());
             files.push_back({binPath.string(), std::move(bin_)});
         }
-        doc["buffers"] = Json::array({buffer});
-    } else {
-        doc.erase("buffers");
     }
     std::string json = doc.dump(2) + "\n";
     files.push_back({outputPath_, std::vector<uint8_t>(json.begin(), json.end())});
@@ -476,13 +500,13 @@ std::vector<OutputFile> assembleOutput(Asset& asset, std::vector<CookedHeightMap
                                        std::vector<CookedPrimitive>& cooked, const std::vector<DracoPrimitive>& draco,
                                        const Settings& settings, CookStats& stats)
 {
-    OutputBuilder out(asset, settings.output);
+    OutputBuilder out(asset, settings.output, settings.embedBuffers);
     out.reserve(streamBytesEstimate(maps, cooked, draco));
     applyDraco(out, draco);
     ExtensionWriter extension(out, maps, settings, stats);
     for (CookedPrimitive& c : cooked) extension.add(c);
     extension.finish();
-    return out.finish(settings.embedBuffers);
+    return out.finish();
 }
 
 }  // namespace ppom::cook

@@ -1,6 +1,8 @@
 // write.h - assembling the output glTF/GLB (see write.cpp).
 #pragma once
 
+#include <filesystem>
+
 #include "cook.h"
 
 namespace ppom::cook {
@@ -20,11 +22,13 @@ struct OutputFile {
     }
 };
 
-// Takes the loaded asset's JSON and buffers and turns them into the output: one merged buffer,
-// images carried into the GLB or re-pointed for the output folder, new streams appended.
+// Takes the loaded asset's JSON and buffers and turns them into the output: one merged buffer
+// (none when there are no bytes: glTF forbids a buffer of byteLength 0), images carried into the
+// GLB or re-pointed for the output folder (embedded as data URIs with `embed`), new streams appended.
 class OutputBuilder {
 public:
-    OutputBuilder(Asset& asset, const std::string& outputPath);
+    // `embed`: a .gltf output holds its buffer and its images as data URIs, with no other file.
+    OutputBuilder(Asset& asset, const std::string& outputPath, bool embed = false);
 
     // Reserves room for `bytes` more bytes of streams, so appending never reallocates (and
     // briefly doubles) a buffer of hundreds of megabytes.
@@ -43,14 +47,19 @@ public:
     Json& doc() { return asset_.doc; }
 
     // The files to write: the .glb, or the .gltf plus its .bin unless embedded.
-    std::vector<OutputFile> finish(bool embedBuffers);
+    std::vector<OutputFile> finish();
 
 private:
     void carryImages();
+    void embedDataUri(size_t image, const std::string& uri);
+    void embedExternal(size_t image, const std::string& uri);
+    std::string repointed(const std::string& uri) const;  // the URI as seen from the output's folder
+    std::filesystem::path inputDir() const;
 
     Asset& asset_;
     std::string outputPath_;
     bool glb_ = false;
+    bool embed_ = false;
     std::vector<uint8_t> bin_;
 };
 

@@ -1,5 +1,5 @@
 # Internal glTF reading shared by the cooker and the runtime (not installed, not public API).
-add_library(ppom_gltf STATIC asset.cpp accessors.cpp tinygltf_impl.cpp)
+add_library(ppom_gltf STATIC asset.cpp accessors.cpp uri.cpp tinygltf_impl.cpp)
 add_library(ppom::gltf ALIAS ppom_gltf)
 target_include_directories(ppom_gltf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(ppom_gltf PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE draco::draco $<BUILD_INTERFACE:ppom_warnings>)

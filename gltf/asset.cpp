@@ -73,24 +73,6 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
 
 bool writeNothing(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
-// Images pass through undecoded; only their signature is checked, so a text file named .png is
-// caught here and not by a viewer later.
-bool checkImageSignature(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                         const unsigned char* bytes, int size, void*)
-{
-    auto starts = [&](const char* magic, size_t n) { return size_t(size) >= n && std::memcmp(bytes, magic, n) == 0; };
-    bool png = starts("\x89PNG\r\n\x1a\n", 8);
-    bool jpeg = starts("\xFF\xD8\xFF", 3);
-    bool webp = size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "WEBP", 4) == 0;
-    bool ktx2 = starts("\xABKTX 20\xBB", 8);
-    if (!(png || jpeg || webp || ktx2)) {
-        if (err) *err += "image " + std::to_string(index) + " is not a PNG, JPEG, WebP or KTX2 file\n";
-        return false;
-    }
-    image->as_is = true;
-    return true;
-}
-
 uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset)
 {
     uint32_t value;
@@ -210,6 +192,127 @@ std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
     return bytes;
 }
 
+
+// Which buffers a bufferView uses. Only those are read: an unused buffer may be a URI-less
+// placeholder whose bytes are not in the file (the validator's valid_placeholder.glb, a
+// meshopt fallback buffer), which tinygltf would refuse in a .gltf or fill from a GLB's BIN chunk.
+std::vector<bool> usedBuffers(const Json& doc)
+{
+    auto buffers = doc.find("buffers");
+    std::vector<bool> used(buffers != doc.end() && buffers->is_array() ? buffers->size() : 0, false);
+    auto views = doc.find("bufferViews");
+    if (views == doc.end() || !views->is_array()) return used;
+    for (const Json& view : *views) {
+        if (!view.is_object()) continue;
+        auto buffer = view.find("buffer");
+        if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < used.size())
+            used[buffer->get<size_t>()] = true;
+    }
+    return used;
+}
+
+// The part of the document tinygltf loads: the asset, the used buffers (their original indices in
+// `loaded`) and the bufferViews re-pointed at them. Images are left out: they are checked here,
+// never decoded, and tinygltf reads a data URI of a media type it does not list as a file name.
+Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, const std::string& path,
+                  std::vector<size_t>& loaded)
+{
+    Json storage = Json::object();
+    if (auto asset = doc.find("asset"); asset != doc.end()) storage["asset"] = *asset;
+    std::vector<int64_t> remap(used.size(), -1);
+    Json buffers = Json::array();
+    for (size_t i = 0; i < used.size(); ++i) {
+        if (!used[i]) continue;
+        const Json& buffer = doc["buffers"][i];
+        // glTF 2.0 section 4.4.3.3: only the first buffer may refer to the BIN chunk; tinygltf
+        // would give any URI-less buffer the chunk's bytes.
+        bool noUri = buffer.is_object() && !buffer.contains("uri");
+        if (noUri && !glb)
+            fail(ErrorKind::Load, path + ": buffer " + std::to_string(i) + " is used but has no uri (a .gltf has no BIN chunk to hold it)");
+        if (noUri && i != 0)
+            fail(ErrorKind::Load, path + ": buffer " + std::to_string(i) + " is used but has no uri, and only buffer 0 can be the GLB's BIN chunk");
+        remap[i] = int64_t(buffers.size());
+        loaded.push_back(i);
+        buffers.push_back(buffer);
+    }
+    if (!buffers.empty()) storage["buffers"] = buffers;
+    if (auto views = doc.find("bufferViews"); views != doc.end()) {
+        Json copy = *views;
+        if (copy.is_array())
+            for (Json& view : copy) {
+                if (!view.is_object()) continue;
+                auto buffer = view.find("buffer");
+                if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < remap.size())
+                    *buffer = remap[buffer->get<size_t>()];
+            }
+        storage["bufferViews"] = copy;
+    }
+    return storage;
+}
+
+// An external image: must exist, stay inside the input's folder and fit the budget. Returns its
+// first bytes (enough for a signature); the writer reads the rest when it embeds the image.
+std::vector<uint8_t> externalImageHead(Asset& asset, const FileAccess& access, const std::string& uri,
+                                       const std::string& where)
+{
+    fs::path file = access.root / percentDecode(uri);
+    if (!access.allowOutside && !isInside(access.root, file))
+        fail(ErrorKind::Load, where + ": URI '" + uri + "' leaves the input's folder (allowed only with --allow-external-uris)");
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) fail(ErrorKind::Load, where + ": cannot read '" + uri + "'");
+    uint64_t size = fs::file_size(file, ec);
+    if (ec || size == 0) fail(ErrorKind::Load, where + ": '" + uri + "' is empty or unreadable");
+    if (size > access.budget) fail(ErrorKind::Load, where + ": '" + uri + "' is " + std::to_string(size) + " bytes, over the memory budget");
+    std::vector<uint8_t> head(size_t(std::min<uint64_t>(size, 16)));
+    std::ifstream in(file, std::ios::binary);
+    if (!in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size())))
+        fail(ErrorKind::Load, where + ": cannot read '" + uri + "'");
+    asset.dependencies.push_back(file.string());
+    return head;
+}
+
+// A data URI image must be base64 holding the format it declares: the validator calls anything
+// else an invalid URI (an error), so such an input is refused rather than passed on.
+void checkDataUriImage(const std::string& uri, const std::string& where)
+{
+    DataUri data;
+    if (!decodeDataUri(uri, data)) fail(ErrorKind::Load, where + ": data URI is not base64 data");
+    if (data.bytes.empty()) fail(ErrorKind::Load, where + ": data URI holds no bytes");
+    std::string format = imageMimeType(data.bytes.data(), data.bytes.size());
+    if (format.empty()) fail(ErrorKind::Load, where + " is not a PNG, JPEG, WebP or KTX2 file (data URI)");
+    if (format != data.mimeType) fail(ErrorKind::Load, where + ": data URI declares '" + data.mimeType + "' but holds " + format);
+}
+
+// Images are never decoded (only height maps are): each is checked to exist, and one of no known
+// format passes through with a warning, as the validator only warns about it.
+void checkImages(Asset& asset, const FileAccess& access)
+{
+    auto images = asset.doc.find("images");
+    if (images == asset.doc.end() || !images->is_array()) return;
+    for (size_t i = 0; i < images->size(); ++i) {
+        const Json& image = (*images)[i];
+        std::string where = asset.path + ": image " + std::to_string(i);
+        if (!image.is_object()) fail(ErrorKind::Load, where + " is not an object");
+        std::vector<uint8_t> head;
+        if (auto uri = image.find("uri"); uri != image.end()) {
+            if (!uri->is_string()) fail(ErrorKind::Load, where + ": uri is not a string");
+            if (isDataUri(*uri)) {
+                checkDataUriImage(*uri, where);
+                continue;
+            }
+            head = externalImageHead(asset, access, *uri, where);
+        } else if (image.contains("bufferView")) {
+            BufferViewBytes bytes = bufferViewBytes(asset, image["bufferView"].get<int64_t>());
+            if (bytes.length == 0) fail(ErrorKind::Load, where + ": its bufferView is empty");
+            head.assign(bytes.data, bytes.data + std::min<size_t>(bytes.length, 16));
+        } else {
+            continue;  // neither: a schema error the writer leaves as it is
+        }
+        if (imageMimeType(head.data(), head.size()).empty())
+            asset.warnings.push_back(where + ": not a PNG, JPEG, WebP or KTX2 image; passed through as it is");
+    }
+}
+
 }  // namespace
 
 Asset loadAsset(const std::string& path, const LoadOptions& options)
@@ -237,17 +340,14 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     }
     if (!asset.doc.is_object()) fail(ErrorKind::Load, path + ": the JSON is not an object");
 
-    // tinygltf loads the buffers (GLB chunk, data URIs, external files) and checks that images
-    // exist. It sees only the parts that concern it: meshes and accessors are read by
-    // geometry.cpp with its own bounds checks, Draco included, which tinygltf 2.7 decodes
-    // without checking its indices.
-    Json storage = Json::object();
-    for (const char* key : {"asset", "buffers", "bufferViews", "images"})
-        if (asset.doc.contains(key)) storage[key] = asset.doc[key];
-    checkImageViews(storage, path);
-    std::string storageJson = storage.dump();
+    // tinygltf loads the used buffers (GLB chunk, data URIs, external files). It sees only that
+    // part: meshes and accessors are read by accessors.cpp with its own bounds checks, Draco
+    // included, which tinygltf 2.7 decodes without checking its indices; images by checkImages().
+    checkImageViews(asset.doc, path);
+    std::vector<bool> used = usedBuffers(asset.doc);
+    std::vector<size_t> loaded;
+    std::string storageJson = tinygltfPart(asset.doc, used, asset.glb, path, loaded).dump();
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(checkImageSignature, nullptr);
     loader.SetFsCallbacks({fileExists, keepPath, readWholeFile, writeNothing, &access});
     tinygltf::Model model;
     std::string err, warn;
@@ -263,17 +363,15 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
         while (!err.empty() && err.back() == '\n') err.pop_back();
         fail(ErrorKind::Load, path + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
     }
-    // tinygltf treats an external image it cannot read (missing, or refused by readWholeFile:
-    // outside the folder, over the budget) as a warning and loads on; the writer would then copy
-    // that file into the output. Every external image must have been read and checked.
-    for (size_t i = 0; i < model.images.size(); ++i)
-        if (!model.images[i].as_is)
-            fail(ErrorKind::Load, path + ": image " + std::to_string(i) + ": " +
-                                      (access.refusal.empty() ? "cannot read '" + model.images[i].uri + "'" : access.refusal));
-    for (auto& buffer : model.buffers) asset.buffers.push_back(std::move(buffer.data));
+    asset.buffers.resize(used.size());
+    for (size_t k = 0; k < loaded.size() && k < model.buffers.size(); ++k)
+        asset.buffers[loaded[k]] = std::move(model.buffers[k].data);
+    checkImages(asset, access);
     if (asset.doc.contains("extensionsRequired"))
         for (const auto& ext : asset.doc["extensionsRequired"]) {
-            if (ext != "KHR_draco_mesh_compression" && ext != "KHR_mesh_quantization" && ext != "KHR_texture_transform")
+            // Texture formats need no reading: images pass through undecoded.
+            if (ext != "KHR_draco_mesh_compression" && ext != "KHR_mesh_quantization" && ext != "KHR_texture_transform" &&
+                ext != "EXT_texture_webp" && ext != "KHR_texture_basisu")
                 fail(ErrorKind::Unsupported, path + ": requires extension " + ext.dump() + ", which the cooker cannot read");
         }
     return asset;

@@ -34,12 +34,30 @@ struct Asset {
     bool glb = false;
     uint64_t memoryBudget = 0;
     Json doc;              // the JSON, key order kept
-    std::vector<std::vector<uint8_t>> buffers;  // decoded bytes of every buffer
+    std::vector<std::vector<uint8_t>> buffers;  // decoded bytes of every buffer; empty for one no bufferView uses
     std::vector<std::string> dependencies;      // files read (depfiles)
+    std::vector<std::string> warnings;          // valid but doubtful content (naming the file), e.g. an
+                                                // image of no known format
 };
 
-// Throws Error on anything malformed.
+// Throws Error on anything malformed. Buffers no bufferView uses are not read (they may be
+// URI-less placeholders whose data is not in the file). Images are never decoded: external ones
+// must exist and stay inside the input's folder, data URIs must be base64 holding the format they
+// declare, and an image of no known format is a warning (the validator's IMAGE_UNRECOGNIZED_FORMAT).
 Asset loadAsset(const std::string& path, const LoadOptions& options);
+
+// ---- URIs and images (uri.cpp) --------------------------------------------------------------------
+
+std::string percentDecode(const std::string& uri);
+bool isDataUri(const std::string& uri);
+struct DataUri {
+    std::string mimeType;  // as declared, e.g. "image/webp"
+    std::vector<uint8_t> bytes;
+};
+// A base64 data URI decoded; false when it is not one or its base64 is broken.
+bool decodeDataUri(const std::string& uri, DataUri& out);
+// "image/png", "image/jpeg", "image/webp" or "image/ktx2" by signature; "" for anything else.
+std::string imageMimeType(const uint8_t* bytes, size_t size);
 
 // One triangle primitive's geometry, decoded to float (quantized and Draco meshes included).
 struct Geometry {

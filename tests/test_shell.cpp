@@ -183,21 +183,22 @@ TEST(Flat, AConstantNonZeroHeightIsStillAPrism)
     EXPECT_EQ(shell.prismTriangles.size(), 8u);
 }
 
-TEST(Degenerate, RejectedUnlessSkipped)
+TEST(Degenerate, SkippedWithAWarningUnlessRefused)
 {
     cook::Geometry g = geometryOf(samples::plane(2, 1.0f));
     g.indices.insert(g.indices.end(), {0, 0, 1});
     cook::MipLevel level = test::randomLevel(8, 8, 1);
-    EXPECT_THROW(shellOf(g, level), cook::CookError);
     cook::ShellParams params;
     params.level0 = &level;
     params.valueScale = 1.0;
-    params.skipDegenerate = true;
     std::vector<std::string> warnings;
     cook::Shell shell = cook::buildShell(g, params, "test", warnings);
     EXPECT_EQ(shell.degenerateTriangles, 1u);
     EXPECT_EQ(shell.prismTriangles.size(), 8u);
-    EXPECT_FALSE(warnings.empty());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("1 degenerate triangles"), std::string::npos) << warnings[0];
+    params.skipDegenerate = false;
+    EXPECT_THROW(cook::buildShell(g, params, "test", warnings), cook::CookError);
 }
 
 // ---- slab diagonals ---------------------------------------------------------------------------

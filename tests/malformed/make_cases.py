@@ -233,8 +233,9 @@ doc, b = fresh(); u32(b, index_offset(doc, 7), 312)
 add(I, "index-equals-vertex-count", {"in.glb": ppom_glb.pack(doc, b)}, LOAD, "in.glb: .*index 312 .*out of range \\(312 vertices\\)")
 doc, b = fresh(); u32(b, index_offset(doc, 1499), 0xFFFFFFFF)
 add(I, "index-max-uint", {"in.glb": ppom_glb.pack(doc, b)}, LOAD, "in.glb: .*index 4294967295 .*out of range")
-glb_case(I, "index-count-not-multiple-of-3", lambda d, b: d["accessors"][3].update(count=1499), LOAD,
-         "in.glb: .*multiple of 3")
+# Valid glTF (the validator warns, a GPU drops the last index): passed through with a warning since
+# issue 12, a control case now.
+glb_case(I, "index-count-not-multiple-of-3", lambda d, b: d["accessors"][3].update(count=1499), 0, "^$")
 glb_case(I, "indices-accessor-out-of-range", lambda d, b: d["meshes"][0]["primitives"][0].update(indices=12), LOAD,
          "in.glb: .*accessors index 12")
 glb_case(I, "indices-as-vec3", lambda d, b: d["accessors"][3].update(type="VEC3", count=500), LOAD,
@@ -437,7 +438,10 @@ def image_size(byte_length):
         d["images"] = [{"bufferView": len(d["bufferViews"]) - 1, "mimeType": "image/png"}]
     return edit
 glb_case(M, "gltf-image-zero-bytes", image_size(0), LOAD, "in.glb: .*image")
-glb_case(M, "gltf-image-not-png", image_size(64), LOAD, "in.glb: .*image 0 is not a PNG")
+# Valid glTF (the validator warns IMAGE_UNRECOGNIZED_FORMAT): images are never decoded, so since
+# issue 12 it passes through with a warning, a control case now. A data URI of the same bytes is an
+# invalid URI to the validator and stays refused (datauri/image-text-not-png).
+glb_case(M, "gltf-image-not-png", image_size(64), 0, "^$")
 
 # ---- height maps that are not images ---------------------------------------------------------------
 N = "notimage"
