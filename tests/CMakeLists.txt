@@ -7,7 +7,11 @@ gtest_discover_tests(ppom_cooker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS co
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
 add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_outputs.sh $<TARGET_FILE:ppom-cook> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli gltf_validator PROPERTIES LABELS cooker)
+# Issue 12's classes of valid glTF the cooker once refused or cooked into invalid files, built by
+# tests/cli/asset_cases.py, cooked three ways and validated against their inputs.
+add_test(NAME asset_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/asset_cases_test.py $<TARGET_FILE:ppom-cook>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli gltf_validator asset_cases PROPERTIES LABELS cooker)
 # --version of every tool: the project version and the format version.
 set(_ppom_tools ppom-cook ppom-render ppom-reference ppom-compare ppom-bake ppom-validate)
 if(TARGET ppom-viewer)
