@@ -1,8 +1,11 @@
 // End-to-end cooking through the library: the built-in sample, round trip of unrelated content,
 // determinism across thread counts, every GLB prefix rejected, malformed inputs, input features
-// (Draco, KHR_mesh_quantization, KHR_texture_transform, per-material maps, missing normals).
+// (Draco, KHR_mesh_quantization, KHR_texture_transform, per-material maps, missing normals), and
+// issue 12's valid inputs: degenerate triangles, primitives passed through, --strict, images never
+// decoded, unused buffers, no empty buffer written.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 
 #include <OpenImageIO/imageio.h>
@@ -11,6 +14,7 @@
 
 #include <ppom/format.h>
 
+#include "report.h"
 #include "sample.h"
 #include "test_util.h"
 
@@ -540,6 +544,164 @@ TEST(Malformed, DeclaredSizesOverTheMemoryBudgetAreRefused)
     cook::Settings s = sampleInput(dir, samples::plane(8, 1.0f));
     s.memoryBudget = 4096;  // bytes: smaller than the input file
     expectFailsCleanly(s, cook::Status::Load, "memory budget");
+}
+
+}  // namespace
+
+// ---- issue 12: valid glTF the cooker refused, and outputs that were invalid ----------------------
+namespace {
+
+bool anyMentions(const std::vector<std::string>& lines, const std::string& text)
+{
+    for (const auto& line : lines)
+        if (line.find(text) != std::string::npos) return true;
+    return false;
+}
+
+// Writes `doc` as the input .gltf of `s` (beside the in.bin sampleInput wrote).
+void rewriteInput(const cook::Settings& s, const Json& doc) { std::ofstream(s.input) << doc.dump(); }
+
+TEST(Inputs, DegenerateTrianglesGetNoPrismWithAWarning)
+{
+    test::TempDir dir;
+    samples::Mesh m = samples::plane(2, 1.0f);
+    m.indices.insert(m.indices.end(), {1, 1, 2});
+    cook::Settings s = sampleInput(dir, m);
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.degenerateTriangles, 1u);
+    EXPECT_EQ(r.stats.prisms, 8u);
+    EXPECT_TRUE(anyMentions(r.warnings, "1 degenerate triangles")) << ::testing::PrintToString(r.warnings);
+    EXPECT_TRUE(anyMentions(r.warnings, "in.glb: mesh 0 primitive 0"));
+}
+
+TEST(Inputs, PrimitivesWithoutTheirUvSetOrPositionPassThroughWithAWarning)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(4, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    Json noUv = doc["meshes"][0]["primitives"][0], noPosition = noUv;
+    noUv["attributes"].erase("TEXCOORD_0");
+    noPosition["attributes"].erase("POSITION");
+    doc["meshes"][0]["primitives"].push_back(noUv);
+    doc["meshes"][0]["primitives"].push_back(noPosition);
+    rewriteInput(s, doc);
+    cook::CookResult r = cookOk(s);
+    EXPECT_EQ(r.stats.primitivesCooked, 1u);
+    EXPECT_EQ(r.stats.primitivesPassedThrough, 2u);
+    EXPECT_TRUE(anyMentions(r.warnings, "primitive 1: has no TEXCOORD_0")) << ::testing::PrintToString(r.warnings);
+    EXPECT_TRUE(anyMentions(r.warnings, "primitive 2: has no POSITION"));
+    cook::Asset out = cook::loadAsset(s.output, s);
+    EXPECT_EQ(out.doc["meshes"][0]["primitives"][1], noUv);
+    EXPECT_EQ(out.doc["meshes"][0]["primitives"][2], noPosition);
+}
+
+TEST(Strict, EveryWarningIsAnErrorAndNothingIsWritten)
+{
+    test::TempDir dir;
+    samples::Mesh m = samples::plane(2, 1.0f);
+    m.indices.insert(m.indices.end(), {1, 1, 2});
+    cook::Settings s = sampleInput(dir, m);
+    s.strict = true;
+    expectFailsCleanly(s, cook::Status::Unsupported, "--strict: 1 warning count as errors");
+    s.reportPath = dir.file("report.json");  // written for a failed cook by cookAndReport (the CLI's path)
+    EXPECT_EQ(cook::cookAndReport(s).status, cook::Status::Unsupported);
+    EXPECT_FALSE(fs::exists(s.output));
+    Json report = Json::parse(std::ifstream(dir.file("report.json")));
+    EXPECT_EQ(report["status"], int(cook::Status::Unsupported));
+    EXPECT_EQ(report["warnings"].size(), 1u);
+    // Without a warning --strict changes nothing.
+    cook::Settings clean = sampleInput(dir, samples::plane(2, 1.0f));
+    clean.strict = true;
+    EXPECT_TRUE(cookOk(clean).warnings.empty());
+}
+
+// Regression: an input without binary data was written with "buffers": [{"byteLength": 0}].
+TEST(Regression, NoBufferWithoutBinaryData)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f));
+    std::ofstream(dir.file("empty.gltf")) << R"({"asset": {"version": "2.0"}, "nodes": [{"name": "n"}], "scenes": [{"nodes": [0]}]})";
+    s.input = dir.file("empty.gltf");
+    for (const char* name : {"empty.glb", "empty-out.gltf"}) {
+        s.output = dir.file(name);
+        cook::CookResult r = cookOk(s);
+        EXPECT_TRUE(anyMentions(r.warnings, "no primitive got a prism shell"));
+        cook::Asset a = cook::loadAsset(s.output, s);
+        EXPECT_FALSE(a.doc.contains("buffers")) << name;
+        EXPECT_FALSE(a.doc.contains("bufferViews")) << name;
+    }
+    // A GLB of JSON only: header and one chunk, no BIN chunk.
+    std::vector<uint8_t> glb = readBytes(dir.file("empty.glb"));
+    uint32_t jsonLength;
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    EXPECT_EQ(glb.size(), 20u + jsonLength);
+}
+
+// Regression: external images into a GLB whose input had no bufferViews: adding the first one
+// moved the images array, and the image's bufferView index was written into a bufferView object.
+TEST(Regression, ExternalImagesIntoAGlbWithoutBufferViewsInTheInput)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f));
+    std::vector<uint8_t> png = readBytes(dir.file("height.png"));
+    std::ofstream(dir.file("images.gltf")) << R"({"asset": {"version": "2.0"}, "images": [{"uri": "height.png"},
+        {"uri": "height.png"}], "textures": [{"source": 0}, {"source": 1}], "materials": [{}]})";
+    s.input = dir.file("images.gltf");
+    s.output = dir.file("images.glb");
+    cookOk(s);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    ASSERT_EQ(a.doc["images"].size(), 2u);
+    ASSERT_EQ(a.doc["bufferViews"].size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        const Json& image = a.doc["images"][i];
+        EXPECT_FALSE(image.contains("uri"));
+        EXPECT_EQ(image["mimeType"], "image/png");
+        ASSERT_TRUE(image.contains("bufferView"));
+        EXPECT_FALSE(a.doc["bufferViews"][i].contains("bufferView"));
+        gltf::BufferViewBytes bytes = gltf::bufferViewBytes(a, image["bufferView"].get<int64_t>());
+        EXPECT_EQ(std::vector<uint8_t>(bytes.data, bytes.data + bytes.length), png);
+    }
+}
+
+TEST(Inputs, ImagesAreNeverDecoded)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f), ".gltf");
+    test::writeBytes(dir.file("mystery.img"), std::vector<uint8_t>(64, 7));
+    Json doc = Json::parse(std::ifstream(s.input));
+    // The smallest lossless WebP: tinygltf reads data URIs of media types it does not list as files.
+    doc["images"] = {{{"uri", "data:image/webp;base64,UklGRhoAAABXRUJQVlA4TA0AAAAvAAAAEAcQERGIiP4HAA=="}},
+                     {{"uri", "mystery.img"}}};
+    rewriteInput(s, doc);
+    s.output = dir.file("out.gltf");
+    cook::CookResult r = cookOk(s);
+    EXPECT_TRUE(anyMentions(r.warnings, "image 1: not a PNG, JPEG, WebP or KTX2 image")) << ::testing::PrintToString(r.warnings);
+    cook::Asset a = cook::loadAsset(s.output, s);
+    EXPECT_EQ(a.doc["images"][0], doc["images"][0]);
+    EXPECT_EQ(a.doc["images"][1]["uri"], "mystery.img");
+    // Into a GLB the WebP becomes a bufferView; the unknown file keeps its URI (it has no true mimeType).
+    s.output = dir.file("out.glb");
+    cookOk(s);
+    cook::Asset g = cook::loadAsset(s.output, s);
+    EXPECT_EQ(g.doc["images"][0]["mimeType"], "image/webp");
+    EXPECT_TRUE(g.doc["images"][0].contains("bufferView"));
+    EXPECT_EQ(g.doc["images"][1]["uri"], "mystery.img");
+}
+
+TEST(Inputs, UnusedBuffersWithoutUriAreNotRead)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    doc["buffers"].push_back({{"byteLength", 16}});
+    rewriteInput(s, doc);
+    cookOk(s);
+    EXPECT_EQ(cook::loadAsset(s.output, s).doc["buffers"].size(), 1u);
+    // Used, it has no data to give: refused by name.
+    doc["bufferViews"][0]["buffer"] = 1;
+    rewriteInput(s, doc);
+    s.output = dir.file("refused.glb");
+    expectFailsCleanly(s, cook::Status::Load, "in.gltf: buffer 1 is used but has no uri");
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The prism shell: welded directions, symmetric neighbour links, closed shells on a cube with
 // hard normals and a sphere with a UV seam (also checked with OpenMesh), flat triangles, the
 // slab diagonal's outside property with both sides of every edge agreeing, and bad prisms (folds
-// clamped, inversions, slivers and cancelling normals reported).
+// clamped, inversions, slivers and cancelling normals reported), degenerate triangles left out of
+// edge matching (a UV sphere's collapsed pole quads, issue 12).
 #include <gtest/gtest.h>
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -199,6 +200,64 @@ TEST(Degenerate, SkippedWithAWarningUnlessRefused)
     EXPECT_NE(warnings[0].find("1 degenerate triangles"), std::string::npos) << warnings[0];
     params.skipDegenerate = false;
     EXPECT_THROW(cook::buildShell(g, params, "test", warnings), cook::CookError);
+}
+
+// A closed UV sphere of quads only (issue 12 part 3): in the two pole rows one corner pair of each
+// quad is the pole, so every such quad is one real triangle and one collapsed to a segment.
+// samples::uvSphere's grid (poles exact, seam column = column 0), its pole rows re-triangulated.
+samples::Mesh poleFanSphere(int slices, int stacks)
+{
+    samples::Mesh m = samples::uvSphere(slices, stacks, 1.0f);
+    m.indices.clear();
+    const uint32_t row = uint32_t(slices + 1);
+    for (int j = 0; j < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            uint32_t a = uint32_t(j) * row + uint32_t(i), b = a + row, c = b + 1, d = a + 1;
+            m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+        }
+    return m;
+}
+
+// Regression (issue 12 part 3): the collapsed triangles' edges were matched too, so every real
+// edge at a pole had four users and was non-manifold, and the pole prisms lost their links.
+TEST(Degenerate, PoleFansTakeNoPartInEdgeMatching)
+{
+    const int slices = 40, stacks = 25;  // 2,000 triangles, 80 of them collapsed
+    cook::Geometry g = geometryOf(poleFanSphere(slices, stacks));
+    cook::MipLevel level = test::randomLevel(32, 32, 11);
+    cook::Shell shell = shellOf(g, level);
+    EXPECT_EQ(shell.triangleCount, 2000u);
+    EXPECT_EQ(shell.degenerateTriangles, 80u);
+    ASSERT_EQ(shell.prismTriangles.size(), 1920u);
+    EXPECT_EQ(shell.boundaryEdges, 0u);
+    EXPECT_EQ(shell.nonManifoldEdges, 0u);
+    for (size_t p = 0; p < shell.prismTriangles.size(); ++p)
+        for (uint32_t k = 0; k < 3; ++k) {
+            uint32_t link = shell.neighbors[p * 3 + k];
+            ASSERT_TRUE(fmt::isNeighborLink(link)) << "prism " << p << " edge " << k << ": " << link;
+            uint32_t back = shell.neighbors[fmt::neighborPrism(link) * 3 + fmt::neighborEdge(link)];
+            ASSERT_EQ(back, fmt::packNeighbor(uint32_t(p), k)) << "prism " << p << " edge " << k;
+        }
+    // Without the exclusion the same mesh has the 160 non-manifold pole edges the fix removed.
+    cook::Weld weld = cook::weldDirections(g);
+    size_t nonManifold = 0;
+    for (uint32_t link : cook::triangleAdjacency(g, weld)) nonManifold += link == fmt::kNeighborNonManifold;
+    EXPECT_GT(nonManifold, 0u);
+}
+
+// A zero-area triangle with distinct corners along a boundary, and one with a repeated corner over
+// an inner edge: neither makes the real edges beside it non-manifold or links them to "flat".
+TEST(Degenerate, SliversAndRepeatedCornersLeaveTheirNeighboursAlone)
+{
+    cook::Geometry g = geometryOf(samples::plane(4, 1.0f));
+    cook::Shell plain = shellOf(g, test::randomLevel(16, 16, 3));
+    g.indices.insert(g.indices.end(), {0, 2, 1});  // the plane's first three vertices lie on its edge
+    g.indices.insert(g.indices.end(), {6, 6, 7});
+    cook::Shell shell = shellOf(g, test::randomLevel(16, 16, 3));
+    EXPECT_EQ(shell.degenerateTriangles, 2u);
+    EXPECT_EQ(shell.nonManifoldEdges, 0u);
+    EXPECT_EQ(shell.boundaryEdges, plain.boundaryEdges);
+    EXPECT_EQ(shell.neighbors, plain.neighbors);
 }
 
 // ---- slab diagonals ---------------------------------------------------------------------------
