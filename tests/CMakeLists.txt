@@ -55,6 +55,9 @@ if(TARGET ppom-render AND TARGET ppom-reference AND TARGET ppom-compare)
   set_tests_properties(camera_inside_cli PROPERTIES LABELS accuracy)
   add_test(NAME hard_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hard_cases_test.sh $<TARGET_FILE_DIR:ppom-render>)
   set_tests_properties(hard_cases_cli PROPERTIES LABELS accuracy)
+  # Issue 12 part 3: a UV sphere with collapsed pole quads renders without holes at the poles.
+  add_test(NAME pole_render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pole_render_test.sh $<TARGET_FILE_DIR:ppom-render>)
+  set_tests_properties(pole_render_cli PROPERTIES LABELS accuracy)
 endif()
 
 add_executable(ppom_runtime_tests test_runtime.cpp)
