@@ -36,7 +36,7 @@ check "depfile written" grep -q "bricks.png" "$work/a.d"
 # --help documents every flag the parser knows.
 check "help" run 0 --help
 for flag in --input --output --height --height-scale --height-offset --height-channel --wrap --wrap-s --wrap-t \
-            --no-uv-inherit --flat-tolerance --skip-degenerate --embed --draco --allow-external-uris --memory-budget \
+            --no-uv-inherit --flat-tolerance --skip-degenerate --strict --embed --draco --allow-external-uris --memory-budget \
             --threads --verbose --report --depfile; do
   check "help mentions $flag" grep -q -- "$flag" "$work/out"
 done
