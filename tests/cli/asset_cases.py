@@ -310,6 +310,15 @@ def case_glb_placeholder_buffer(folder):
             "checks": ["one_buffer"]}
 
 
+def case_glb_placeholders_only(folder):
+    """A GLB whose BIN chunk and second, URI-less buffer nothing uses (like the validator's own
+    valid_placeholder.glb): neither is read, and the output has no buffer at all."""
+    doc = {"asset": {"version": "2.0"}, "nodes": [{"name": "n"}], "scenes": [{"nodes": [0]}],
+           "buffers": [{"byteLength": 4}, {"byteLength": 8}]}
+    ppom_glb.write(os.path.join(folder, "placeholders_only.glb"), doc, b"\1\2\3\4")
+    return {"input": "placeholders_only.glb", "warnings": ["no primitive got a prism shell"], "checks": ["no_buffers"]}
+
+
 def case_strict(folder):
     """--strict: the degenerate plane's warning is an error; nothing is written."""
     spec = case_degenerate(folder)
@@ -338,6 +347,7 @@ CASES = {
     "unused_buffer": case_unused_uriless_buffer,
     "data_uri_buffer": case_glb_data_uri_buffer,
     "placeholder": case_glb_placeholder_buffer,
+    "placeholders_only": case_glb_placeholders_only,
     "strict": case_strict,
     "uriless_used": case_used_uriless_buffer,
 }
