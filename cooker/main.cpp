@@ -96,7 +96,8 @@ int main(int argc, char** argv)
     app.add_flag("--strict", settings.strict,
                  "every warning is an error (exit 3, nothing written): degenerate triangles, primitives passed through, "
                  "images of no known format, bad prisms");
-    app.add_flag("--embed", settings.embedBuffers, ".gltf output: embed the buffer as a data URI instead of writing a .bin");
+    app.add_flag("--embed", settings.embedBuffers,
+                 ".gltf output: embed the buffer and the images (of known formats) as data URIs instead of writing a .bin");
     app.add_flag("--draco", settings.dracoOutput,
                  "compress the base meshes with KHR_draco_mesh_compression (lossless: no quantization, so the shell stays exact)");
     app.add_flag("--allow-external-uris", settings.allowExternalUris, "allow input URIs that point outside the input's folder");

@@ -192,7 +192,6 @@ std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
     return bytes;
 }
 
-
 // Which buffers a bufferView uses. Only those are read: an unused buffer may be a URI-less
 // placeholder whose bytes are not in the file (the validator's valid_placeholder.glb, a
 // meshopt fallback buffer), which tinygltf would refuse in a .gltf or fill from a GLB's BIN chunk.
@@ -236,6 +235,8 @@ Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, cons
         buffers.push_back(buffer);
     }
     if (!buffers.empty()) storage["buffers"] = buffers;
+    // Not an array: tinygltf's error names it.
+    if (auto all = doc.find("buffers"); all != doc.end() && !all->is_array()) storage["buffers"] = *all;
     if (auto views = doc.find("bufferViews"); views != doc.end()) {
         Json copy = *views;
         if (copy.is_array())
