@@ -67,6 +67,12 @@ bool eligible(const Asset& asset, const Json& primitive, const std::map<int64_t,
         if (accessor.contains("sparse")) return why = "has sparse accessors", false;
         if (uses.at(accessors[i]) != 1) return why = "shares accessors with other users", false;
     }
+    // Draco decodes no mesh without faces ("Failed to decode geometry data"): found by fuzz_cook,
+    // a primitive whose indices accessor lost its count cooked to a file the runtime refused.
+    const Json& position = member(member(primitive, "attributes"), "POSITION");
+    if (!position.is_number_integer()) return why = "has no POSITION", false;
+    const Json& corners = member(asset.doc["accessors"][size_t(primitive.contains("indices") ? accessors.back() : position.get<int64_t>())], "count");
+    if (!corners.is_number_integer() || corners.get<int64_t>() < 3) return why = "has no triangles", false;
     return true;
 }
 

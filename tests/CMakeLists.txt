@@ -95,7 +95,8 @@ target_link_libraries(ppom_fuzz_seeds PRIVATE ppom::cooker ppom::sample_scenes G
 set(fuzz_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz-seeds)
 add_test(NAME fuzz_seeds COMMAND ${PROJECT_SOURCE_DIR}/fuzz/make-corpus.sh $<TARGET_FILE:ppom-cook>
   $<TARGET_FILE:ppom_fuzz_seeds> ${fuzz_seeds})
-set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS malformed)
+# A generator, not a check: run without leak checks under ASan, like ppom-cook in the corpus.
+set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS malformed ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 set(replay_libraries_gltf ppom::gltf)
 set(replay_libraries_heightmap ppom::cooker OpenImageIO::OpenImageIO)
 set(replay_libraries_cook ppom::cooker ppom::runtime)
