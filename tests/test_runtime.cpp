@@ -273,4 +273,62 @@ TEST(Runtime, FilesOverTheMemoryBudgetAreRefusedBeforeDecoding)
     EXPECT_NE(r.error.find("over the memory budget of 4096 MiB"), std::string::npos) << r.error;
 }
 
+// The glTF metallic-roughness material as the file gives it (defaults where it is silent), each
+// texture with its own UV set and KHR_texture_transform; a texture index out of range is refused.
+TEST(Runtime, ReadsTheMetallicRoughnessMaterial)
+{
+    CookedSphere s;
+    LoadResult plain = loadCookedScene(s.gltf);
+    ASSERT_TRUE(plain.ok) << plain.error;
+    const Material& d = plain.scene.materials[0];
+    EXPECT_EQ(d.baseColorTexture.texture, -1);
+    EXPECT_EQ(d.alphaMode, AlphaMode::Opaque);
+    EXPECT_FLOAT_EQ(d.alphaCutoff, 0.5f);
+    EXPECT_FALSE(d.doubleSided);
+
+    s.doc["samplers"] = Json::array({Json::object()});
+    s.doc["images"] = Json::array({{{"uri", "sample/bricks.png"}}});
+    s.doc["textures"] = Json::array({{{"source", 0}}, {{"source", 0}, {"sampler", 0}}});
+    Json& m = s.doc["materials"][0];
+    m["pbrMetallicRoughness"]["baseColorTexture"] = {
+        {"index", 1}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.25}}, {"rotation", 0.5}, {"scale", {2.0, 3.0}}, {"texCoord", 1}}}}}};
+    m["pbrMetallicRoughness"]["metallicFactor"] = 0.25;
+    m["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0}, {"texCoord", 1}};
+    m["normalTexture"] = {{"index", 0}, {"scale", 0.5}};
+    m["occlusionTexture"] = {{"index", 1}, {"strength", 0.75}};
+    m["emissiveTexture"] = {{"index", 0}};
+    m["emissiveFactor"] = {1.0, 0.5, 0.25};
+    m["alphaMode"] = "MASK";
+    m["alphaCutoff"] = 0.3;
+    m["doubleSided"] = true;
+    s.saveJson();
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    const Material& t = r.scene.materials[0];
+    EXPECT_EQ(t.baseColorTexture.texture, 1);
+    EXPECT_EQ(t.baseColorTexture.texCoord, 1);  // KHR_texture_transform's texCoord overrides
+    EXPECT_FLOAT_EQ(t.baseColorTexture.transform.offset[1], 0.25f);
+    EXPECT_FLOAT_EQ(t.baseColorTexture.transform.rotation, 0.5f);
+    EXPECT_FLOAT_EQ(t.baseColorTexture.transform.scale[1], 3.0f);
+    EXPECT_FLOAT_EQ(t.metallic, 0.25f);
+    EXPECT_FLOAT_EQ(t.roughness, 0.8f);  // the sample's factor
+    EXPECT_EQ(t.metallicRoughnessTexture.texCoord, 1);
+    EXPECT_FLOAT_EQ(t.normalTexture.scale, 0.5f);
+    EXPECT_FLOAT_EQ(t.occlusionTexture.scale, 0.75f);
+    EXPECT_EQ(t.emissiveTexture.texture, 0);
+    EXPECT_FLOAT_EQ(t.emissive[1], 0.5f);
+    EXPECT_EQ(t.alphaMode, AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(t.alphaCutoff, 0.3f);
+    EXPECT_TRUE(t.doubleSided);
+    EXPECT_GE(t.heightMap, 0);  // the extension's part is still read
+
+    m["occlusionTexture"]["index"] = 2;
+    s.saveJson();
+    expectRejected(s.gltf, "materials[0] occlusionTexture: 'index' missing or out of range");
+    m["occlusionTexture"]["index"] = 1;
+    m["alphaMode"] = "CLIP";
+    s.saveJson();
+    expectRejected(s.gltf, "'alphaMode' is not OPAQUE, MASK or BLEND");
+}
+
 }  // namespace

@@ -92,12 +92,67 @@ HeightMap readHeightMap(const gltf::Asset& asset, const Json& entry, const std::
     return map;
 }
 
-Material readMaterial(const Json& material, size_t heightMapCount, const std::string& where)
+// `n` finite numbers of the array member `name` into `out`, or `out` as it is when absent.
+void numbers(const Json& node, const char* name, size_t n, float* out, const std::string& where)
+{
+    const Json& v = member(node, name);
+    if (v.is_null()) return;
+    if (!v.is_array() || v.size() != n) bad(where + ": '" + name + "' is not an array of " + std::to_string(n) + " numbers");
+    for (size_t c = 0; c < n; ++c) out[c] = number(Json{{"v", v[c]}}, "v", 0.0f, where + " " + name);
+}
+
+UvTransform readUvTransform(const Json& t, const std::string& where)
+{
+    UvTransform out;
+    numbers(t, key::kOffset, 2, out.offset, where);  // the extension's uvTransform and KHR_texture_transform alike
+    numbers(t, key::kScale, 2, out.scale, where);
+    out.rotation = number(t, key::kRotation, 0.0f, where);
+    return out;
+}
+
+// glTF 2.0 section 5.50 (textureInfo) and KHR_texture_transform, whose texCoord overrides.
+TextureSlot readTextureSlot(const Json& info, const char* scaleName, size_t textureCount, const std::string& where)
+{
+    TextureSlot out;
+    if (info.is_null()) return out;
+    out.texture = int(index(info, "index", int64_t(textureCount), where));
+    if (!member(info, "texCoord").is_null()) out.texCoord = int(index(info, "texCoord", 64, where));
+    if (scaleName) out.scale = number(info, scaleName, 1.0f, where);
+    const Json& transform = member(member(info, "extensions"), "KHR_texture_transform");
+    if (!transform.is_null()) {
+        out.transform = readUvTransform(transform, where + " KHR_texture_transform");
+        if (!member(transform, "texCoord").is_null()) out.texCoord = int(index(transform, "texCoord", 64, where));
+    }
+    return out;
+}
+
+void readMetallicRoughness(const Json& material, size_t textureCount, Material& out, const std::string& where)
+{
+    const Json& pbr = member(material, "pbrMetallicRoughness");
+    numbers(pbr, "baseColorFactor", 4, out.baseColor, where);
+    out.metallic = number(pbr, "metallicFactor", 1.0f, where);
+    out.roughness = number(pbr, "roughnessFactor", 1.0f, where);
+    out.baseColorTexture = readTextureSlot(member(pbr, "baseColorTexture"), nullptr, textureCount, where + " baseColorTexture");
+    out.metallicRoughnessTexture =
+        readTextureSlot(member(pbr, "metallicRoughnessTexture"), nullptr, textureCount, where + " metallicRoughnessTexture");
+    out.normalTexture = readTextureSlot(member(material, "normalTexture"), "scale", textureCount, where + " normalTexture");
+    out.occlusionTexture = readTextureSlot(member(material, "occlusionTexture"), "strength", textureCount, where + " occlusionTexture");
+    out.emissiveTexture = readTextureSlot(member(material, "emissiveTexture"), nullptr, textureCount, where + " emissiveTexture");
+    numbers(material, "emissiveFactor", 3, out.emissive, where);
+    const Json& mode = member(material, "alphaMode");
+    if (mode == "MASK") out.alphaMode = AlphaMode::Mask;
+    else if (mode == "BLEND") out.alphaMode = AlphaMode::Blend;
+    else if (!mode.is_null() && mode != "OPAQUE") bad(where + ": 'alphaMode' is not OPAQUE, MASK or BLEND");
+    out.alphaCutoff = number(material, "alphaCutoff", 0.5f, where);
+    const Json& doubleSided = member(material, "doubleSided");
+    if (!doubleSided.is_null() && !doubleSided.is_boolean()) bad(where + ": 'doubleSided' is not a boolean");
+    out.doubleSided = doubleSided.is_boolean() && doubleSided.get<bool>();
+}
+
+Material readMaterial(const Json& material, size_t textureCount, size_t heightMapCount, const std::string& where)
 {
     Material out;
-    const Json& factor = member(member(material, "pbrMetallicRoughness"), "baseColorFactor");
-    if (factor.is_array() && factor.size() == 4)
-        for (int c = 0; c < 4; ++c) out.baseColor[c] = factor[size_t(c)].is_number() ? factor[size_t(c)].get<float>() : 1.0f;
+    readMetallicRoughness(material, textureCount, out, where);
     const Json& ext = member(member(material, "extensions"), format::kExtensionName);
     if (ext.is_null()) return out;
     out.heightMap = int(index(ext, key::kHeightMap, int64_t(heightMapCount), where));
@@ -109,11 +164,7 @@ Material readMaterial(const Json& material, size_t heightMapCount, const std::st
         const Json& offset = member(t, key::kOffset);
         const Json& scale = member(t, key::kScale);
         if (!offset.is_array() || offset.size() != 2 || !scale.is_array() || scale.size() != 2) bad(where + ": malformed uvTransform");
-        for (int c = 0; c < 2; ++c) {
-            out.uvTransform.offset[c] = number(Json{{"v", offset[size_t(c)]}}, "v", 0.0f, where);
-            out.uvTransform.scale[c] = number(Json{{"v", scale[size_t(c)]}}, "v", 1.0f, where);
-        }
-        out.uvTransform.rotation = number(t, key::kRotation, 0.0f, where);
+        out.uvTransform = readUvTransform(t, where);
     }
     return out;
 }
@@ -407,7 +458,8 @@ CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std
         for (size_t i = 0; i < maps.size(); ++i) scene.heightMaps.push_back(readHeightMap(asset, maps[i], "heightMaps[" + std::to_string(i) + "]"));
     }
     for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
-        scene.materials.push_back(readMaterial(doc["materials"][m], scene.heightMaps.size(), "materials[" + std::to_string(m) + "]"));
+        scene.materials.push_back(readMaterial(doc["materials"][m], arraySize(doc, "textures"), scene.heightMaps.size(),
+                                               "materials[" + std::to_string(m) + "]"));
     addInstances(asset, instances, scene, problems);
     sceneBounds(scene);
     return scene;

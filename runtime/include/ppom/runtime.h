@@ -34,8 +34,27 @@ struct UvTransform {
     float scale[2] = {1.0f, 1.0f};
 };
 
+// A glTF textureInfo: the texture, its UV set and its KHR_texture_transform (whose texCoord,
+// when given, is already in `texCoord`).
+struct TextureSlot {
+    int texture = -1;  // index into the file's "textures"; -1: none
+    int texCoord = 0;  // TEXCOORD_n
+    UvTransform transform;
+    float scale = 1.0f;  // normalTexture.scale, occlusionTexture.strength; 1 for the other slots
+};
+
+enum class AlphaMode : int { Opaque = 0, Mask = 1, Blend = 2 };
+
+// The glTF 2.0 metallic-roughness material with the glTF defaults, plus the extension's height
+// map. (Read and checked here; shading from the textures is issue 12, part 1.)
 struct Material {
     float baseColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // pbrMetallicRoughness.baseColorFactor
+    float metallic = 1.0f, roughness = 1.0f;         // metallicFactor, roughnessFactor
+    float emissive[3] = {0.0f, 0.0f, 0.0f};          // emissiveFactor
+    TextureSlot baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
     int heightMap = -1;                              // index into CookedScene::heightMaps; -1: none
     float heightScale = 0.0f;                        // object units: format::heightOfTexel(scale, offset, texel)
     float heightOffset = 0.0f;
