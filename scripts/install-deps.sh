@@ -14,6 +14,7 @@ packages=(
   libstb-dev libglm-dev libcli11-dev spirv-tools spirv-cross libembree-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev mesa-utils xvfb xauth libepoxy-dev
   libimgui-dev chromium
+  gnuplot-nox  # bench/speed_error.sh draws docs/images/speed-vs-error.png with it
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 missing=()
