@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <type_traits>
 
 #include <OpenImageIO/imageio.h>
 
@@ -78,6 +79,17 @@ cook::Settings planeInput(const test::TempDir& dir)
     s.heights = {{"", dir.file("height.png")}};
     s.heightScale = 0.1;
     return s;
+}
+
+// A one-channel image of `texels` (UINT8 or FLOAT), written by OpenImageIO in the format the
+// name's extension gives.
+template <typename T>
+bool writeImage(const std::string& path, int width, int height, const std::vector<T>& texels)
+{
+    const OIIO::TypeDesc type = std::is_same_v<T, float> ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+    auto out = OIIO::ImageOutput::create(path);
+    return out && out->open(path, OIIO::ImageSpec(width, height, 1, type)) && out->write_image(type, texels.data()) &&
+           out->close();
 }
 
 void expectRefused(const cook::Settings& s, const std::string& mentions)
@@ -293,7 +305,7 @@ TEST(Regression, NodeGraphWalkWasExponentialAndRecursive)
 // OpenEXR 3.1 (through OpenImageIO) allocated a header attribute at its declared size before
 // reading it: a 100-byte height map claiming a 2 GiB string attribute allocated 2 GiB whatever
 // the memory budget (found by fuzz_heightmap as an out-of-memory). Now refused up front, also
-// when the file is named .png (OpenImageIO goes by content when the extension's reader fails).
+// when the file is named .png (the first bytes pick the reader, not the name).
 TEST(Regression, ExrHeaderAttributeLargerThanTheFile)
 {
     for (const char* name : {"h.exr", "h.png"}) {
@@ -316,11 +328,9 @@ TEST(Regression, ExrHeaderAttributeLargerThanTheFile)
     }
     // A well-formed EXR still loads.
     test::TempDir dir;
-    auto out = OIIO::ImageOutput::create(dir.file("ok.exr"));
     std::vector<float> texels(16 * 8, 0.25f);
     texels[5] = 0.75f;
-    ASSERT_TRUE(out && out->open(dir.file("ok.exr"), OIIO::ImageSpec(16, 8, 1, OIIO::TypeDesc::FLOAT)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, texels.data()) && out->close());
+    ASSERT_TRUE(writeImage(dir.file("ok.exr"), 16, 8, texels));
     cook::HeightImage image = cook::loadHeightImage(dir.file("ok.exr"), 0, cook::Settings{});
     EXPECT_EQ(image.width, 16);
     EXPECT_EQ(image.texels[5], 65535);
@@ -328,14 +338,11 @@ TEST(Regression, ExrHeaderAttributeLargerThanTheFile)
 
 // libpng allocated an ancillary chunk at its declared length: a 642-byte PNG whose third tEXt
 // chunk claimed 1,761,607,811 bytes allocated 1.7 GB (fuzz_heightmap, libFuzzer out-of-memory).
-// Now refused before decoding, named .png or .exr (OpenImageIO falls back by content).
+// Now refused before decoding, named .png or .exr (the first bytes pick the reader, not the name).
 TEST(Regression, PngChunkLargerThanTheFile)
 {
     test::TempDir dir;
-    auto out = OIIO::ImageOutput::create(dir.file("ok.png"));
-    std::vector<uint8_t> texels(16 * 16, 100);
-    ASSERT_TRUE(out && out->open(dir.file("ok.png"), OIIO::ImageSpec(16, 16, 1, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+    ASSERT_TRUE(writeImage(dir.file("ok.png"), 16, 16, std::vector<uint8_t>(16 * 16, 100)));
     std::vector<uint8_t> good = readBytes(dir.file("ok.png"));
     // A tEXt chunk claiming 1,761,607,811 bytes after IHDR (8 + 25 bytes), then the rest.
     const uint8_t chunk[] = {0x69, 0x00, 0x00, 0x83, 't', 'E', 'X', 't', 'S', 'o', 'f', 't'};
@@ -375,19 +382,15 @@ TEST(Regression, PngChunkLargerThanTheFile)
 TEST(Regression, HeightMapReaderComesFromTheFirstBytes)
 {
     test::TempDir dir;
-    auto out = OIIO::ImageOutput::create(dir.file("ok.png"));
-    std::vector<uint8_t> texels(8 * 8, 200);
-    ASSERT_TRUE(out && out->open(dir.file("ok.png"), OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+    const std::vector<uint8_t> texels(8 * 8, 200);
+    ASSERT_TRUE(writeImage(dir.file("ok.png"), 8, 8, texels));
     // A PNG named .exr (or anything) loads as the PNG it is.
     fs::copy_file(dir.file("ok.png"), dir.file("named.exr"));
     EXPECT_EQ(cook::loadHeightImage(dir.file("named.exr"), 0, cook::Settings{}).texels[0], 200 * 257);
     // Formats OpenImageIO reads but the cooker does not take: a BMP and a TGA named .png.
     for (const char* format : {"bmp", "tga"}) {
         const std::string other = dir.file(std::string("other.") + format), named = dir.file(std::string(format) + ".png");
-        auto o = OIIO::ImageOutput::create(other);
-        ASSERT_TRUE(o && o->open(other, OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::UINT8)));
-        ASSERT_TRUE(o->write_image(OIIO::TypeDesc::UINT8, texels.data()) && o->close());
+        ASSERT_TRUE(writeImage(other, 8, 8, texels));
         fs::copy_file(other, named);
         try {
             cook::loadHeightImage(named, 0, cook::Settings{});
@@ -417,10 +420,7 @@ TEST(Regression, JpegFrameLargerThanTheBudget)
             << e.message;
     }
     // A real JPEG still loads.
-    auto out = OIIO::ImageOutput::create(dir.file("ok.jpg"));
-    std::vector<uint8_t> texels(16 * 16, 128);
-    ASSERT_TRUE(out && out->open(dir.file("ok.jpg"), OIIO::ImageSpec(16, 16, 1, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+    ASSERT_TRUE(writeImage(dir.file("ok.jpg"), 16, 16, std::vector<uint8_t>(16 * 16, 128)));
     EXPECT_EQ(cook::loadHeightImage(dir.file("ok.jpg"), 0, cook::Settings{}).width, 16);
 }
 
