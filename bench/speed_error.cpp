@@ -11,6 +11,7 @@
 // Writes a markdown table and a gnuplot data file; bench/speed_error.sh makes the plot.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include <ppom/gl_renderer.h>
@@ -180,6 +181,22 @@ size_t objectBytes(const CookedScene& scene, bool withHeightLevels)
     return bytes;
 }
 
+// PPOM_BENCH_SCENES="a,b" (scene names) and PPOM_BENCH_METHODS="ppom 1.00,exact" (substrings of
+// the method labels) narrow a run for quick comparisons; the report in docs/ is the full run.
+bool selected(const char* variable, const std::string& name, bool exact)
+{
+    const char* list = std::getenv(variable);
+    if (!list || !*list) return true;
+    std::string all = list;
+    for (size_t start = 0; start <= all.size();) {
+        size_t end = std::min(all.find(',', start), all.size());
+        std::string item = all.substr(start, end - start);
+        if (!item.empty() && (exact ? name == item : name.find(item) != std::string::npos)) return true;
+        start = end + 1;
+    }
+    return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -212,6 +229,7 @@ int main(int argc, char** argv)
     md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     dat << "# scene method cost mismatchPerSilhouette depthP95 psnr\n";
     for (const SceneSpec& spec : specs) {
+        if (!selected("PPOM_BENCH_SCENES", spec.name, true)) continue;
         CookedScene scene = cookScene(spec, folder);
         Camera camera = orbit(scene, 45, 30, 2.6f);
         RenderSettings baseSettings;
@@ -219,6 +237,7 @@ int main(int argc, char** argv)
         Frame reference = renderFrames(reference::displacedMicroMesh(scene, {spec.referenceTexels, 1024}), camera, baseSettings, size, 1);
         Frame base = renderFrames(scene, camera, baseSettings, size, frames);
         for (const Variant& v : variants()) {
+            if (!selected("PPOM_BENCH_METHODS", v.label, false)) continue;
             // Tessellation draws the displaced micro-mesh as plain geometry; the rest draw the cooked scene.
             bool tessellated = v.tessellationTexels > 0;
             CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}) : CookedScene{};

@@ -1,0 +1,141 @@
+// The walk (issue 11): a ray traced from the prism it first enters through its neighbours must
+// find the hit that tracing every prism finds. Run on the CPU over the frame layer's own code
+// (cpu_trace.h), pixel by pixel, so a disagreement names the pixel, the prisms and the faces.
+#include <algorithm>
+#include <cstdio>
+
+#include "cpu_trace.h"
+#include "render_util.h"
+
+using namespace ppom;
+
+namespace {
+
+struct WalkProbe {
+    size_t pixels = 0, everyPrismHits = 0, walkHits = 0, differ = 0;
+};
+
+glm::vec3 pixelRay(const Camera& c, int size, int x, int y)
+{
+    glm::mat4 view = glm::lookAt(glm::make_vec3(c.eye), glm::make_vec3(c.target), glm::make_vec3(c.up));
+    glm::mat4 proj = glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.nearPlane, c.farPlane);
+    glm::vec2 ndc((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(size) * 2.0f);
+    glm::vec4 farPoint = glm::inverse(proj * view) * glm::vec4(ndc, 1.0f, 1.0f);
+    return glm::normalize(glm::vec3(farPoint) / farPoint.w - glm::make_vec3(c.eye));
+}
+
+// The prisms the ray crosses, by entry t.
+std::vector<std::pair<float, uint32_t>> crossedPrisms(glm::vec3 o, glm::vec3 d, size_t prismCount)
+{
+    std::vector<std::pair<float, uint32_t>> out;
+    for (uint32_t k = 0; k < prismCount; ++k) {
+        core::PpomPoint entry, exit;
+        if (core::ppomPrismSegment(core::ppomLoadPrism(k), o, d, entry, exit)) out.push_back({entry.t, k});
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+float hitDistance(const core::PpomTrace& r, glm::vec3 o, glm::vec3 d)
+{
+    glm::vec3 p = core::ppomPrismPoint(r.prism, glm::mix(r.entry.bary, r.exit.bary, r.s), glm::mix(r.entry.w, r.exit.w, r.s));
+    return glm::dot(p - o, d);
+}
+
+void describe(glm::vec3 o, glm::vec3 d, const std::vector<std::pair<float, uint32_t>>& crossed, size_t shown)
+{
+    core::PpomMarchParams m = core::ppomMarchParams(1.0f);
+    for (size_t i = 0; i < std::min(crossed.size(), shown); ++i) {
+        int steps = 0;
+        core::PpomTrace r = core::ppomTraceOne(crossed[i].second, o, d, m, steps);
+        std::printf("    prism %u: entry t %.5f face %d, exit t %.5f face %d, s %.4f, links %08x %08x %08x\n", crossed[i].second,
+                    r.entry.t, r.entry.face, r.exit.t, r.exit.face, r.s, core::ppomNeighbor(crossed[i].second, 0),
+                    core::ppomNeighbor(crossed[i].second, 1), core::ppomNeighbor(crossed[i].second, 2));
+    }
+}
+
+// Whether the ray enters `prism` through a face the boundary hull rasterizes (ppom_hull.h): its
+// top, a slab over an edge without a neighbour, or the exposed strip of a shared slab.
+bool drawnEntry(glm::vec3 o, glm::vec3 d, uint32_t prism)
+{
+    core::PpomPoint entry, exit;
+    if (!core::ppomPrismSegment(core::ppomLoadPrism(prism), o, d, entry, exit)) return false;
+    if (entry.face == 1) return true;
+    if (entry.face < 2) return false;
+    uint32_t link = core::ppomNeighbor(prism, entry.face - 2);
+    return link >= PPOM_NEIGHBOR_SENTINELS || entry.w >= core::ppomPrismRange(link >> 2).y;
+}
+
+// Every pixel of a size x size view: the nearest hit over every prism (each traced on its own, as
+// the first version drew them) against the walk from each face the boundary hull rasterizes.
+WalkProbe probe(const CookedScene& scene, const Camera& camera, const RenderSettings& s, int size, int verbose)
+{
+    const Primitive& p = scene.primitives[0];
+    glm::mat4 toObject = glm::inverse(test::firstInstanceModel(scene, p));
+    glm::vec3 o = glm::vec3(toObject * glm::vec4(glm::make_vec3(camera.eye), 1.0f));
+    test::bindPrimitive(scene, p, s, o);
+    core::PpomMarchParams m = core::ppomMarchParams(1.0f);
+    float tolerance = 1e-3f * std::abs(scene.materials[size_t(p.material)].heightScale);
+    WalkProbe w;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            glm::vec3 d = glm::normalize(glm::vec3(toObject * glm::vec4(pixelRay(camera, size, x, y), 0.0f)));
+            ++w.pixels;
+            test::CpuHit every = test::traceBound(o, d, p.prismCount());
+            w.everyPrismHits += every.hit;
+            auto crossed = crossedPrisms(o, d, p.prismCount());
+            bool hit = false;
+            float t = 0.0f;
+            for (const auto& [entryT, prism] : crossed) {
+                if (!drawnEntry(o, d, prism)) continue;
+                int steps = 0;
+                core::PpomTrace walked = core::ppomTraceFromHull(o, d, prism, m, steps);
+                if (!walked.inside || walked.s < 0.0f) continue;
+                float tw = hitDistance(walked, o, d);
+                if (!hit || tw < t) t = tw, hit = true;
+            }
+            w.walkHits += hit;
+            bool differs = hit != every.hit || (hit && std::abs(t - every.t) > tolerance);
+            w.differ += differs;
+            if (differs && verbose-- > 0) {
+                std::printf("  pixel %d,%d: every prism %s at t %.5f, the walk %s at t %.5f\n", x, y, every.hit ? "hits" : "misses",
+                            every.t, hit ? "hits" : "misses", t);
+                describe(o, d, crossed, 8);
+            }
+        }
+    return w;
+}
+
+// On views that see no surface from behind (a ray through an open shell's back can meet a front
+// face beyond, which every prism's slabs catch and the boundary does not: docs/renderer-notes.md),
+// the walk and tracing every prism give the same hits at the same depths, pixel for pixel.
+void expectSameHits(const char* sample, float yaw, float pitch, int size)
+{
+    CookedScene scene = test::loadSample(sample);
+    ASSERT_FALSE(scene.primitives.empty());
+    WalkProbe w = probe(scene, test::sampleCamera(scene, yaw, pitch), RenderSettings{}, size, 6);
+    std::printf("%s: %zu pixels, every prism hits %zu, the walk %zu, %zu differ\n", sample, w.pixels, w.everyPrismHits, w.walkHits,
+                w.differ);
+    EXPECT_GT(w.everyPrismHits, w.pixels / 5);
+    EXPECT_EQ(w.differ, 0u);
+}
+
+TEST(Walk, FindsWhatTracingEveryPrismFinds)
+{
+    expectSameHits("sphere.glb", 30, 20, 80);
+    expectSameHits("cylinder.glb", 30, 20, 64);
+    expectSameHits("cylinder.glb", 120, -10, 48);
+}
+
+// The probe sees a walk that stops short: without hops, rays that cross a shared slab above the
+// surface lose their hit.
+TEST(Walk, WithoutHopsTheProbeSeesMissingHits)
+{
+    CookedScene scene = test::loadSample("cylinder.glb");
+    RenderSettings noHops;
+    noHops.neighborTraversal = 0;
+    WalkProbe w = probe(scene, test::sampleCamera(scene, 30, 20), noHops, 48, 0);
+    EXPECT_GT(w.differ, w.everyPrismHits / 20);
+}
+
+}  // namespace
