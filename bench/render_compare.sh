@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 "$bin/ppom-cook" -o "$work"
 printf "| scene | method | options | fragment invocations | shaded | covered px | march steps | frame ms |\n|---|---|---|---|---|---|---|---|\n"
 for scene in sphere cylinder; do
-  for run in "ppom|" "ppom|--shadows --ao" "ppom|--shadows --ao --ao-directions 8" "ppom|--traverse 4" "ppom|--max-mip-skip" \
+  for run in "ppom|" "ppom|--shadows --ao" "ppom|--shadows --ao --ao-directions 8" "ppom|--traverse 4" "ppom|--linear-march" \
              "ppom|--max-steps 16" "pom|" "base|"; do
     method=${run%%|*} opts=${run#*|}
     out=$("$bin/ppom-render" -i "$work/$scene.glb" --method "$method" $opts --frames 5 --size 512x512)

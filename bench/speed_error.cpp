@@ -126,19 +126,20 @@ std::vector<Variant> variants()
         s.minSteps = 4;
         s.maxSteps = 256;
         s.stepsPerTexel = spt;
-        add("ppom", "ppom " + std::to_string(spt).substr(0, 4) + " steps/texel", s);
+        RenderSettings march = s;
+        march.linearMarch = true;
+        add("ppom-march", "ppom march " + std::to_string(spt).substr(0, 4) + " steps/texel", march);
         RenderSettings p = s;
         p.method = Method::Pom;
         add("pom", "pom " + std::to_string(spt).substr(0, 4) + " steps/texel", p);
     }
-    RenderSettings d;
-    RenderSettings exact = d;
-    exact.exactHit = true;
-    add("ppom-exact", "ppom exact hit", exact);
+    RenderSettings d;  // the default: the exact first hit
+    add("ppom-exact", "ppom exact hit", d);
     RenderSettings v1 = d;
+    v1.linearMarch = true;
     v1.boundaryHull = false;
     v1.neighborTraversal = 0;
-    add("ppom-v1", "ppom v1 (every hull, no walk)", v1);
+    add("ppom-v1", "ppom v1 (every hull, no walk, march)", v1);
     RenderSettings sh = d;
     sh.shadows = true;
     add("ppom-shadows", "ppom shadows", sh);

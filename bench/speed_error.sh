@@ -17,7 +17,7 @@ set ylabel "coverage mismatch per silhouette pixel"
 set key top right
 do for [scene in "sphere-bricks cylinder-thin torus-noise lowpoly-sphere-tall torus-bricks-thick plane-spikes"] {
   set title scene
-  plot for [method in "ppom ppom-exact ppom-v1 pom tessellation ppom-shadows ppom-ao4 ppom-ao8"] \
+  plot for [method in "ppom-exact ppom-march ppom-v1 pom tessellation ppom-shadows ppom-ao4 ppom-ao8"] \
     "< grep '^".scene." ".method." ' $work/data.dat" using 3:(\$4 > 0 ? \$4 : 0.001) with linespoints title method
 }
 unset multiplot

@@ -1,6 +1,7 @@
 # ppom_shader_variants(<out_var>): every shader variant the renderer builds, read from
 # shaders/ppom_variants.txt (the one list), each with and without PPOM_USE_COUNTERS, for both
-# stages. Each entry is "program|stage|feature|counters|file" with feature "-" for none, counters 0
+# stages. Each entry is "program|stage|feature|counters|file" with feature the switches joined by
+# "+" ("-" for none), counters 0
 # or 1, and file the variant's build name "<program>.<stage>[.<feature>][.PPOM_USE_COUNTERS]"
 # (runtime/src/shader_sources.cpp names the cross-compiled files the same way).
 #
@@ -34,7 +35,10 @@ function(ppom_shader_variant_defines out_var entry)
   list(GET fields 3 counters)
   set(defines "")
   if(NOT feature STREQUAL "-")
-    list(APPEND defines "-D${feature}")
+    string(REPLACE "+" ";" switches "${feature}")
+    foreach(switch IN LISTS switches)
+      list(APPEND defines "-D${switch}")
+    endforeach()
   endif()
   if(counters)
     list(APPEND defines "-DPPOM_USE_COUNTERS")

@@ -24,7 +24,7 @@ for lang in glsl hlsl; do
     render "$lang-$file-ppom" "${in[@]}" "${flag[@]}"
     render "$lang-$file-ppom-sh-ao" "${in[@]}" "${flag[@]}" --shadows --ao --orbit-yaw 70 --orbit-pitch 35
     render "$lang-$file-ppom-traverse" "${in[@]}" "${flag[@]}" --traverse 4 --orbit-pitch 5
-    render "$lang-$file-ppom-skip" "${in[@]}" "${flag[@]}" --max-mip-skip --orbit-yaw 120
+    render "$lang-$file-ppom-march" "${in[@]}" "${flag[@]}" --linear-march --orbit-yaw 120
     render "$lang-$file-pom" "${in[@]}" "${flag[@]}" --method pom --shadows --ao
     render "$lang-$file-base" "${in[@]}" "${flag[@]}" --method base --ao
   done

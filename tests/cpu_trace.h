@@ -42,6 +42,9 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     uHeightMap.levels = int(std::min<size_t>(map.levels.size(), CpuTexture::kMaxLevels));
     for (int k = 0; k < uHeightMap.levels; ++k)
         uHeightMap.level[k] = {int(map.levels[size_t(k)].width), int(map.levels[size_t(k)].height), map.levels[size_t(k)].texels.data()};
+    static thread_local std::vector<uint32_t> maxMip;  // the bound buffer of the last bound primitive
+    maxMip = packMaxMip(map);
+    bMaxMip = cpuBufferOf(maxMip);
     uHeightMap.wrapS = int(map.wrapS);
     uHeightMap.wrapT = int(map.wrapT);
     HeightMapShape shape = shapeOf(map);

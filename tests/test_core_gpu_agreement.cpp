@@ -77,6 +77,10 @@ TEST(CoreOnCpu, AgreesWithTheGpuRenderAtSeededPixels)
             EXPECT_GE(a.coverageAgrees, a.pixels * 99 / 100) << name;
             EXPECT_GT(a.bothHit, a.pixels / 10) << name;
             EXPECT_GE(a.depthClose, a.bothHit * 99 / 100) << name;
+            // The exact hit's bounds read on the GPU as on the CPU: a bound read from the wrong
+            // level skips the first crossing (before the max-mip buffer: 2.6 % of the pixels
+            // beyond 2 %, the worst 4.6 height scales further).
+            EXPECT_LT(a.worstDistance, 0.05) << name;
         }
     }
 }

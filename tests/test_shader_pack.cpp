@@ -163,7 +163,7 @@ TEST(ExactHit, FindsWhatADenseMarchFinds)
         test::bindPrimitive(scene, scene.primitives[0], s);
         core::PpomMarchParams m = core::ppomMarchParams(1.0f);
         core::PpomMarchParams dense = m;
-        dense.exactHit = 0;
+        dense.linearMarch = 1;
         dense.stepsPerTexel = 16.0f;
         dense.maxSteps = 4096.0f;
         dense.refineSteps = 8;
@@ -192,3 +192,4 @@ TEST(ExactHit, FindsWhatADenseMarchFinds)
 }
 
 }  // namespace
+

@@ -27,10 +27,32 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
         f.uvScale = {1.0f, 1.0f, 0.0f, 0.0f};
     }
     f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
-    f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, s.maxMipSkipping};
+    f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, 0};
     f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
-    f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, s.exactHit ? 1 : 0, 0};
+    f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, s.linearMarch ? 1 : 0, 0};
     return f;
+}
+
+std::vector<uint32_t> packMaxMip(const HeightMap& map)
+{
+    const uint32_t header = 64, slots = 32;  // the loader admits at most 17 levels
+    std::vector<uint32_t> offsets(slots, 0);
+    uint32_t texels = 0;
+    for (size_t k = 1; k < map.levels.size() && k < slots; ++k) {
+        offsets[k] = texels;
+        texels += map.levels[k].width * map.levels[k].height;
+    }
+    std::vector<uint32_t> out(header + (texels + 1) / 2, 0);
+    for (size_t k = 0; k < map.levels.size() && k < slots; ++k) {
+        out[k] = offsets[k];
+        out[slots + k] = (map.levels[k].width & 0xFFFFu) | (map.levels[k].height & 0xFFFFu) << 16;
+    }
+    for (size_t k = 1; k < map.levels.size() && k < slots; ++k)
+        for (size_t i = 0; i < map.levels[k].texels.size(); ++i) {
+            uint32_t at = offsets[k] + uint32_t(i);
+            out[header + at / 2] |= uint32_t(map.levels[k].texels[i]) << (16 * (at & 1));
+        }
+    return out;
 }
 
 }  // namespace ppom

@@ -3,6 +3,9 @@
 // frame layer on the same values.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <glm/glm.hpp>
 #include <ppom/gl_renderer.h>
 #include <ppom_resources.h>
@@ -32,5 +35,10 @@ struct FrameInputs {
 };
 
 core::PpomFrame makeFrameBlock(const FrameInputs& in);
+
+// The max-mip buffer the exact hit reads its bounds from (PPOM_BINDING_MAX_MIP; layout in
+// shaders/frame/ppom_frame.h): a header of level offsets and sizes, then levels >= 1 of the chain
+// as 16-bit texels, two to a word. Level 0 stays in the texture only.
+std::vector<uint32_t> packMaxMip(const HeightMap& map);
 
 }  // namespace ppom

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <map>
 
@@ -26,6 +27,14 @@ namespace {
 // 16-byte vectors, so the C++ struct is the std140 image.
 using FrameBlock = core::PpomFrame;
 static_assert(sizeof(FrameBlock) == 2 * 64 + 11 * 16, "PpomFrame must stay std140-compatible");
+
+// CPU time of every thread of this process: a software GL's rendering threads included.
+double processCpuMilliseconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
 
 GLuint makeBuffer(const void* data, size_t bytes)
 {
@@ -61,6 +70,7 @@ struct GpuInstance {
 
 struct GpuHeightMap {
     GLuint texture = 0;
+    GLuint maxMip = 0;  // the levels >= 1 again, as the exact hit reads them (packMaxMip)
     HeightMapShape shape;
 };
 
@@ -86,6 +96,8 @@ GpuHeightMap uploadHeightMap(const HeightMap& map)
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_S, GLint(glWrap(map.wrapS)));
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_T, GLint(glWrap(map.wrapT)));
     glTextureParameteri(gpu.texture, GL_TEXTURE_MAX_LEVEL, gpu.shape.levels - 1);
+    std::vector<uint32_t> maxMip = packMaxMip(map);
+    gpu.maxMip = makeBuffer(maxMip.data(), maxMip.size() * sizeof(uint32_t));
     return gpu;
 }
 
@@ -151,6 +163,10 @@ public:
         glCreateTextures(GL_TEXTURE_2D, 1, &flatTexture_);
         glTextureStorage2D(flatTexture_, 1, GL_R16, 1, 1);
         glTextureSubImage2D(flatTexture_, 0, 0, 0, 1, 1, GL_RED, GL_UNSIGNED_SHORT, &zero);
+        HeightMap flat;
+        flat.levels.push_back({1, 1, {0}});
+        std::vector<uint32_t> flatMaxMip = packMaxMip(flat);
+        flatMaxMip_ = makeBuffer(flatMaxMip.data(), flatMaxMip.size() * sizeof(uint32_t));
         for (const Primitive& p : scene.primitives) primitives_.push_back(upload(scene, p));  // once, whatever the instances
         for (const Instance& i : scene.instances) instances_.push_back({i.primitive, glm::make_mat4(i.model)});
         glCreateBuffers(1, &frame_);
@@ -170,7 +186,11 @@ public:
             GLuint buffers[] = {p.positions, p.extrusion, p.uvs, p.indices, p.prisms, p.bounds, p.diagonals, p.neighbors, p.allTriangles, p.flatTriangles};
             glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
         }
-        for (GpuHeightMap& m : maps_) glDeleteTextures(1, &m.texture);
+        for (GpuHeightMap& m : maps_) {
+            glDeleteTextures(1, &m.texture);
+            glDeleteBuffers(1, &m.maxMip);
+        }
+        glDeleteBuffers(1, &flatMaxMip_);
         glDeleteTextures(1, &flatTexture_);
         glDeleteBuffers(1, &frame_);
         glDeleteBuffers(1, &counters_);
@@ -191,6 +211,7 @@ public:
         FrameStats frame;
         glFinish();
         auto start = std::chrono::steady_clock::now();
+        double cpuStart = processCpuMilliseconds();
         glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
         glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
         for (const GpuInstance& instance : instances_) {
@@ -203,6 +224,7 @@ public:
         glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
         glFinish();
         frame.wallMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        frame.cpuMilliseconds = processCpuMilliseconds() - cpuStart;
         readCounters(frame);
         if (stats) *stats = frame;
         glUseProgram(0);
@@ -218,8 +240,8 @@ private:
 
     bool buildPrograms(const RenderSettings& s, Programs& out, std::string& error)
     {
-        if (s.method == Method::Ppom && !(out.prism = program({"prism", s.showHull ? "PPOM_USE_HULL_VIEW" : "", s.counters}, s.shaders, error)))
-            return false;
+        std::string prism = s.showHull ? "PPOM_USE_HULL_VIEW" : s.linearMarch ? "PPOM_USE_LINEAR_MARCH" : "";
+        if (s.method == Method::Ppom && !(out.prism = program({"prism", prism, s.counters}, s.shaders, error))) return false;
         out.base = program({"base", s.method == Method::Pom ? "PPOM_USE_CLASSIC_POM" : "", s.counters}, s.shaders, error);
         return out.base != 0;
     }
@@ -255,8 +277,8 @@ private:
             frame.trianglesDrawn += uint64_t(p.prismCount) * 8;
         }
         if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
-            if (!programs.inside && !(programs.inside = program({"prism", "PPOM_USE_INSIDE_PASS", s.counters}, s.shaders, error)))
-                return false;
+            std::string inside = s.linearMarch ? "PPOM_USE_INSIDE_PASS+PPOM_USE_LINEAR_MARCH" : "PPOM_USE_INSIDE_PASS";
+            if (!programs.inside && !(programs.inside = program({"prism", inside, s.counters}, s.shaders, error))) return false;
             glUseProgram(programs.inside);
             glCullFace(GL_FRONT);
             glDrawArrays(GL_TRIANGLES, 0, p.prismCount * 24);
@@ -347,6 +369,7 @@ private:
         in.settings = &s;
         FrameBlock f = makeFrameBlock(in);
         glBindTextureUnit(PPOM_BINDING_HEIGHT_MAP, mapIndex >= 0 ? maps_[size_t(mapIndex)].texture : flatTexture_);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_MAX_MIP, mapIndex >= 0 ? maps_[size_t(mapIndex)].maxMip : flatMaxMip_);
         glNamedBufferSubData(frame_, 0, sizeof f, &f);
     }
 
@@ -373,7 +396,7 @@ private:
     std::vector<GpuPrimitive> primitives_;
     std::vector<GpuInstance> instances_;
     std::map<std::string, GLuint> programs_;
-    GLuint flatTexture_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
+    GLuint flatTexture_ = 0, flatMaxMip_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
 };
 
 }  // namespace

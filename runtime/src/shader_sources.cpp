@@ -147,7 +147,12 @@ bool shaderProgramSources(const ShaderVariant& variant, bool hlsl, ResolvedShade
         return resolveShader(crossCompiledFile(variant, "vert"), {}, vertex, error) &&
                resolveShader(crossCompiledFile(variant, "frag"), {}, fragment, error);
     std::vector<std::string> defines;
-    if (!variant.feature.empty()) defines.push_back(variant.feature);
+    // The feature: switches joined by '+' (shaders/ppom_variants.txt).
+    for (size_t start = 0; start < variant.feature.size();) {
+        size_t end = std::min(variant.feature.find('+', start), variant.feature.size());
+        defines.push_back(variant.feature.substr(start, end - start));
+        start = end + 1;
+    }
     if (variant.counters) defines.push_back("PPOM_USE_COUNTERS");
     return resolveShader("glsl/" + variant.program + ".vert", defines, vertex, error) &&
            resolveShader("glsl/" + variant.program + ".frag", defines, fragment, error);

@@ -287,11 +287,10 @@ void marchSection(ppom::RenderSettings& s)
     ImGui::SliderInt("refinement steps", &s.refinementSteps, 0, 16);
     ImGui::SliderFloat("steps per texel", &s.stepsPerTexel, 0.125f, 4.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
     ImGui::SliderFloat("fade distance", &s.fadeDistance, 0.0f, 50.0f, s.fadeDistance > 0.0f ? "%.2f" : "off");
-    ImGui::Checkbox("max-mip skipping", &s.maxMipSkipping);
     ImGui::Checkbox("shell boundary only (off: every prism's hull)", &s.boundaryHull);
     ImGui::SliderInt("neighbour hops (cap)", &s.neighborTraversal, 0, 64, s.neighborTraversal > 0 ? "%d" : "off");
-    ImGui::Checkbox("exact first hit", &s.exactHit);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("prisms a ray may follow through slabs within one fragment (ppom)");
+    ImGui::Checkbox("linear march (off: exact first hit)", &s.linearMarch);
 }
 
 void lightingSection(PanelState& state)

@@ -8,10 +8,10 @@
 //  [3] Tatarchuk 2006, Dynamic Parallax Occlusion Mapping (the march and its refinement).
 //
 // The entry point defines, before including this file (C++: anywhere in namespace ppom::core):
-//   float ppomSampleHeight(vec2 uv);          bilinear sample of level 0, 0..1
-//   float ppomFetchMaxHeight(vec2 uv, int k); max-mip level k texel containing uv, 0..1
+//   float ppomSampleHeight(vec2 uv);             bilinear sample of level 0, 0..1
 //   float ppomFilteredMaxHeight(vec2 uv, int k); level k sampled bilinearly (horizons), 0..1
-//   float ppomHeightTexel(ivec2 texel, int k, ivec2 size); level k (of that size) texel, wrapped, 0..1
+//   vec4 ppomPatchTexels(ivec2 c);               level-0 texels c, c + (1,0), c + (0,1), c + (1,1), wrapped, 0..1
+//   float ppomBoundTexel(ivec2 texel, int k);    max-mip level k (>= 1) texel, wrapped, 0..1
 //   ivec2 ppomLevelSize(int k);                  level k size in texels
 #ifndef PPOM_CORE_H
 #define PPOM_CORE_H
@@ -22,10 +22,10 @@ PPOM_CORE_BEGIN
 
 // Provided by the entry point (declared here so the core compiles before their definitions).
 float ppomSampleHeight(vec2 uv);
-float ppomFetchMaxHeight(vec2 uv, int level);
 float ppomFilteredMaxHeight(vec2 uv, int level);
-float ppomHeightTexel(ivec2 texel, int level, ivec2 size);  // texel of level `level` (`size` texels), wrapped, 0..1
-ivec2 ppomLevelSize(int level);                 // size of level `level` in texels
+vec4 ppomPatchTexels(ivec2 corner);           // the bilinear patch with level-0 texel `corner` at its (0, 0)
+float ppomBoundTexel(ivec2 texel, int level);  // level >= 1
+ivec2 ppomLevelSize(int level);                // size of level `level` in texels
 
 // ---- slab diagonals (used by the cooker) ----------------------------------------------------
 
@@ -597,22 +597,14 @@ struct PpomMarchParams {
     float maxSteps;
     float stepsPerTexel;  // samples per texel of the segment's footprint
     int refineSteps;      // secant refinement steps after the linear search
-    int maxMipSkip;       // 1: skip empty space with the max-mip chain
     int mipLevels;
     float hitTolerance;   // object units: a sample this close above the surface counts as a hit
-    int exactHit;         // 1: ppomExactHit (max-mip traversal, exact bilinear patches); 0: the march
+    int linearMarch;      // C++ only (the CPU tracer): 1 ppomMarch, 0 ppomExactHit; shaders: PPOM_USE_LINEAR_MARCH
 };
 
 PPOM_INLINE float ppomHeightAt(vec2 uv, PpomMarchParams m)
 {
     return m.heightScale * ppomSampleHeight(uv) + m.heightOffset;
-}
-
-// Upper bound of the height over the level-k texel containing uv, in object units (heightScale
-// >= 0; with a negative scale the max-mip chain bounds the depth, and skipping is off).
-PPOM_INLINE float ppomMaxHeightAt(vec2 uv, int level, PpomMarchParams m)
-{
-    return m.heightScale * ppomFetchMaxHeight(uv, level) + m.heightOffset;
 }
 
 // First crossing of the segment (uv0, w0) -> (uv1, w1) with the surface w = H(uv), the segment
@@ -623,37 +615,15 @@ PPOM_INLINE float ppomMarch(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchPar
     vec2 footprint = (uv1 - uv0) * m.texSize;
     float texels = max(abs(footprint.x), abs(footprint.y));
     float n = clamp(ceil(texels * m.stepsPerTexel), m.minSteps, m.maxSteps);
-    float ds = 1.0f / n;
     float prevF = w0 - ppomHeightAt(uv0, m);
     steps += 1;
     if (prevF <= m.hitTolerance) return 0.0f;  // entered at or below the surface
     float s = 0.0f;
     int i = 0;
-    int limit = int(n) + 64;  // skipping may take extra iterations near the surface
+    int limit = int(n);
     while (s < 1.0f && i < limit) {
         i += 1;
-        float next = min(s + ds, 1.0f);
-        if (m.maxMipSkip != 0 && m.heightScale > 0.0f) {
-            // Jump a whole level-k cell when the ray stays above that cell's maximum over the
-            // span (quadtree displacement mapping). The span is at most one cell long, so it
-            // touches at most the start cell, the end cell and the two cells at their corners;
-            // all four are tested. Levels above the segment's own footprint are not tried.
-            int top = min(m.mipLevels - 1, int(ceil(log2(max(texels, 1.0f)))));
-            for (int k = top; k >= 1; --k) {
-                float cell = exp2(float(k)) / max(m.texSize.x, m.texSize.y);
-                float span = min(1.0f - s, cell / max(length(uv1 - uv0), 1e-20f));
-                if (span <= ds) break;  // no better than a plain step
-                vec2 a = mix(uv0, uv1, s);
-                vec2 b = mix(uv0, uv1, s + span);
-                float bound = max(max(ppomMaxHeightAt(a, k, m), ppomMaxHeightAt(b, k, m)),
-                                  max(ppomMaxHeightAt(vec2(a.x, b.y), k, m), ppomMaxHeightAt(vec2(b.x, a.y), k, m)));
-                steps += 4;
-                if (min(mix(w0, w1, s), mix(w0, w1, s + span)) > bound) {
-                    next = s + span;
-                    break;
-                }
-            }
-        }
+        float next = min(float(i) / n, 1.0f);  // exactly 1 at i = n
         vec2 uv = mix(uv0, uv1, next);
         float f = mix(w0, w1, next) - ppomHeightAt(uv, m);
         steps += 1;
@@ -732,75 +702,88 @@ PPOM_INLINE float ppomFirstRoot(float a, float b, float c, float tMax)
     return -1.0f;
 }
 
-// First crossing of the segment with the bilinear surface for s in [sA, sB]; -1 for none.
-PPOM_INLINE float ppomPatchHit(vec2 uv0, float w0, vec2 uv1, float w1, float sA, float sB, PpomMarchParams m,
-                               PPOM_INOUT(int) steps)
+// First crossing, for s in [s, sExit], of the segment with the bilinear patch of level-0 texels h
+// (h00, h10, h01, h11) whose (0, 0) corner is `cell` in patch space (q = uv * size - 1/2); -1 for
+// none. Along the segment the patch height is a quadratic in s.
+PPOM_INLINE float ppomPatchCrossing(vec4 h, vec2 cell, vec2 q, vec2 dq, float w0, float w1, float s, float sExit,
+                                    PpomMarchParams m)
 {
-    // Patch cells have texel centres at their corners: level-0 texel coordinates minus 1/2.
-    vec2 q = uv0 * m.texSize - PPOM_VEC2(0.5f), dq = (uv1 - uv0) * m.texSize;
-    ivec2 size0 = ivec2(m.texSize);
-    float s = sA;
-    for (int i = 0; i < 16 && s < sB; ++i) {
-        vec2 cell = ppomCellAt(q, dq, s);
-        float sExit = min(ppomCellExit(q, dq, cell), sB);
-        ivec2 c = ivec2(cell);
-        float h00 = ppomHeightTexel(c, 0, size0), h10 = ppomHeightTexel(c + ivec2(1, 0), 0, size0);
-        float h01 = ppomHeightTexel(c + ivec2(0, 1), 0, size0), h11 = ppomHeightTexel(c + ivec2(1, 1), 0, size0);
-        steps += 4;
-        // Along the segment from s: a = a0 + da t, b = b0 + db t in the patch; H quadratic in t.
-        vec2 ab = q + dq * s - cell;
-        float ex = h10 - h00, ey = h01 - h00, exy = h00 - h10 - h01 + h11;
-        float h0 = h00 + ex * ab.x + ey * ab.y + exy * ab.x * ab.y;
-        float h1 = ex * dq.x + ey * dq.y + exy * (ab.x * dq.y + ab.y * dq.x);
-        float h2 = exy * dq.x * dq.y;
-        float c0 = mix(w0, w1, s) - (m.heightScale * h0 + m.heightOffset) - m.hitTolerance;
-        if (c0 <= 0.0f) return s;  // at or below the surface where the segment enters the patch
-        float t = ppomFirstRoot(-m.heightScale * h2, (w1 - w0) - m.heightScale * h1, c0, sExit - s);
-        if (t >= 0.0f) return s + t;
-        s = sExit;
-    }
-    return -1.0f;
+    vec2 ab = q + dq * s - cell;
+    float ex = h.y - h.x, ey = h.z - h.x, exy = h.x - h.y - h.z + h.w;
+    float h0 = h.x + ex * ab.x + ey * ab.y + exy * ab.x * ab.y;
+    float h1 = ex * dq.x + ey * dq.y + exy * (ab.x * dq.y + ab.y * dq.x);
+    float h2 = exy * dq.x * dq.y;
+    float c0 = mix(w0, w1, s) - (m.heightScale * h0 + m.heightOffset) - m.hitTolerance;
+    if (c0 <= 0.0f) return s;  // at or below the surface where the segment enters the patch
+    float t = ppomFirstRoot(-m.heightScale * h2, (w1 - w0) - m.heightScale * h1, c0, sExit - s);
+    return t >= 0.0f ? s + t : -1.0f;
 }
 
 // The segment's first crossing with the surface, as ppomMarch returns it (s in [0, 1], or -1),
-// exact. Needs heightScale > 0 (the chain bounds heights from above) and two or more levels; the
-// march is used otherwise.
+// exact. One loop whose iteration either tests a cell of the chain or intersects one patch:
+// nested loops cost a software rasterizer the inner loop's worst lane on every outer step.
+// Cells are skipped only with a positive height scale (the chain bounds heights from above);
+// otherwise every patch is intersected, still exactly. A one-level map has no bounds: its cells
+// are patched directly.
 PPOM_INLINE float ppomExactHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m, PPOM_INOUT(int) steps)
 {
     int top = m.mipLevels - 1;
-    if (m.heightScale <= 0.0f || top < 1) return ppomMarch(uv0, w0, uv1, w1, m, steps);
+    int finest = min(top, 1);  // the finest level that bounds the filtered surface
+    bool bounded = m.heightScale > 0.0f;
     vec2 footprint = (uv1 - uv0) * m.texSize;
     float texels = max(abs(footprint.x), abs(footprint.y));
-    int k = clamp(int(ceil(log2(max(texels, 1.0f)))), 1, top);
+    int k = bounded ? clamp(int(ceil(log2(max(texels, 1.0f)))), finest, top) : finest;
+    vec2 q = uv0 * m.texSize - PPOM_VEC2(0.5f), dq = footprint;  // patch space: texel centres at integers
     float s = 0.0f;
+    float patchEnd = 0.0f;  // while s < patchEnd, the patches of the current finest cell are intersected
     for (int i = 0; i < 4096 && s < 1.0f; ++i) {
-        ivec2 levelSize = ppomLevelSize(k);
-        vec2 size = vec2(levelSize);
-        vec2 p = uv0 * size, dp = (uv1 - uv0) * size;
-        vec2 cell = ppomCellAt(p, dp, s);
-        float sExit = min(ppomCellExit(p, dp, cell), 1.0f);
-        float bound = m.heightScale * (ppomHeightTexel(ivec2(cell), k, levelSize) + 1.0f / 256.0f) + m.heightOffset;
-        steps += 1;
-        if (min(mix(w0, w1, s), mix(w0, w1, sExit)) - m.hitTolerance > bound) {
-            s = sExit;  // above the whole cell: skip it, and try the coarser level next
-            k = min(k + 1, top);
-        } else if (k > 1) {
-            k -= 1;
-        } else {
-            float hit = ppomPatchHit(uv0, w0, uv1, w1, s, sExit, m, steps);
+        if (s < patchEnd) {
+            vec2 cell = ppomCellAt(q, dq, s);
+            float sExit = min(ppomCellExit(q, dq, cell), patchEnd);
+            vec4 h = ppomPatchTexels(ivec2(cell));
+            steps += 4;
+            float hit = ppomPatchCrossing(h, cell, q, dq, w0, w1, s, sExit, m);
             if (hit >= 0.0f) return hit;
             s = sExit;
-            k = min(k + 1, top);
+            if (s >= patchEnd && bounded) k = min(k + 1, top);  // climb again after the cell
+        } else {
+            ivec2 levelSize = ppomLevelSize(k);
+            vec2 p = uv0 * vec2(levelSize), dp = (uv1 - uv0) * vec2(levelSize);
+            vec2 cell = ppomCellAt(p, dp, s);
+            float sExit = min(ppomCellExit(p, dp, cell), 1.0f);
+            bool above = false;
+            if (k > 0 && bounded) {
+                float bound = m.heightScale * ppomBoundTexel(ivec2(cell), k) + m.heightOffset;
+                steps += 1;
+                above = min(mix(w0, w1, s), mix(w0, w1, sExit)) - m.hitTolerance > bound;
+            }
+            if (above) {
+                s = sExit;  // above the whole cell: skip it, and try the coarser level next
+                k = min(k + 1, top);
+            } else if (k > finest) {
+                k -= 1;
+            } else {
+                patchEnd = sExit;
+            }
         }
     }
     return -1.0f;
 }
 
-// The first hit by the method the settings choose.
+// The first hit by the method of the shader variant: the exact hit, or the linear march under
+// PPOM_USE_LINEAR_MARCH. A compile-time choice: a branch on a uniform costs a software rasterizer
+// both methods' code on every fragment (llvmpipe: 1.8x to 2.3x the frame, docs/renderer-notes.md).
+// The C++ build (the CPU tracer) reads the frame block's flag instead, to run either.
 PPOM_INLINE float ppomFirstHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m, PPOM_INOUT(int) steps)
 {
-    if (m.exactHit != 0) return ppomExactHit(uv0, w0, uv1, w1, m, steps);
+#if defined(__cplusplus)
+    if (m.linearMarch != 0) return ppomMarch(uv0, w0, uv1, w1, m, steps);
+    return ppomExactHit(uv0, w0, uv1, w1, m, steps);
+#elif defined(PPOM_USE_LINEAR_MARCH)
     return ppomMarch(uv0, w0, uv1, w1, m, steps);
+#else
+    return ppomExactHit(uv0, w0, uv1, w1, m, steps);
+#endif
 }
 
 // ---- shading ------------------------------------------------------------------------------------

@@ -102,6 +102,16 @@ inline vec4 cpuSampleLod(const CpuTexture& t, vec2 uv, float lod)
     return vec4(h, 0.0f, 0.0f, 1.0f);
 }
 
+// textureGather of the red channel on level 0: the 2x2 texels a bilinear sample at uv reads, in
+// GL's order (i0, j1) (i1, j1) (i1, j0) (i0, j0), wrapped.
+inline vec4 cpuGatherRed(const CpuTexture& t, vec2 uv)
+{
+    const CpuTextureLevel& l = cpuLevel(t, 0);
+    int x0 = int(std::floor(uv.x * float(l.width) - 0.5f)), y0 = int(std::floor(uv.y * float(l.height) - 0.5f));
+    return vec4(cpuWrappedTexel(t, l, x0, y0 + 1), cpuWrappedTexel(t, l, x0 + 1, y0 + 1), cpuWrappedTexel(t, l, x0 + 1, y0),
+                cpuWrappedTexel(t, l, x0, y0));
+}
+
 inline ivec2 cpuTextureSize(const CpuTexture& t, int level)
 {
     const CpuTextureLevel& l = cpuLevel(t, level);

@@ -16,6 +16,8 @@
 //   PPOM_ATOMIC_ADD(counters, i, n)   counters[i] += n, atomically
 //   PPOM_SAMPLE_LOD(tex, uv, lod)     filtered sample of level lod, a vec4
 //   PPOM_TEXEL_FETCH(tex, texel, lv)  one texel of level lv, unfiltered, a vec4
+//   PPOM_GATHER_RED(tex, uv)          the red channel of the 2x2 level-0 texels a bilinear sample at uv
+//                                     reads, unfiltered: (0,1) (1,1) (1,0) (0,0), as GLSL and HLSL order them
 //   PPOM_TEXTURE_SIZE(tex, lv, size)  statement: size = level lv's size in texels (ivec2)
 //
 // In C++ the resources are thread_local variables that the caller points at its data (see
@@ -74,6 +76,7 @@ using uint = unsigned int;
 #define PPOM_ATOMIC_ADD(counters, i, n) (counters).add((i), (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) cpuSampleLod((tex), (uv), (lod))
 #define PPOM_TEXEL_FETCH(tex, texel, level) cpuTexelFetch((tex), (texel), (level))
+#define PPOM_GATHER_RED(tex, uv) cpuGatherRed((tex), (uv))
 #define PPOM_TEXTURE_SIZE(tex, level, size) size = cpuTextureSize((tex), (level))
 #elif defined(PPOM_HLSL)
 #define vec2 float2
@@ -115,6 +118,7 @@ using uint = unsigned int;
 #define PPOM_ATOMIC_ADD(counters, i, n) InterlockedAdd(counters[i], (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) tex.SampleLevel(tex##Sampler, (uv), (lod))
 #define PPOM_TEXEL_FETCH(tex, texel, level) tex.Load(int3((texel), (level)))
+#define PPOM_GATHER_RED(tex, uv) tex.GatherRed(tex##Sampler, (uv))
 #define PPOM_TEXTURE_SIZE(tex, level, size) \
     { \
         uint sizeX_, sizeY_, levels_; \
@@ -140,6 +144,7 @@ using uint = unsigned int;
 #define PPOM_ATOMIC_ADD(counters, i, n) atomicAdd(counters[i], (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
 #define PPOM_TEXEL_FETCH(tex, texel, level) texelFetch(tex, (texel), (level))
+#define PPOM_GATHER_RED(tex, uv) textureGather(tex, (uv), 0)
 #define PPOM_TEXTURE_SIZE(tex, level, size) size = textureSize(tex, (level))
 #endif
 

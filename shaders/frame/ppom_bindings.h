@@ -19,6 +19,7 @@
 #define PPOM_BINDING_COUNTERS 8       // uint x4, read-write: the PPOM_COUNTER_* slots
 #define PPOM_BINDING_TRIANGLE_LIST 9  // uint per drawn triangle (base passes)
 #define PPOM_BINDING_NEIGHBORS 10     // uint x3 per prism: links (prism << 2 | edge) or sentinels
+#define PPOM_BINDING_MAX_MIP 11       // uint: the max-mip levels >= 1 for the exact hit (layout: ppom_frame.h)
 
 // Slots of the counter buffer.
 #define PPOM_COUNTER_MARCH_STEPS 0

@@ -43,28 +43,32 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
 }
 
 // The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
+// The rasterizer and the exact ray test round differently at shared edges (most at grazing
+// angles): a ray that misses its own prism entirely belongs to a neighbour, tried in turn. Then
+// the walk, front to back: without a hit, follow the ray out through the exit slab into the
+// neighbour, until the first hit, until it leaves the shell (through a top, a boundary slab, or
+// above the neighbour: a re-entry has its own fragment) or up to the hop cap.
+// One loop with one ppomTraceOne: a software rasterizer runs every copy of a call on every
+// fragment, taken or not (llvmpipe: a separate retry loop cost 25-30 % of the frame).
 PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarchParams m, PPOM_INOUT(int) steps)
 {
     uint current = hullPrism;
-    PpomTrace r = ppomTraceOne(current, o, d, m, steps);
-    // The rasterizer and the exact ray test round differently at shared edges (most at grazing
-    // angles): a ray that misses its own prism entirely belongs to a neighbour.
-    for (int k = 0; k < 3 && !r.inside; ++k) {
-        uint link = ppomNeighbor(hullPrism, k);
-        if (link < PPOM_NEIGHBOR_SENTINELS) {
-            current = link >> 2;
-            r = ppomTraceOne(current, o, d, m, steps);
-        }
-    }
-    // The walk, front to back: without a hit, follow the ray out through the exit slab into the
-    // neighbour, until the first hit, until it leaves the shell (through a top, a boundary slab, or
-    // above the neighbour: a re-entry has its own fragment) or up to the hop cap.
+    int retries = 0;      // neighbours of the rasterized prism tried after it missed
     int hops = 0;
-    for (; r.inside && r.s < 0.0f && hops < ppomFrame.walk.x && r.exit.face >= 2; ++hops) {
-        uint link = ppomNeighbor(current, r.exit.face - 2);
-        if (link >= PPOM_NEIGHBOR_SENTINELS) break;
-        current = link >> 2;
+    bool crossed = false;  // some prism on the ray was crossed: the walk has begun
+    PpomTrace r;
+    for (int i = 0; i <= 3 + ppomFrame.walk.x; ++i) {
         r = ppomTraceOne(current, o, d, m, steps);
+        crossed = crossed || r.inside;
+        uint next = PPOM_NEIGHBOR_NONE;
+        if (!crossed) {
+            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
+        } else if (r.inside && r.s < 0.0f && hops < ppomFrame.walk.x && r.exit.face >= 2) {
+            next = ppomNeighbor(current, r.exit.face - 2);
+            if (next < PPOM_NEIGHBOR_SENTINELS) hops += 1;
+        }
+        if (next >= PPOM_NEIGHBOR_SENTINELS) break;
+        current = next >> 2;
     }
     PPOM_COUNT(PPOM_COUNTER_HOPS, uint(hops));
     return r;

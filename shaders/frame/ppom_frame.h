@@ -74,10 +74,30 @@ PPOM_INLINE PpomPrism ppomLoadBaseTriangle(uint tri)
 
 // Neighbour link of `prism` across slab k, or a sentinel (>= PPOM_NEIGHBOR_SENTINELS).
 #define PPOM_NEIGHBOR_SENTINELS 0xFFFFFFFCu
+#define PPOM_NEIGHBOR_NONE 0xFFFFFFFFu  // a sentinel: no prism to go on to
 PPOM_INLINE uint ppomNeighbor(uint prism, int k) { return bNeighbors[prism * 3u + uint(k)]; }
 
-// Floor modulo with non-negative operands only: GLSL leaves % undefined for negative operands
-// (regression: max-mip reads left of u = 0 went wrong on llvmpipe, so skipping lost hits).
+// ---- the height callbacks of ppom_core.h ----
+
+PPOM_INLINE float ppomSampleHeight(vec2 uv) { return PPOM_SAMPLE_LOD(uHeightMap, uv, 0.0f).r; }
+
+PPOM_INLINE float ppomFilteredMaxHeight(vec2 uv, int level) { return PPOM_SAMPLE_LOD(uHeightMap, uv, float(level)).r; }
+
+// The max-mip levels >= 1 again, as a buffer (PPOM_BINDING_MAX_MIP), for the exact hit's bounds:
+// a fragment shader's textureLod and texelFetch take one level per 2x2 quad on llvmpipe (measured:
+// 44 % of the reads of a quad whose pixels ask for different levels came back wrong), and the
+// traversal's neighbouring pixels are at different levels. Words 0..31: level k's first texel;
+// words 32..63: level k's width | height << 16 (level 0: only for a one-level, 1x1 map); from word
+// 64, the 16-bit texels of levels >= 1, two to a word, low half first. Filled by ppom::packMaxMip
+// (runtime/src/frame_block.h).
+#define PPOM_MAX_MIP_TEXELS 64u
+PPOM_INLINE ivec2 ppomLevelSize(int level)
+{
+    uint sizes = bMaxMip[32u + uint(level)];
+    return ivec2(int(sizes & 0xFFFFu), int(sizes >> 16));
+}
+
+// Floor modulo with non-negative operands only: GLSL leaves % undefined for negative operands.
 PPOM_INLINE int ppomFloorMod(int i, int n)
 {
     int q = i >= 0 ? i / n : -((n - 1 - i) / n);
@@ -94,35 +114,22 @@ PPOM_INLINE int ppomWrap(int i, int n, int mode)
     return ppomFloorMod(i, n);
 }
 
-// ---- the height callbacks of ppom_core.h ----
-
-PPOM_INLINE float ppomSampleHeight(vec2 uv) { return PPOM_SAMPLE_LOD(uHeightMap, uv, 0.0f).r; }
-
-PPOM_INLINE float ppomFilteredMaxHeight(vec2 uv, int level) { return PPOM_SAMPLE_LOD(uHeightMap, uv, float(level)).r; }
-
-PPOM_INLINE ivec2 ppomLevelSize(int level)
+// The exact hit's reads. The four level-0 texels of a patch in one gather through the sampler (so
+// its wrap modes apply; exact 16-bit values), reordered from the gather's (0,1) (1,1) (1,0) (0,0).
+PPOM_INLINE vec4 ppomPatchTexels(ivec2 corner)
 {
-    ivec2 size;
-    PPOM_TEXTURE_SIZE(uHeightMap, level, size);
-    return size;
+    vec4 g = PPOM_GATHER_RED(uHeightMap, (vec2(corner) + PPOM_VEC2(1.0f)) / vec2(ppomFrame.height.z, ppomFrame.height.w));
+    return vec4(g.w, g.z, g.x, g.y);
 }
 
-// Level 0 by texelFetch (exact 16-bit values: the exact hit's patches). Levels >= 1 by a filtered
-// read at the texel's centre: texelFetch of those levels returned wrong values on llvmpipe (Mesa
-// 22.3; the cause of the old max-mip skipping's lost coverage), and the filtered read may carry
-// 8-bit precision, so the exact hit widens those bounds by a 1/256 margin (ppomExactHit).
-PPOM_INLINE float ppomHeightTexel(ivec2 texel, int level, ivec2 size)
-{
-    ivec2 t = ivec2(ppomWrap(texel.x, size.x, ppomFrame.wrap.x), ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
-    if (level == 0) return PPOM_TEXEL_FETCH(uHeightMap, t, 0).r;
-    return PPOM_SAMPLE_LOD(uHeightMap, (vec2(t) + PPOM_VEC2(0.5f)) / vec2(size), float(level)).r;
-}
-
-// Level-k texels are bounds over their footprint: the texel containing uv, unfiltered.
-PPOM_INLINE float ppomFetchMaxHeight(vec2 uv, int level)
+// A bound from the buffer, wrapped as the height map wraps.
+PPOM_INLINE float ppomBoundTexel(ivec2 texel, int level)
 {
     ivec2 size = ppomLevelSize(level);
-    return ppomHeightTexel(ivec2(floor(uv * vec2(size))), level, size);
+    uint x = uint(ppomWrap(texel.x, size.x, ppomFrame.wrap.x)), y = uint(ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
+    uint index = bMaxMip[uint(level)] + y * uint(size.x) + x;
+    uint word = bMaxMip[PPOM_MAX_MIP_TEXELS + index / 2u];
+    return float((index & 1u) != 0u ? word >> 16 : word & 0xFFFFu) / 65535.0f;
 }
 
 // ---- march, shading, fade ----
@@ -137,10 +144,9 @@ PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
     m.maxSteps = float(ppomFrame.steps.y);
     m.stepsPerTexel = ppomFrame.tuning.x;
     m.refineSteps = ppomFrame.steps.z;
-    m.maxMipSkip = ppomFrame.switches.w;
     m.mipLevels = ppomFrame.steps.w;
     m.hitTolerance = 1e-5f * abs(ppomFrame.height.x) * fade;
-    m.exactHit = ppomFrame.walk.z;
+    m.linearMarch = ppomFrame.walk.z;
     return m;
 }
 

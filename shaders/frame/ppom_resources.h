@@ -22,10 +22,10 @@ struct PpomFrame {
     vec4 uvOffsetRot;   // KHR_texture_transform offset.xy, rotation; unused
     vec4 uvScale;       // KHR_texture_transform scale.xy; unused x2
     ivec4 steps;        // min steps, max steps, refinement steps, mip levels
-    ivec4 switches;     // shadows, AO, AO directions, max-mip skipping
+    ivec4 switches;     // shadows, AO, AO directions; unused
     vec4 tuning;        // steps per texel, fade distance, shadow softness (radians), horizon samples
-    ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror); unused x2
-    ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; 1: exact first hit; unused
+    ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror), as the height map's sampler wraps; unused x2
+    ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; 1: linear march (the C++ tracer; shaders: PPOM_USE_LINEAR_MARCH); unused
 };
 
 PPOM_UNIFORM_BLOCK(PpomFrame, PPOM_BINDING_FRAME, ppomFrame)
@@ -39,6 +39,7 @@ PPOM_BUFFER(PpomBounds, PPOM_BINDING_BOUNDS, uint, bBounds)
 PPOM_BUFFER(PpomDiagonals, PPOM_BINDING_DIAGONALS, uint, bDiagonals)
 PPOM_BUFFER(PpomTriangleList, PPOM_BINDING_TRIANGLE_LIST, uint, bTriangleList)
 PPOM_BUFFER(PpomNeighbors, PPOM_BINDING_NEIGHBORS, uint, bNeighbors)
+PPOM_BUFFER(PpomMaxMip, PPOM_BINDING_MAX_MIP, uint, bMaxMip)
 PPOM_COUNTER_BUFFER(PpomCounters, PPOM_BINDING_COUNTERS, bCounters)
 PPOM_TEXTURE2D(uHeightMap, PPOM_BINDING_HEIGHT_MAP)
 

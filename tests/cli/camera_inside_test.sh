@@ -4,13 +4,17 @@
 # ppom-reference from eyes 1.006 and 1.01 from the centre (the shell spans 0.96 .. 1.04), compared
 # by ppom-compare. Bounds about twice the measured figures. Looking down, the surface under the
 # camera lies in the camera's own prism: without the renderer's inside pass that view measured
-# 31,836 mismatched pixels of 65,536 and PSNR 10.8 dB. Also: --near must lie below --far.
+# 31,836 mismatched pixels of 65,536 and PSNR 10.8 dB. The reference is tessellated at 0.25 texels
+# per edge: on the oblique view's grazing horizon the default 1 texel per edge is itself 0.77
+# mismatched pixels per silhouette pixel from the 0.25 one, more than the exact hit (0.24).
+# Also: --near must lie below --far.
 # Usage: camera_inside_test.sh BIN_DIR
 . "$(dirname "$0")/render_check.sh" "$1"
-# name | eye | target | field of view | bounds: mismatch per silhouette px, depth p95, PSNR (measured: 0, 0.0112,
-# 41.4 down; 0.368, 0.0082, 30.4 oblique)
-views=("down|0.60607,0.70708,0.39092|0.59006,0.68007,0.39834|60|0.1|0.025|36"
-       "oblique|0.3,0.955,0.1|1,0.5,1|40|0.75|0.02|27")
+reference_args="--texels-per-edge 0.25"
+# name | eye | target | field of view | bounds: mismatch per silhouette px, depth p95, PSNR (measured with the
+# exact hit: 0, 0.0054, 55.9 down; 0.238, 0.0013, 33.5 oblique)
+views=("down|0.60607,0.70708,0.39092|0.59006,0.68007,0.39834|60|0.1|0.012|50"
+       "oblique|0.3,0.955,0.1|1,0.5,1|40|0.5|0.005|30")
 for view in "${views[@]}"; do
   IFS='|' read -r name eye target fov maxMismatch maxDepth minPsnr <<<"$view"
   check_render "camera inside the shell, $name" "$work/sphere.glb" 30000 "$maxMismatch" "$maxDepth" "$minPsnr" \

@@ -18,7 +18,8 @@ check_render() {
   shift 6
   "$bin/ppom-render" -i "$asset" -o "$work/ppom.png" --depth "$work/ppom.exr" "$@" >/dev/null
   "$bin/ppom-render" -i "$asset" -o "$work/hlsl.png" "$@" --hlsl >/dev/null
-  "$bin/ppom-reference" -i "$asset" -o "$work/ref.png" --depth "$work/ref.exr" "$@" >/dev/null
+  # shellcheck disable=SC2086 # reference_args: extra ppom-reference options, word-split on purpose
+  "$bin/ppom-reference" -i "$asset" -o "$work/ref.png" --depth "$work/ref.exr" "$@" ${reference_args:-} >/dev/null
   local json
   json=$("$bin/ppom-compare" --reference "$work/ref.png" --reference-depth "$work/ref.exr" --test "$work/ppom.png" \
     --test-depth "$work/ppom.exr" --height-scale "$height_scale" --json)

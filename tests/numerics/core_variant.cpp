@@ -50,9 +50,9 @@ float ppomSampleHeight(vec2 uv)
 {
     return 0.5f + 0.25f * std::sin(6.2831853f * uv.x * 3.0f) * std::cos(6.2831853f * uv.y * 2.0f);
 }
-float ppomFetchMaxHeight(vec2, int) { return 0.75f; }
 float ppomFilteredMaxHeight(vec2, int) { return 0.75f; }
-float ppomHeightTexel(ivec2, int, ivec2) { return 0.75f; }  // not called: the suite checks the march
+vec4 ppomPatchTexels(ivec2) { return vec4(0.75f); }  // not called: the suite checks the march
+float ppomBoundTexel(ivec2, int) { return 0.75f; }
 ivec2 ppomLevelSize(int level) { return ivec2(64 >> level); }
 }  // namespace PPOM_NUMERICS_CORE_NS::core
 
@@ -109,10 +109,9 @@ float march(glm::vec2 uv0, float w0, glm::vec2 uv1, float w1, int* steps)
     m.maxSteps = 64.0f;
     m.stepsPerTexel = 1.0f;
     m.refineSteps = 4;
-    m.maxMipSkip = 0;
     m.mipLevels = 7;
     m.hitTolerance = 1e-5f;
-    m.exactHit = 0;
+    m.linearMarch = 1;
     return core::ppomMarch(uv0, w0, uv1, w1, m, *steps);
 }
 

@@ -41,7 +41,7 @@ report() {  # report NAME STATUS [LOG]
 variants=()
 while read -r program feature; do
   for counters in "" PPOM_USE_COUNTERS; do
-    defs=$(printf '%s\n' "$feature" "$counters" | grep -v '^-\?$' | sed 's/^/-D/' | paste -sd, -)
+    defs=$(printf '%s\n' ${feature//+/ } "$counters" | grep -v '^-\?$' | sed 's/^/-D/' | paste -sd, -)
     for stage in vert frag; do variants+=("$program.$stage $stage ${defs:--}"); done
   done
 done < <(grep '^[a-z]' "$root/shaders/ppom_variants.txt")

@@ -158,7 +158,7 @@ def listed_programs(root):
             continue
         program, feature = line.split()[:2]
         for counters in (True, False):
-            defines = ([] if feature == "-" else [feature]) + (["PPOM_USE_COUNTERS"] if counters else [])
+            defines = ([] if feature == "-" else feature.split("+")) + (["PPOM_USE_COUNTERS"] if counters else [])
             out.append((" ".join([program] + ["-D" + d for d in defines]), program, defines))
     return out
 

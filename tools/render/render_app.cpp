@@ -95,12 +95,13 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
     app.add_option("--ao-directions", s.aoDirections, "AO directions, rotated per pixel (default 4)");
     app.add_option("--horizon-samples", s.horizonSamples, "max-mip samples per horizon (default 6)");
     app.add_option("--shadow-softness", s.shadowSoftness, "penumbra in radians (default 0.1)");
-    app.add_flag("--max-mip-skip", s.maxMipSkipping, "empty-space skipping with the max-mip chain");
     app.add_option("--traverse", s.neighborTraversal, "hop cap of the walk into neighbouring prisms per fragment (default 64)");
     app.add_flag("--full-hulls", [&s](int64_t) { s.boundaryHull = false; },
                  "rasterize every prism's whole hull (the first version: a pixel shaded once per prism it crosses) instead of "
                  "the shell's boundary");
-    app.add_flag("--exact-hit", s.exactHit, "exact first hit (max-mip traversal, ray/bilinear-patch per texel) instead of the march");
+    app.add_flag("--linear-march", s.linearMarch,
+                 "first hit by the linear march (the step options above) instead of the exact hit (max-mip traversal, "
+                 "ray/bilinear patch per texel)");
     app.add_flag("--no-counters", [&s](int64_t) { s.counters = false; }, "shaders without the statistics counters (for timings)");
     app.add_flag("--hlsl", o.hlsl, "use the HLSL shaders (cross-compiled to GLSL) instead of the GLSL ones");
     app.add_option("--frames", o.frames,
@@ -213,8 +214,10 @@ ppom::DirectionalLight makeLight(const Options& o)
 
 struct Frames {
     ppom::FrameStats stats;     // of the last timed frame
-    std::vector<double> times;  // wall milliseconds of the timed frames, sorted
+    std::vector<double> times;     // wall milliseconds of the timed frames, sorted
+    std::vector<double> cpuTimes;  // process CPU milliseconds of the same frames, sorted
     double median() const { return times[times.size() / 2]; }
+    double cpuMedian() const { return cpuTimes[cpuTimes.size() / 2]; }
 };
 
 // One untimed warm-up frame, then max(1, --frames) timed ones into the bound framebuffer. The
@@ -228,8 +231,10 @@ Frames renderFrames(ppom::GlRenderer& renderer, const Options& o, const ppom::Ca
     for (int f = 0; f < std::max(1, o.frames); ++f) {
         if (!renderer.render(camera, sun, o.settings, o.width, o.height, &frames.stats, error)) fail(Exit::Unsupported, error);
         frames.times.push_back(frames.stats.wallMilliseconds);
+        frames.cpuTimes.push_back(frames.stats.cpuMilliseconds);
     }
     std::sort(frames.times.begin(), frames.times.end());
+    std::sort(frames.cpuTimes.begin(), frames.cpuTimes.end());
     return frames;
 }
 
@@ -262,6 +267,7 @@ void printCounters(const Options& o, const std::string& renderer, const Scene& s
                 stats.shadedFragments ? double(stats.marchSteps) / double(stats.shadedFragments) : 0.0);
     std::printf("frame time: %.2f ms (wall time to glFinish, median of %zu frames after 1 warm-up frame)\n", frames.median(),
                 frames.times.size());
+    std::printf("frame CPU time: %.2f ms (this process, every thread: software GL's work; median)\n", frames.cpuMedian());
 }
 
 size_t coveredPixels(const std::vector<uint8_t>& rgba)

@@ -28,19 +28,18 @@ struct RenderSettings {
     int aoDirections = 4;         // 4 static-looking or 8, rotated per pixel
     int horizonSamples = 6;       // max-mip samples per horizon (2^k texels, level k)
     float shadowSoftness = 0.1f;  // penumbra, radians
-    bool maxMipSkipping = false;  // empty-space skipping while marching
     // Per pixel: only the shell's outer boundary is rasterized (every prism's top cap, the exposed
     // strips of shared slabs, whole slabs over boundary edges), and a fragment's ray walks from
     // prism to prism through the shared slabs, front to back, up to neighborTraversal prisms, until
     // its first hit. false: every prism rasterizes its whole hull (the first version; a pixel is then
     // shaded once per prism it crosses), walking only if neighborTraversal > 0.
     bool boundaryHull = true;
-    // The first hit along a ray's segment: exact (max-mip traversal and ray/bilinear-patch
-    // intersection in each texel cell; the step settings below do not apply) or the linear march
-    // (minSteps..maxSteps samples from the texel footprint, secant refinement). Off by default for
-    // now: on llvmpipe it costs 1.5x the march's frame and still loses 0.5 % of the coverage it has
-    // with the max-mip skipping switched off (docs/renderer-notes.md).
-    bool exactHit = false;
+    // The first hit along a ray's segment: exact by default (max-mip traversal and ray/bilinear-
+    // patch intersection in each texel cell: nothing the segment crosses is missed; the step
+    // settings above do not apply), or the linear march (minSteps..maxSteps samples from the texel
+    // footprint, secant refinement), which can step over features narrower than a step. Each is its
+    // own shader variant (PPOM_USE_LINEAR_MARCH).
+    bool linearMarch = false;
     int neighborTraversal = 64;   // hop cap of the walk (a safety cap: FrameStats::neighborHops counts hops)
     ShaderSource shaders = ShaderSource::Glsl;
     bool showHull = false;        // debug (Ppom): draw the rasterized prism hulls flat, no ray casting
@@ -73,6 +72,8 @@ struct FrameStats {
     uint64_t insidePasses = 0;         // primitives also drawn by their back faces (camera in the shell box)
     double gpuMilliseconds = 0.0;      // GL_TIME_ELAPSED (llvmpipe: does not cover its deferred rasterization)
     double wallMilliseconds = 0.0;     // CPU wall time of the draws up to glFinish: the figure for software GL
+    double cpuMilliseconds = 0.0;      // CPU time of this process (all threads) over the same span: software
+                                       // GL's work, steadier than wall time on a machine shared with other jobs
 };
 
 class GlRenderer {
