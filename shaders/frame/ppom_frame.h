@@ -97,21 +97,16 @@ PPOM_INLINE ivec2 ppomLevelSize(int level)
     return ivec2(int(sizes & 0xFFFFu), int(sizes >> 16));
 }
 
-// Floor modulo with non-negative operands only: GLSL leaves % undefined for negative operands.
-PPOM_INLINE int ppomFloorMod(int i, int n)
-{
-    int q = i >= 0 ? i / n : -((n - 1 - i) / n);
-    return i - q * n;
-}
-
+// Texel i of n wrapped by `mode` (0 repeat, 1 clamp, 2 mirror): one floor division serves all
+// three, and selects choose (a software rasterizer runs every branch: branches on the mode cost
+// the sphere's frame about a quarter). The division takes non-negative operands only (GLSL leaves
+// negative ones undefined).
 PPOM_INLINE int ppomWrap(int i, int n, int mode)
 {
-    if (mode == 1) return clamp(i, 0, n - 1);
-    if (mode == 2) {
-        int m = ppomFloorMod(i, 2 * n);
-        return m < n ? m : 2 * n - 1 - m;
-    }
-    return ppomFloorMod(i, n);
+    int q = i >= 0 ? i / n : -((n - 1 - i) / n);  // floor(i / n)
+    int r = i - q * n;
+    int mirrored = (q & 1) != 0 ? n - 1 - r : r;
+    return mode == 1 ? clamp(i, 0, n - 1) : (mode == 2 ? mirrored : r);
 }
 
 // The exact hit's reads. The four level-0 texels of a patch in one gather through the sampler (so
