@@ -190,7 +190,16 @@ std::vector<glm::vec<N, float>> dracoAttribute(const draco::Mesh& mesh, const Js
     return toVectors<N>(values, where, name.c_str());
 }
 
-Geometry decodeDraco(const Asset& asset, const Json& draco, const std::string& uvName, const Where& where)
+std::vector<glm::vec4> widenColors(const std::vector<glm::vec3>& rgb)
+{
+    std::vector<glm::vec4> out;
+    out.reserve(rgb.size());
+    for (const glm::vec3& c : rgb) out.emplace_back(c, 1.0f);
+    return out;
+}
+
+Geometry decodeDraco(const Asset& asset, const Json& draco, const std::string& uvName, const GeometryRequest& extra,
+                     const Where& where)
 {
     ViewBytes view = viewBytes(asset, intField(draco, "bufferView", 0, where), where);
     draco::DecoderBuffer buffer;
@@ -204,6 +213,19 @@ Geometry decodeDraco(const Asset& asset, const Json& draco, const std::string& u
     geometry.positions = dracoAttribute<3>(mesh, attributes, "POSITION", where);
     geometry.normals = dracoAttribute<3>(mesh, attributes, "NORMAL", where);
     geometry.uvs = dracoAttribute<2>(mesh, attributes, uvName, where);
+    for (int n = 0; n < 64; ++n)
+        if (extra.texCoordMask >> n & 1) {
+            if (geometry.texCoordSets.size() <= size_t(n)) geometry.texCoordSets.resize(size_t(n) + 1);
+            geometry.texCoordSets[size_t(n)] = dracoAttribute<2>(mesh, attributes, "TEXCOORD_" + std::to_string(n), where);
+        }
+    if (extra.tangent) geometry.tangents = dracoAttribute<4>(mesh, attributes, "TANGENT", where);
+    if (extra.color && attributes.contains("COLOR_0")) {
+        const draco::PointAttribute* a = attributes["COLOR_0"].is_number_integer()
+                                             ? mesh.GetAttributeByUniqueId(attributes["COLOR_0"].get<uint32_t>()) : nullptr;
+        int components = a ? int(a->num_components()) : 0;
+        geometry.colors = components == 3 ? widenColors(dracoAttribute<3>(mesh, attributes, "COLOR_0", where))
+                                           : dracoAttribute<4>(mesh, attributes, "COLOR_0", where);
+    }
     geometry.indices.reserve(mesh.num_faces() * 3);
     for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f)
         for (int k = 0; k < 3; ++k) geometry.indices.push_back(mesh.face(f)[k].value());
@@ -232,7 +254,38 @@ std::vector<double> readAccessorValues(const Asset& asset, int64_t index, int co
     return readAccessor(asset, index, components, asset.memoryBudget, where);
 }
 
-Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int texCoord)
+// The material's streams of a primitive without Draco: each TEXCOORD_n asked for, COLOR_0 (VEC3 or
+// VEC4; float or normalized unsigned byte/short, glTF 2.0 section 3.7.2.1) and TANGENT (VEC4).
+static void readMaterialStreams(const Asset& asset, const Json& attributes, const GeometryRequest& extra, Geometry& geometry,
+                         const Where& where)
+{
+    auto accessorOf = [&](const std::string& name) -> int64_t {
+        auto it = attributes.find(name);
+        return it == attributes.end() ? -1 : intField(attributes, name.c_str(), -1, where);
+    };
+    const uint64_t limit = asset.memoryBudget;
+    for (int n = 0; n < 64; ++n) {
+        if (!(extra.texCoordMask >> n & 1)) continue;
+        std::string name = "TEXCOORD_" + std::to_string(n);
+        if (geometry.texCoordSets.size() <= size_t(n)) geometry.texCoordSets.resize(size_t(n) + 1);
+        if (int64_t a = accessorOf(name); a >= 0)
+            geometry.texCoordSets[size_t(n)] = toVectors<2>(readAccessor(asset, a, 2, limit, where), where, name.c_str());
+    }
+    if (int64_t a = extra.tangent ? accessorOf("TANGENT") : -1; a >= 0)
+        geometry.tangents = toVectors<4>(readAccessor(asset, a, 4, limit, where), where, "TANGENT");
+    if (int64_t a = extra.color ? accessorOf("COLOR_0") : -1; a >= 0) {
+        const Json& accessor = arrayEntry(asset.doc, "accessors", a, where);
+        int64_t type = intField(accessor, "componentType", 0, where);
+        if (!(type == 5126 || ((type == 5121 || type == 5123) && accessor.value("normalized", false))))
+            where.error("COLOR_0 is not float or normalized unsigned byte/short");
+        std::string shape = accessor.value("type", std::string());
+        if (shape == "VEC3") geometry.colors = widenColors(toVectors<3>(readAccessor(asset, a, 3, limit, where), where, "COLOR_0"));
+        else if (shape == "VEC4") geometry.colors = toVectors<4>(readAccessor(asset, a, 4, limit, where), where, "COLOR_0");
+        else where.error("COLOR_0 is neither VEC3 nor VEC4");
+    }
+}
+
+Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int texCoord, const GeometryRequest& extra)
 {
     Where where{asset.path, "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(primitiveIndex)};
     const Json& primitive = asset.doc["meshes"][size_t(meshIndex)]["primitives"][size_t(primitiveIndex)];
@@ -246,7 +299,7 @@ Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int
     }
     const Json& attributes = primitive.at("attributes");
     if (draco) {
-        geometry = decodeDraco(asset, *draco, uvName, where);
+        geometry = decodeDraco(asset, *draco, uvName, extra, where);
     } else {
         auto accessorOf = [&](const std::string& name) -> int64_t {
             auto it = attributes.find(name);
@@ -260,6 +313,7 @@ Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int
             geometry.normals = toVectors<3>(readAccessor(asset, normals, 3, limit, where), where, "NORMAL");
         if (int64_t uvs = accessorOf(uvName); uvs >= 0)
             geometry.uvs = toVectors<2>(readAccessor(asset, uvs, 2, limit, where), where, uvName.c_str());
+        readMaterialStreams(asset, attributes, extra, geometry, where);
         if (primitive.contains("indices")) {
             // glTF 2.0 section 3.7.2.1: unsigned byte, short or int, not normalized. Anything else
             // (floats, signed types) could hold values that do not convert to uint32_t at all.
@@ -280,6 +334,11 @@ Geometry loadGeometry(const Asset& asset, int meshIndex, int primitiveIndex, int
     size_t vertexCount = geometry.positions.size();
     if (!geometry.normals.empty() && geometry.normals.size() != vertexCount) where.error("NORMAL count differs from POSITION count");
     if (!geometry.uvs.empty() && geometry.uvs.size() != vertexCount) where.error(uvName + " count differs from POSITION count");
+    for (size_t n = 0; n < geometry.texCoordSets.size(); ++n)
+        if (!geometry.texCoordSets[n].empty() && geometry.texCoordSets[n].size() != vertexCount)
+            where.error("TEXCOORD_" + std::to_string(n) + " count differs from POSITION count");
+    if (!geometry.colors.empty() && geometry.colors.size() != vertexCount) where.error("COLOR_0 count differs from POSITION count");
+    if (!geometry.tangents.empty() && geometry.tangents.size() != vertexCount) where.error("TANGENT count differs from POSITION count");
     if (geometry.indices.size() % 3 != 0) where.error("index count is not a multiple of 3");
     for (size_t i = 0; i < geometry.indices.size(); ++i)
         if (geometry.indices[i] >= vertexCount)

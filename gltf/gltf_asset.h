@@ -65,9 +65,21 @@ struct Geometry {
     std::vector<glm::vec3> normals;  // empty when the primitive has none
     std::vector<glm::vec2> uvs;      // the requested texCoord set, empty when missing
     std::vector<uint32_t> indices;   // three per triangle
+    // Only what a GeometryRequest asks for (empty otherwise, and when the primitive lacks it):
+    std::vector<std::vector<glm::vec2>> texCoordSets;  // [n]: TEXCOORD_n, for each n the request names
+    std::vector<glm::vec4> colors;    // COLOR_0 as RGBA (VEC3 gets alpha 1; normalized integers decoded)
+    std::vector<glm::vec4> tangents;  // TANGENT: xyz and the bitangent sign w
 };
 
-Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord);
+// The material's vertex streams (issue 12): which TEXCOORD_n sets (bit n of texCoordMask), and
+// whether COLOR_0 and TANGENT are wanted.
+struct GeometryRequest {
+    uint64_t texCoordMask = 0;
+    bool color = false;
+    bool tangent = false;
+};
+
+Geometry loadGeometry(const Asset& asset, int mesh, int primitive, int texCoord, const GeometryRequest& extra = {});
 
 // A bufferView's bytes, checked to lie inside its buffer.
 struct BufferViewBytes {

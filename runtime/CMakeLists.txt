@@ -8,12 +8,18 @@ target_include_directories(ppom_format INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # API-agnostic loader: cooked glTF -> CookedScene.
-add_library(ppom_runtime STATIC src/load.cpp src/validate.cpp src/draw_lists.cpp)
+add_library(ppom_runtime STATIC src/load.cpp src/validate.cpp src/draw_lists.cpp src/material_images.cpp)
 add_library(ppom::runtime ALIAS ppom_runtime)
 target_include_directories(ppom_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ppom_runtime PUBLIC ppom_format PRIVATE ppom_gltf glm::glm $<BUILD_INTERFACE:ppom_warnings>)
+# Material images: stb_image from Debian's libstb-dev, whose libstb holds the implementation
+# (PLATFORM.md). Linked by name, so the installed package config needs no pkg-config target.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED stb)
+target_include_directories(ppom_runtime SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(ppom_runtime PRIVATE ${STB_LIBRARIES})
 
 # OpenGL 4.5 backend with the shader pack embedded.
 find_package(PkgConfig REQUIRED)

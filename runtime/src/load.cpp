@@ -12,6 +12,7 @@
 #include <ppom/runtime.h>
 
 #include "gltf_asset.h"
+#include "material_images.h"
 
 namespace ppom {
 namespace {
@@ -334,6 +335,22 @@ void sceneBounds(CookedScene& scene)
     std::memcpy(scene.boundsMax, glm::value_ptr(world.hi), sizeof scene.boundsMax);
 }
 
+// The vertex streams a primitive's material shades with: the UV set of every texture slot,
+// COLOR_0 (it multiplies the base colour with or without textures) and TANGENT where a normal
+// map needs a tangent frame.
+gltf::GeometryRequest materialStreams(const CookedScene& scene, int material)
+{
+    gltf::GeometryRequest request;
+    request.color = true;
+    if (material < 0) return request;
+    const Material& m = scene.materials[size_t(material)];
+    for (const TextureSlot* slot : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.occlusionTexture,
+                                    &m.emissiveTexture})
+        if (slot->texture >= 0) request.texCoordMask |= uint64_t(1) << slot->texCoord;
+    request.tangent = m.normalTexture.texture >= 0;
+    return request;
+}
+
 Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size_t mesh, size_t p,
                         const std::string& where)
 {
@@ -344,10 +361,15 @@ Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size
     if (!member(primitive, "material").is_null())
         out.material = int(index(primitive, "material", int64_t(scene.materials.size()), where));
     int texCoord = out.material >= 0 ? scene.materials[size_t(out.material)].texCoord : 0;
-    gltf::Geometry g = gltf::loadGeometry(asset, int(mesh), int(p), texCoord);
+    gltf::Geometry g = gltf::loadGeometry(asset, int(mesh), int(p), texCoord, materialStreams(scene, out.material));
     for (const auto& v : g.positions) out.positions.insert(out.positions.end(), {v.x, v.y, v.z});
     for (const auto& v : g.normals) out.normals.insert(out.normals.end(), {v.x, v.y, v.z});
     for (const auto& v : g.uvs) out.uvs.insert(out.uvs.end(), {v.x, v.y});
+    out.texCoords.resize(g.texCoordSets.size());
+    for (size_t n = 0; n < g.texCoordSets.size(); ++n)
+        for (const auto& v : g.texCoordSets[n]) out.texCoords[n].insert(out.texCoords[n].end(), {v.x, v.y});
+    for (const auto& v : g.colors) out.colors.insert(out.colors.end(), {v.x, v.y, v.z, v.w});
+    for (const auto& v : g.tangents) out.tangents.insert(out.tangents.end(), {v.x, v.y, v.z, v.w});
     if (out.uvs.empty()) out.uvs.assign(g.positions.size() * 2, 0.0f);
     out.indices = std::move(g.indices);
     if (out.normals.empty()) computeNormals(out);
@@ -372,9 +394,16 @@ uint64_t accessorBytes(const Json& doc, const Json& index, uint64_t components)
 }
 
 // Bytes of the arrays one primitive decodes into: positions, normals, UVs (and the extrusion
-// when it has a shell) per vertex, indices (3 per vertex without them), the shell's streams.
+// when it has a shell) per vertex, indices (3 per vertex without them), the material streams
+// (every TEXCOORD_n, COLOR_0 and TANGENT it has, whether its material uses them or not: an upper
+// bound), the shell's streams.
 uint64_t primitiveBytes(const Json& doc, const Json& primitive)
 {
+    uint64_t streams = 0;
+    for (const auto& [name, accessor] : member(primitive, "attributes").items()) {
+        if (name.rfind("TEXCOORD_", 0) == 0) streams += accessorBytes(doc, accessor, 2);
+        else if (name == "COLOR_0" || name == "TANGENT") streams += accessorBytes(doc, accessor, 4);
+    }
     const Json& ext = member(member(primitive, "extensions"), format::kExtensionName);
     const uint64_t perVertex = ext.is_null() ? 3 + 3 + 2 : 3 + 3 + 2 + 3;
     const Json& position = member(member(primitive, "attributes"), "POSITION");
@@ -382,12 +411,13 @@ uint64_t primitiveBytes(const Json& doc, const Json& primitive)
     bytes += primitive.contains("indices") ? accessorBytes(doc, primitive["indices"], 1) : accessorBytes(doc, position, 1);
     for (const format::StreamLayout& layout : format::kPrimitiveStreams)
         if (layout.stream != format::Stream::Extrusion) bytes += accessorBytes(doc, member(ext, layout.key), layout.components());
-    return bytes;
+    return bytes + streams;
 }
 
 // Refuses a file whose decoded arrays would exceed the budget, from what it declares, before any
-// array is decoded. Decoding holds a transient copy of each array, so they count twice.
-void checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::mat4>>& instances, uint64_t budget)
+// array is decoded. Decoding holds a transient copy of each array, so they count twice. Returns
+// the count (material images add to it).
+uint64_t checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::mat4>>& instances, uint64_t budget)
 {
     uint64_t bytes = 0;
     const Json& root = member(member(doc, "extensions"), format::kExtensionName);
@@ -408,6 +438,7 @@ void checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::mat4>
     if (bytes > budget)
         bad("needs " + std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB of decoded arrays, over the memory budget of " +
             std::to_string(budget >> 20) + " MiB (LoadOptions::memoryBudget, --memory-budget)");
+    return bytes;
 }
 
 // Each mesh primitive decoded once, at its first instance (so primitives come in the order of
@@ -450,7 +481,7 @@ CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std
     CookedScene scene;
     const Json& doc = asset.doc;
     const std::vector<std::pair<size_t, glm::mat4>> instances = meshInstances(doc);
-    checkBudget(doc, instances, budget);
+    const uint64_t arrayBytes = checkBudget(doc, instances, budget);
     const Json& root = member(member(doc, "extensions"), format::kExtensionName);
     if (!root.is_null()) {
         if (member(root, key::kVersion) != format::kFormatVersion) bad("unsupported PPOM_prism_shell version");
@@ -460,6 +491,12 @@ CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std
     for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
         scene.materials.push_back(readMaterial(doc["materials"][m], arraySize(doc, "textures"), scene.heightMaps.size(),
                                                "materials[" + std::to_string(m) + "]"));
+    try {
+        scene.textures = images::readTextures(doc);
+        scene.images = images::decodeMaterialImages(asset, scene.materials, scene.textures, arrayBytes, budget);
+    } catch (const std::runtime_error& e) {
+        bad(e.what());
+    }
     addInstances(asset, instances, scene, problems);
     sceneBounds(scene);
     return scene;

@@ -72,6 +72,15 @@ void checkVertexArrays(const Primitive& p, Tally& tally)
         tally.note("vertex arrays have inconsistent sizes");
     for (size_t i = 0; i < p.indices.size(); ++i)
         if (p.indices[i] >= p.vertexCount()) tally.note("index out of range", "index", i);
+    // The material streams: each empty or one element per vertex.
+    for (size_t n = 0; n < p.texCoords.size(); ++n)
+        if (!p.texCoords[n].empty() && p.texCoords[n].size() != p.vertexCount() * 2)
+            tally.note("TEXCOORD_" + std::to_string(n) + " has " + std::to_string(p.texCoords[n].size()) + " values, expected " +
+                       std::to_string(p.vertexCount() * 2));
+    if (!p.colors.empty() && p.colors.size() != p.vertexCount() * 4)
+        tally.note("COLOR_0 has " + std::to_string(p.colors.size()) + " values, expected " + std::to_string(p.vertexCount() * 4));
+    if (!p.tangents.empty() && p.tangents.size() != p.vertexCount() * 4)
+        tally.note("TANGENT has " + std::to_string(p.tangents.size()) + " values, expected " + std::to_string(p.vertexCount() * 4));
 }
 
 // Each stream's count against its count rule (format::kPrimitiveStreams).
@@ -140,6 +149,25 @@ void checkPrimitive(const CookedScene& scene, size_t i, std::vector<std::string>
     tally.appendTo(out);
 }
 
+// Material references: textures name images in range, materials name textures in range, images
+// hold width x height x 4 bytes.
+void checkMaterials(const CookedScene& scene, std::vector<std::string>& out)
+{
+    for (size_t i = 0; i < scene.images.size(); ++i)
+        if (scene.images[i].rgba.size() != size_t(scene.images[i].width) * scene.images[i].height * 4)
+            out.push_back("image " + std::to_string(i) + ": RGBA size mismatch");
+    for (size_t t = 0; t < scene.textures.size(); ++t)
+        if (scene.textures[t].image >= int(scene.images.size()))
+            out.push_back("texture " + std::to_string(t) + ": image out of range");
+    for (size_t m = 0; m < scene.materials.size(); ++m) {
+        const Material& mat = scene.materials[m];
+        for (const TextureSlot* slot : {&mat.baseColorTexture, &mat.metallicRoughnessTexture, &mat.normalTexture,
+                                        &mat.occlusionTexture, &mat.emissiveTexture})
+            if (slot->texture >= int(scene.textures.size()) || slot->texCoord < 0)
+                out.push_back("material " + std::to_string(m) + ": texture slot out of range");
+    }
+}
+
 void checkHeightMap(const HeightMap& map, size_t i, std::vector<std::string>& out)
 {
     std::string where = "height map " + std::to_string(i) + ": ";
@@ -170,6 +198,7 @@ std::vector<std::string> sceneProblems(const CookedScene& scene)
     std::vector<std::string> problems;
     for (size_t i = 0; i < scene.primitives.size(); ++i) checkPrimitive(scene, i, problems);
     for (size_t i = 0; i < scene.heightMaps.size(); ++i) checkHeightMap(scene.heightMaps[i], i, problems);
+    checkMaterials(scene, problems);
     checkInstances(scene, problems);
     return problems;
 }

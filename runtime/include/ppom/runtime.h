@@ -46,7 +46,7 @@ struct TextureSlot {
 enum class AlphaMode : int { Opaque = 0, Mask = 1, Blend = 2 };
 
 // The glTF 2.0 metallic-roughness material with the glTF defaults, plus the extension's height
-// map. (Read and checked here; shading from the textures is issue 12, part 1.)
+// map. The shader pack shades it (shaders/frame/ppom_material.h) for every method alike.
 struct Material {
     float baseColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // pbrMetallicRoughness.baseColorFactor
     float metallic = 1.0f, roughness = 1.0f;         // metallicFactor, roughnessFactor
@@ -75,6 +75,11 @@ struct Primitive {
     std::vector<float> normals;    // 3 per vertex (computed from faces when the file has none)
     std::vector<float> uvs;        // 2 per vertex: the material's height texCoord set (zeros if none)
     std::vector<uint32_t> indices; // 3 per triangle
+    // The material's vertex streams, decoded only when its texture slots (texCoord) or shading
+    // (COLOR_0, TANGENT for a normal map) use them; empty when absent or unused.
+    std::vector<std::vector<float>> texCoords;  // [n]: TEXCOORD_n, 2 per vertex (raw; each slot transforms its own)
+    std::vector<float> colors;                  // COLOR_0, 4 per vertex (RGBA, linear; VEC3 gets alpha 1)
+    std::vector<float> tangents;                // TANGENT, 4 per vertex (xyz unit, w = bitangent sign +-1)
 
     std::vector<float> extrusion;        // 3 per vertex: welded extrusion directions
     std::vector<uint32_t> prismTriangles;  // per prism: its triangle
@@ -93,9 +98,27 @@ struct Instance {
     float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // column-major object -> world
 };
 
+// A material image decoded to 8-bit RGBA (row 0 = the image's top row = v 0, as glTF's UV origin
+// is the image's top-left corner). Only images a material slot uses are decoded; the others stay
+// empty (width 0).
+struct Image {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // width * height * 4
+};
+
+// glTF sampler filters and wraps (the GL enums glTF uses; 0 = unset: the renderer's choice,
+// trilinear and linear).
+struct Texture {
+    int image = -1;  // index into CookedScene::images; -1: no source (the slot samples white)
+    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+    int magFilter = 0, minFilter = 0;
+};
+
 struct CookedScene {
     std::vector<HeightMap> heightMaps;
     std::vector<Material> materials;
+    std::vector<Texture> textures;  // the file's "textures", indexed by TextureSlot::texture
+    std::vector<Image> images;      // the file's "images"; decoded where a material uses them
     std::vector<Primitive> primitives;  // the triangle primitives the scene draws, each decoded once
     std::vector<Instance> instances;    // one per node instance of a primitive, depth-first node order
     // World-space box containing every instance, displacement included: each primitive's
@@ -105,9 +128,10 @@ struct CookedScene {
 };
 
 struct LoadOptions {
-    // Bytes: the decoded arrays a file declares (vertices, indices, shell streams, height levels,
-    // instances), counted from its accessor counts and sizes before any is decoded. Larger files
-    // are refused. The tools take --memory-budget in MiB.
+    // Bytes: the decoded arrays a file declares (vertices, indices, material streams, shell streams,
+    // height levels, instances), counted from its accessor counts and sizes before any is decoded,
+    // plus the decoded RGBA of each material image (from its header, before decoding). Larger
+    // files are refused. The tools take --memory-budget in MiB.
     uint64_t memoryBudget = 4ull << 30;
 };
 
