@@ -1,6 +1,8 @@
 // frame_block.cpp - see frame_block.h.
 #include "frame_block.h"
 
+#include <cmath>
+
 #include <glm/gtc/type_ptr.hpp>
 
 namespace ppom {
@@ -31,6 +33,52 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
     f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
     f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, s.exactHit ? 1 : 0, 0};
     return f;
+}
+
+MaterialStreams packMaterialStreams(const Primitive& p, const Material* material)
+{
+    MaterialStreams out;
+    std::vector<int> setOffset(p.texCoords.size(), -1);
+    auto append = [&](const std::vector<float>& v) {
+        int at = int(out.values.size());
+        out.values.insert(out.values.end(), v.begin(), v.end());
+        return at;
+    };
+    if (material)
+        for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
+            const TextureSlot* slot = materialSlot(*material, k);
+            size_t set = size_t(slot->texCoord);
+            if (slot->texture < 0 || set >= p.texCoords.size() || p.texCoords[set].empty()) continue;  // UV 0
+            if (setOffset[set] < 0) setOffset[set] = append(p.texCoords[set]);  // a set shared by slots is stored once
+            out.slotOffset[k] = setOffset[set];
+        }
+    if (!p.colors.empty()) out.colorOffset = append(p.colors);
+    if (!p.tangents.empty() && material && material->normalTexture.texture >= 0) out.tangentOffset = append(p.tangents);
+    return out;
+}
+
+// KHR_texture_transform as a 3x2 matrix T * R * S: rows (a, b, c) with u' = a u + b v + c (the
+// extension's rotation turns UVs clockwise in image space: u' = cos u + sin v, v' = -sin u + cos v).
+static void uvRows(const UvTransform& t, glm::vec4& row0, glm::vec4& row1)
+{
+    float c = std::cos(t.rotation), s = std::sin(t.rotation);
+    row0 = {c * t.scale[0], s * t.scale[1], t.offset[0], 0.0f};
+    row1 = {-s * t.scale[0], c * t.scale[1], t.offset[1], 0.0f};
+}
+
+core::PpomMaterial makeMaterialBlock(const Material* material, const MaterialStreams& streams)
+{
+    static const Material kDefault;  // glTF 2.0's default material
+    const Material& m = material ? *material : kDefault;
+    core::PpomMaterial b{};
+    b.baseColor = glm::make_vec4(m.baseColor);
+    b.emissive = {m.emissive[0], m.emissive[1], m.emissive[2], m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f};
+    b.pbr = {m.metallic, m.roughness, m.normalTexture.scale, m.occlusionTexture.texture >= 0 ? m.occlusionTexture.scale : 0.0f};
+    b.flags = {int(m.alphaMode), m.doubleSided ? 1 : 0, m.normalTexture.texture >= 0 ? 1 : 0, 0};
+    b.streams = {streams.slotOffset[0], streams.slotOffset[1], streams.slotOffset[2], streams.slotOffset[3]};
+    b.streams2 = {streams.slotOffset[4], streams.colorOffset, streams.tangentOffset, 0};
+    for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) uvRows(materialSlot(m, k)->transform, b.uvRow[2 * k], b.uvRow[2 * k + 1]);
+    return b;
 }
 
 }  // namespace ppom

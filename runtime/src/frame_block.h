@@ -3,8 +3,11 @@
 // frame layer on the same values.
 #pragma once
 
+#include <vector>
+
 #include <glm/glm.hpp>
 #include <ppom/gl_renderer.h>
+#include <ppom_bindings.h>
 #include <ppom_resources.h>
 
 namespace ppom {
@@ -32,5 +35,26 @@ struct FrameInputs {
 };
 
 core::PpomFrame makeFrameBlock(const FrameInputs& in);
+
+// A primitive's material streams packed into one float array (bMaterialStreams), and where each
+// lies: per slot (PPOM_MATERIAL_SLOTS order) the UV set it reads, COLOR_0, TANGENT; -1 absent.
+struct MaterialStreams {
+    std::vector<float> values;
+    int slotOffset[PPOM_MATERIAL_SLOTS] = {-1, -1, -1, -1, -1};
+    int colorOffset = -1, tangentOffset = -1;
+};
+// `material` may be null (the glTF default material: no texture, so only COLOR_0).
+MaterialStreams packMaterialStreams(const Primitive& p, const Material* material);
+
+// The material block for `material` (null: glTF's default material) over `streams`.
+core::PpomMaterial makeMaterialBlock(const Material* material, const MaterialStreams& streams);
+
+// The slots of a Material in PPOM_MATERIAL_SLOTS order.
+inline const TextureSlot* materialSlot(const Material& m, int k)
+{
+    const TextureSlot* slots[PPOM_MATERIAL_SLOTS] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
+                                                      &m.occlusionTexture, &m.emissiveTexture};
+    return slots[k];
+}
 
 }  // namespace ppom

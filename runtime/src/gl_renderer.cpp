@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <algorithm>
 #include <map>
+#include <vector>
 
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -26,6 +28,7 @@ namespace {
 // 16-byte vectors, so the C++ struct is the std140 image.
 using FrameBlock = core::PpomFrame;
 static_assert(sizeof(FrameBlock) == 2 * 64 + 11 * 16, "PpomFrame must stay std140-compatible");
+static_assert(sizeof(core::PpomMaterial) == 16 * 16, "PpomMaterial must stay std140-compatible (16-byte members only)");
 
 GLuint makeBuffer(const void* data, size_t bytes)
 {
@@ -46,12 +49,17 @@ GLuint makeBuffer(const std::vector<T>& v)
 
 struct GpuPrimitive {
     GLuint positions = 0, extrusion = 0, uvs = 0, indices = 0, prisms = 0, bounds = 0, diagonals = 0, neighbors = 0;
+    GLuint materialStreams = 0, materialBlock = 0;
+    GLuint maps[PPOM_MATERIAL_SLOTS] = {};  // the slots' textures (the 1x1 white where a slot has none)
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    bool doubleSided = false;
     GLuint allTriangles = 0, flatTriangles = 0;
     GLsizei prismCount = 0, triangleCount = 0, flatCount = 0;
     int material = -1;
     // Object-space box of the shell (every prism at its full heights, and the base): a camera in
     // it may be inside a prism, whose front faces then lie behind it.
     glm::vec3 shellMin{0.0f}, shellMax{-1.0f};
+    glm::vec3 boxMin{0.0f}, boxMax{0.0f};  // the base vertices' box: BLEND's sort key
 };
 
 struct GpuInstance {
@@ -87,6 +95,25 @@ GpuHeightMap uploadHeightMap(const HeightMap& map)
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_T, GLint(glWrap(map.wrapT)));
     glTextureParameteri(gpu.texture, GL_TEXTURE_MAX_LEVEL, gpu.shape.levels - 1);
     return gpu;
+}
+
+// A material image as a mipmapped RGBA8 texture with its glTF sampler: colour slots (base
+// colour, emissive) as sRGB, so filtering and the shader see linear values; the others linear.
+GLuint uploadMaterialTexture(const Image& image, const Texture& sampler, bool srgb)
+{
+    GLuint texture = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    GLsizei levels = 1;
+    for (uint32_t size = std::max(image.width, image.height); size > 1; size /= 2) ++levels;
+    glTextureStorage2D(texture, levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, GLsizei(image.width), GLsizei(image.height));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage2D(texture, 0, 0, 0, GLsizei(image.width), GLsizei(image.height), GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    glGenerateTextureMipmap(texture);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, sampler.minFilter ? sampler.minFilter : GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, sampler.magFilter ? sampler.magFilter : GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GLint(glWrap(sampler.wrapS)));
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GLint(glWrap(sampler.wrapT)));
+    return texture;
 }
 
 GLuint compileStage(GLenum stage, const ResolvedShader& source, std::string& error)
@@ -151,6 +178,10 @@ public:
         glCreateTextures(GL_TEXTURE_2D, 1, &flatTexture_);
         glTextureStorage2D(flatTexture_, 1, GL_R16, 1, 1);
         glTextureSubImage2D(flatTexture_, 0, 0, 0, 1, 1, GL_RED, GL_UNSIGNED_SHORT, &zero);
+        static const uint8_t white[4] = {255, 255, 255, 255};
+        glCreateTextures(GL_TEXTURE_2D, 1, &whiteTexture_);
+        glTextureStorage2D(whiteTexture_, 1, GL_RGBA8, 1, 1);
+        glTextureSubImage2D(whiteTexture_, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
         for (const Primitive& p : scene.primitives) primitives_.push_back(upload(scene, p));  // once, whatever the instances
         for (const Instance& i : scene.instances) instances_.push_back({i.primitive, glm::make_mat4(i.model)});
         glCreateBuffers(1, &frame_);
@@ -167,11 +198,14 @@ public:
     {
         for (auto& [key, program] : programs_) glDeleteProgram(program);
         for (GpuPrimitive& p : primitives_) {
-            GLuint buffers[] = {p.positions, p.extrusion, p.uvs, p.indices, p.prisms, p.bounds, p.diagonals, p.neighbors, p.allTriangles, p.flatTriangles};
+            GLuint buffers[] = {p.positions, p.extrusion, p.uvs, p.indices, p.prisms, p.bounds, p.diagonals, p.neighbors, p.allTriangles,
+                                p.flatTriangles, p.materialStreams, p.materialBlock};
             glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
         }
         for (GpuHeightMap& m : maps_) glDeleteTextures(1, &m.texture);
         glDeleteTextures(1, &flatTexture_);
+        glDeleteTextures(1, &whiteTexture_);
+        for (auto& [key, texture] : materialTextures_) glDeleteTextures(1, &texture);
         glDeleteBuffers(1, &frame_);
         glDeleteBuffers(1, &counters_);
         glDeleteVertexArrays(1, &vao_);
@@ -193,12 +227,15 @@ public:
         auto start = std::chrono::steady_clock::now();
         glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
         glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
-        for (const GpuInstance& instance : instances_) {
+        for (uint32_t i : drawOrder(proj * view)) {
+            const GpuInstance& instance = instances_[i];
             const GpuPrimitive& p = primitives_[instance.primitive];
             setFrame(p, instance.model, proj * view, camera, light, settings);
             bindPrimitive(p);
+            setBlending(p.alphaMode == AlphaMode::Blend);
             if (!drawPrimitive(p, instance.model, camera, settings, programs, frame, error)) return false;
         }
+        setBlending(false);
         glEndQuery(GL_TIME_ELAPSED);
         glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
         glFinish();
@@ -211,6 +248,42 @@ public:
     }
 
 private:
+    // Opaque and masked instances first, in scene order; then the BLEND ones back to front by the
+    // view depth of their shell box centre (glTF 2.0 section 3.9.4 leaves the order to the
+    // renderer). Per instance only: the triangles of one blended primitive are not sorted, and
+    // its prism hulls blend each visible hit once (the depth test keeps the nearest).
+    std::vector<uint32_t> drawOrder(const glm::mat4& viewProj) const
+    {
+        std::vector<uint32_t> order, blended;
+        std::vector<float> depth(instances_.size(), 0.0f);
+        for (uint32_t i = 0; i < instances_.size(); ++i) {
+            const GpuPrimitive& p = primitives_[instances_[i].primitive];
+            if (p.alphaMode != AlphaMode::Blend) {
+                order.push_back(i);
+                continue;
+            }
+            glm::vec4 clip = viewProj * instances_[i].model * glm::vec4(0.5f * (p.boxMin + p.boxMax), 1.0f);
+            depth[i] = clip.w;
+            blended.push_back(i);
+        }
+        std::stable_sort(blended.begin(), blended.end(), [&](uint32_t a, uint32_t b) { return depth[a] > depth[b]; });
+        order.insert(order.end(), blended.begin(), blended.end());
+        return order;
+    }
+
+    // BLEND: "over" in colour; alpha accumulates coverage. No depth writes, so what lies behind a
+    // blended surface and is drawn after it still shows.
+    static void setBlending(bool on)
+    {
+        if (on) {
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        } else {
+            glDisable(GL_BLEND);
+        }
+        glDepthMask(on ? GL_FALSE : GL_TRUE);
+    }
+
     // The programs of one frame; the inside pass is built only when a camera is in a shell.
     struct Programs {
         GLuint prism = 0, inside = 0, base = 0;
@@ -268,7 +341,10 @@ private:
         if (count > 0) {
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_TRIANGLE_LIST, list);
             glUseProgram(programs.base);
+            // doubleSided: base triangles from both sides (the shader flips the normal behind).
+            if (p.doubleSided) glDisable(GL_CULL_FACE);
             glDrawArrays(GL_TRIANGLES, 0, count * 3);
+            if (p.doubleSided) glEnable(GL_CULL_FACE);
             frame.trianglesDrawn += uint64_t(count);
         }
         return true;
@@ -311,7 +387,38 @@ private:
         g.material = p.material;
         g.shellMin = glm::make_vec3(lists.shellMin);
         g.shellMax = glm::make_vec3(lists.shellMax);
+        uploadMaterial(scene, p, g);
         return g;
+    }
+
+    // The material's streams, block and maps for one primitive (filled once, not per frame).
+    void uploadMaterial(const CookedScene& scene, const Primitive& p, GpuPrimitive& g)
+    {
+        const Material* m = p.material >= 0 ? &scene.materials[size_t(p.material)] : nullptr;
+        MaterialStreams streams = packMaterialStreams(p, m);
+        g.materialStreams = makeBuffer(streams.values);
+        core::PpomMaterial block = makeMaterialBlock(m, streams);
+        g.materialBlock = makeBuffer(&block, sizeof block);
+        g.alphaMode = m ? m->alphaMode : AlphaMode::Opaque;
+        g.doubleSided = m && m->doubleSided;
+        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        for (size_t v = 0; v < p.vertexCount(); ++v) {
+            lo = glm::min(lo, glm::make_vec3(&p.positions[v * 3]));
+            hi = glm::max(hi, glm::make_vec3(&p.positions[v * 3]));
+        }
+        g.boxMin = lo;
+        g.boxMax = hi;
+        for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
+            g.maps[k] = whiteTexture_;
+            int t = m ? materialSlot(*m, k)->texture : -1;
+            if (t < 0 || scene.textures[size_t(t)].image < 0) continue;
+            const Image& image = scene.images[size_t(scene.textures[size_t(t)].image)];
+            if (image.width == 0) continue;
+            bool srgb = k == 0 || k == 4;  // base colour and emissive are sRGB-encoded (glTF 2.0 section 3.9.2)
+            GLuint& texture = materialTextures_[{t, srgb}];
+            if (!texture) texture = uploadMaterialTexture(image, scene.textures[size_t(t)], srgb);
+            g.maps[k] = texture;
+        }
     }
 
     static bool cameraInShellBox(const GpuPrimitive& p, const glm::mat4& model, const Camera& camera)
@@ -331,6 +438,11 @@ private:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_BOUNDS, p.bounds);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_DIAGONALS, p.diagonals);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_NEIGHBORS, p.neighbors);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_BINDING_MATERIAL_STREAMS, p.materialStreams);
+        glBindBufferBase(GL_UNIFORM_BUFFER, PPOM_BINDING_MATERIAL, p.materialBlock);
+        const GLuint units[PPOM_MATERIAL_SLOTS] = {PPOM_BINDING_BASE_COLOR_MAP, PPOM_BINDING_METALLIC_ROUGHNESS_MAP,
+                                                   PPOM_BINDING_NORMAL_MAP, PPOM_BINDING_OCCLUSION_MAP, PPOM_BINDING_EMISSIVE_MAP};
+        for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) glBindTextureUnit(units[k], p.maps[k]);
     }
 
     void setFrame(const GpuPrimitive& p, const glm::mat4& model, const glm::mat4& viewProj, const Camera& camera,
@@ -373,6 +485,8 @@ private:
     std::vector<GpuPrimitive> primitives_;
     std::vector<GpuInstance> instances_;
     std::map<std::string, GLuint> programs_;
+    std::map<std::pair<int, bool>, GLuint> materialTextures_;  // (texture index, sRGB) -> GL texture
+    GLuint whiteTexture_ = 0;
     GLuint flatTexture_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
 };
 

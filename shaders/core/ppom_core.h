@@ -65,6 +65,7 @@ struct PpomPrism {
     vec2 t[3];
     float wlo;
     float whi;
+    uint tri;  // its base triangle (set by the frame layer's loaders; the material reads its streams by it)
 };
 
 // A point of the prism: ray parameter, barycentrics on the base triangle and height.

@@ -43,18 +43,22 @@ struct CpuCounters {
     }
 };
 
-// One level of an R16_UNORM texture, row-major, first row = t 0.
+// One level of an R16_UNORM texture (texels) or an RGBA8 one (rgba), row-major, first row = t 0.
 struct CpuTextureLevel {
     int width = 0, height = 0;
     const uint16_t* texels = nullptr;
+    const uint8_t* rgba = nullptr;
 };
 
 // Wrap modes as the frame block encodes them: 0 repeat, 1 clamp to edge, 2 mirrored repeat.
+// A texture with no levels is unbound: the material maps then read white, as the GL backend's
+// 1x1 white default for an absent slot. srgb: RGBA8 colour decoded from sRGB, as GL_SRGB8_ALPHA8.
 struct CpuTexture {
     static constexpr int kMaxLevels = 16;
     CpuTextureLevel level[kMaxLevels];
     int levels = 0;
     int wrapS = 0, wrapT = 0;
+    bool srgb = false;
 };
 
 inline int cpuWrapTexel(int i, int n, int mode)
@@ -80,6 +84,32 @@ inline vec4 cpuTexelFetch(const CpuTexture& t, ivec2 texel, int level)
     if (texel.x < 0 || texel.y < 0 || texel.x >= l.width || texel.y >= l.height)
         throw std::out_of_range("texel fetch outside level " + std::to_string(level));
     return vec4(float(l.texels[size_t(texel.y) * size_t(l.width) + size_t(texel.x)]) / 65535.0f, 0.0f, 0.0f, 1.0f);
+}
+
+inline float cpuSrgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+// One RGBA8 texel, wrapped, as GL returns it (sRGB decoded for colour textures).
+inline vec4 cpuWrappedRgba(const CpuTexture& t, const CpuTextureLevel& l, int x, int y)
+{
+    x = cpuWrapTexel(x, l.width, t.wrapS);
+    y = cpuWrapTexel(y, l.height, t.wrapT);
+    const uint8_t* c = l.rgba + (size_t(y) * size_t(l.width) + size_t(x)) * 4;
+    vec4 v(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, c[3] / 255.0f);
+    if (t.srgb) v = vec4(cpuSrgbToLinear(v.x), cpuSrgbToLinear(v.y), cpuSrgbToLinear(v.z), v.w);
+    return v;
+}
+
+// textureGrad on a material map: bilinear at level 0 whatever the derivatives (C++ callers shade
+// one point, whose derivatives PPOM_DDX gives as 0: level 0 is what GL would pick for them).
+inline vec4 cpuSampleGrad(const CpuTexture& t, vec2 uv, vec2, vec2)
+{
+    if (t.levels == 0 || !t.level[0].rgba) return vec4(1.0f);
+    const CpuTextureLevel& l = t.level[0];
+    float x = uv.x * float(l.width) - 0.5f, y = uv.y * float(l.height) - 0.5f;
+    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    float ax = x - float(x0), ay = y - float(y0);
+    return (1 - ay) * ((1 - ax) * cpuWrappedRgba(t, l, x0, y0) + ax * cpuWrappedRgba(t, l, x0 + 1, y0)) +
+           ay * ((1 - ax) * cpuWrappedRgba(t, l, x0, y0 + 1) + ax * cpuWrappedRgba(t, l, x0 + 1, y0 + 1));
 }
 
 inline float cpuWrappedTexel(const CpuTexture& t, const CpuTextureLevel& l, int x, int y)

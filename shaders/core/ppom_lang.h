@@ -17,6 +17,9 @@
 //   PPOM_SAMPLE_LOD(tex, uv, lod)     filtered sample of level lod, a vec4
 //   PPOM_TEXEL_FETCH(tex, texel, lv)  one texel of level lv, unfiltered, a vec4
 //   PPOM_TEXTURE_SIZE(tex, lv, size)  statement: size = level lv's size in texels (ivec2)
+//   PPOM_SAMPLE_GRAD(tex, uv, dx, dy) filtered, mipmapped sample with explicit UV derivatives
+//   PPOM_DDX(v), PPOM_DDY(v)          screen-space derivatives of a fragment value (0 in C++: one
+//                                     point has no neighbours, so C++ samples level 0)
 //
 // In C++ the resources are thread_local variables that the caller points at its data (see
 // ppom_cpu.h): the CPU tracer then runs exactly the fetch, decode and trace code the GPU runs.
@@ -75,6 +78,9 @@ using uint = unsigned int;
 #define PPOM_SAMPLE_LOD(tex, uv, lod) cpuSampleLod((tex), (uv), (lod))
 #define PPOM_TEXEL_FETCH(tex, texel, level) cpuTexelFetch((tex), (texel), (level))
 #define PPOM_TEXTURE_SIZE(tex, level, size) size = cpuTextureSize((tex), (level))
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) cpuSampleGrad((tex), (uv), (dx), (dy))
+#define PPOM_DDX(v) ((v) * 0.0f)
+#define PPOM_DDY(v) ((v) * 0.0f)
 #elif defined(PPOM_HLSL)
 #define vec2 float2
 #define vec3 float3
@@ -121,6 +127,9 @@ using uint = unsigned int;
         tex.GetDimensions(uint(level), sizeX_, sizeY_, levels_); \
         size = int2(int(sizeX_), int(sizeY_)); \
     }
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) tex.SampleGrad(tex##Sampler, (uv), (dx), (dy))
+#define PPOM_DDX(v) ddx(v)
+#define PPOM_DDY(v) ddy(v)
 #else  // GLSL
 #define PPOM_CORE_BEGIN
 #define PPOM_CORE_END
@@ -141,6 +150,9 @@ using uint = unsigned int;
 #define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
 #define PPOM_TEXEL_FETCH(tex, texel, level) texelFetch(tex, (texel), (level))
 #define PPOM_TEXTURE_SIZE(tex, level, size) size = textureSize(tex, (level))
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
+#define PPOM_DDX(v) dFdx(v)
+#define PPOM_DDY(v) dFdy(v)
 #endif
 
 #endif

@@ -19,6 +19,17 @@
 #define PPOM_BINDING_COUNTERS 8       // uint x4, read-write: the PPOM_COUNTER_* slots
 #define PPOM_BINDING_TRIANGLE_LIST 9  // uint per drawn triangle (base passes)
 #define PPOM_BINDING_NEIGHBORS 10     // uint x3 per prism: links (prism << 2 | edge) or sentinels
+#define PPOM_BINDING_MATERIAL_STREAMS 11  // float: the material's vertex streams packed (PpomMaterial's offsets)
+
+// The material (ppom_material.h): a uniform block and five texture units. An absent slot binds a
+// 1x1 white texture, so one shader variant serves every material.
+#define PPOM_BINDING_MATERIAL 1             // uniform block PpomMaterial (ppom_resources.h)
+#define PPOM_BINDING_BASE_COLOR_MAP 1       // sRGB RGBA8, mipmapped, the glTF sampler
+#define PPOM_BINDING_METALLIC_ROUGHNESS_MAP 2  // linear: G roughness, B metallic
+#define PPOM_BINDING_NORMAL_MAP 3           // linear: tangent-space normal
+#define PPOM_BINDING_OCCLUSION_MAP 4        // linear: R occlusion
+#define PPOM_BINDING_EMISSIVE_MAP 5         // sRGB
+#define PPOM_MATERIAL_SLOTS 5               // slot order: base colour, metallic-roughness, normal, occlusion, emissive
 
 // Slots of the counter buffer.
 #define PPOM_COUNTER_MARCH_STEPS 0

@@ -7,7 +7,7 @@
 #ifndef PPOM_FRAGMENT_H
 #define PPOM_FRAGMENT_H
 
-#include "ppom_frame.h"
+#include "ppom_material.h"
 
 PPOM_CORE_BEGIN
 
@@ -86,6 +86,8 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
 {
     PPOM_COUNT(PPOM_COUNTER_FRAGMENT_INVOCATIONS, 1u);
     PpomFragment f = ppomDiscard();
+    // Texture footprints from the rasterized hull (smooth), in uniform control flow.
+    vec3 dPdx = PPOM_DDX(hullObj), dPdy = PPOM_DDY(hullObj);
 #ifdef PPOM_USE_HULL_VIEW
     f.covered = true;  // debug: the rasterized hull itself, at its own depth
     f.color = vec4(1.0f, 0.0f, 1.0f, 1.0f);
@@ -118,7 +120,11 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     f.covered = true;
     f.depth = clamp(0.5f * clip.z / clip.w + 0.5f, 0.0f, 1.0f);
     PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
-    f.color = ppomShade(r.prism, bary, mix(uv0, uv1, r.s), w, m, ppomPixelRotation(PPOM_XY(fragCoord)));
+    bool keep = true;
+    f.color = ppomShade(r.prism, bary, mix(uv0, uv1, r.s), w, m, ppomPixelRotation(PPOM_XY(fragCoord)),
+                        ppomPrismPoint(r.prism, bary, w), dPdx, dPdy, false, keep);
+    // MASK: a cut-away hit is discarded; the ray does not go on to what lies behind it in the relief.
+    if (!keep) return ppomDiscard();
     return f;
 }
 
@@ -146,20 +152,27 @@ PPOM_INLINE void ppomClassicPom(PpomPrism p, vec3 bary, vec3 pointObj, PpomMarch
     }
 }
 
-// The base-mesh baselines at point pointObj of triangle tri (barycentrics bary): the base colour
-// with the height map's shading normal; classic POM under PPOM_USE_CLASSIC_POM.
-PPOM_INLINE vec4 ppomBaseFragment(vec3 pointObj, uint tri, vec3 bary, vec4 fragCoord)
+// The base-mesh baselines at point pointObj of triangle tri (barycentrics bary): the material
+// with the height map's shading normal; classic POM under PPOM_USE_CLASSIC_POM. Not covered:
+// cut away by MASK.
+PPOM_INLINE PpomFragment ppomBaseFragment(vec3 pointObj, uint tri, vec3 bary, vec4 fragCoord)
 {
     PPOM_COUNT(PPOM_COUNTER_FRAGMENT_INVOCATIONS, 1u);
+    vec3 dPdx = PPOM_DDX(pointObj), dPdy = PPOM_DDY(pointObj);
     PpomPrism p = ppomLoadBaseTriangle(tri);
     PpomMarchParams m = ppomMarchParams(ppomFade(pointObj));
     vec2 uv = ppomPrismUv(p, bary);
     float h = ppomHeightAt(uv, m);
 #ifdef PPOM_USE_CLASSIC_POM
     ppomClassicPom(p, bary, pointObj, m, uv, h);
+    bary = ppomBaryOfUv(p, uv, bary);  // the material's textures move with the offset as well
 #endif
     PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
-    return ppomShade(p, bary, uv, h, m, ppomPixelRotation(PPOM_XY(fragCoord)));
+    PpomFragment f;
+    f.covered = true;
+    f.color = ppomShade(p, bary, uv, h, m, ppomPixelRotation(PPOM_XY(fragCoord)), pointObj, dPdx, dPdy, true, f.covered);
+    f.depth = fragCoord.z;
+    return f;
 }
 
 PPOM_CORE_END

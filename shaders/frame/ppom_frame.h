@@ -1,6 +1,6 @@
 // ppom_frame.h - the layer between the math (../core/ppom_core.h) and the entry points, written
 // once for GLSL, HLSL and C++: prism fetch and texel decode, wrap and UV transform, the height
-// callbacks the core reads, the march settings, shading, distance fade.
+// callbacks the core reads, the march settings, distance fade (shading: ppom_material.h).
 //
 // Include order in an entry point: ppom_core.h, then this file (it includes the resources).
 #ifndef PPOM_FRAME_H
@@ -57,6 +57,7 @@ PPOM_INLINE PpomPrism ppomLoadPrism(uint prism)
     vec2 range = ppomPrismRange(prism);
     p.wlo = range.x;
     p.whi = range.y;
+    p.tri = tri;
     return p;
 }
 
@@ -69,6 +70,7 @@ PPOM_INLINE PpomPrism ppomLoadBaseTriangle(uint tri)
     float w0 = ppomFrame.height.y, w1 = ppomFrame.height.x + ppomFrame.height.y;
     p.wlo = min(w0, w1);
     p.whi = max(w0, w1);
+    p.tri = tri;
     return p;
 }
 
@@ -142,24 +144,6 @@ PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
     m.hitTolerance = 1e-5f * abs(ppomFrame.height.x) * fade;
     m.exactHit = ppomFrame.walk.z;
     return m;
-}
-
-// Base colour times direct light (with the horizon shadow) plus ambient (with horizon AO).
-PPOM_INLINE vec4 ppomShade(PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchParams m, float pixelRotation)
-{
-    vec3 gu, gv;
-    ppomUvGradients(p, gu, gv);
-    vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
-    vec3 shadingNormal = ppomDisplacedNormal(n, gu, gv, uv, m);
-    vec3 l = PPOM_XYZ(ppomFrame.lightObj);
-    float direct = max(dot(shadingNormal, l), 0.0f);
-    int samples = int(ppomFrame.tuning.w);
-    if (ppomFrame.switches.x != 0 && direct > 0.0f)
-        direct *= ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomFrame.tuning.z, m);
-    float ambient = 0.25f;
-    if (ppomFrame.switches.y != 0)
-        ambient *= ppomHorizonOcclusion(uv, h, n, gu, gv, ppomFrame.switches.z, pixelRotation, samples, m);
-    return vec4(PPOM_XYZ(ppomFrame.baseColor) * (0.75f * direct + ambient), 1.0f);
 }
 
 // Per-pixel rotation for the AO directions: a hash of the pixel position.

@@ -1,6 +1,6 @@
 // ppom_resources.h - the shader pack's resources, declared once for GLSL, HLSL and C++: the
-// frame block (camera, light, material, march settings), the prism streams read by vertex
-// pulling, the counters and the height map with its max-mip chain. Bindings: ppom_bindings.h.
+// frame block (camera, light, march settings), the material block, the prism and material streams
+// read by vertex pulling, the counters, the height map with its max-mip chain and the material maps. Bindings: ppom_bindings.h.
 //
 // The C++ renderer uploads PpomFrame as it is: only mat4 and 16-byte vectors, so the C++ layout
 // is the std140 one.
@@ -28,7 +28,22 @@ struct PpomFrame {
     ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; 1: exact first hit; unused
 };
 
+// The glTF metallic-roughness material of the drawn primitive, filled once per primitive
+// (runtime/src/frame_block.cpp). Slot k (PPOM_MATERIAL_SLOTS order) reads its UVs from the stream
+// at streams[k] floats into bMaterialStreams (2 per vertex; < 0: absent, UV 0) and transforms them
+// by the 3x2 matrix of rows uvRow[2k], uvRow[2k + 1] (KHR_texture_transform): u' = row . (u, v, 1).
+struct PpomMaterial {
+    vec4 baseColor;     // baseColorFactor (linear RGBA)
+    vec4 emissive;      // emissiveFactor; w: alphaCutoff under MASK, else -1
+    vec4 pbr;           // metallicFactor, roughnessFactor, normalTexture.scale, occlusionTexture.strength
+    ivec4 flags;        // alphaMode (0 opaque, 1 mask, 2 blend), doubleSided, has a normal map, unused
+    ivec4 streams;      // UV stream offsets of slots 0..3
+    ivec4 streams2;     // slot 4's; COLOR_0 (4 per vertex); TANGENT (4 per vertex); unused (< 0: absent)
+    vec4 uvRow[10];     // the slots' UV transforms
+};
+
 PPOM_UNIFORM_BLOCK(PpomFrame, PPOM_BINDING_FRAME, ppomFrame)
+PPOM_UNIFORM_BLOCK(PpomMaterial, PPOM_BINDING_MATERIAL, ppomMaterial)
 
 PPOM_BUFFER(PpomPositions, PPOM_BINDING_POSITIONS, float, bPositions)
 PPOM_BUFFER(PpomExtrusion, PPOM_BINDING_EXTRUSION, float, bExtrusion)
@@ -40,7 +55,13 @@ PPOM_BUFFER(PpomDiagonals, PPOM_BINDING_DIAGONALS, uint, bDiagonals)
 PPOM_BUFFER(PpomTriangleList, PPOM_BINDING_TRIANGLE_LIST, uint, bTriangleList)
 PPOM_BUFFER(PpomNeighbors, PPOM_BINDING_NEIGHBORS, uint, bNeighbors)
 PPOM_COUNTER_BUFFER(PpomCounters, PPOM_BINDING_COUNTERS, bCounters)
+PPOM_BUFFER(PpomMaterialStreams, PPOM_BINDING_MATERIAL_STREAMS, float, bMaterialStreams)
 PPOM_TEXTURE2D(uHeightMap, PPOM_BINDING_HEIGHT_MAP)
+PPOM_TEXTURE2D(uBaseColorMap, PPOM_BINDING_BASE_COLOR_MAP)
+PPOM_TEXTURE2D(uMetallicRoughnessMap, PPOM_BINDING_METALLIC_ROUGHNESS_MAP)
+PPOM_TEXTURE2D(uNormalMap, PPOM_BINDING_NORMAL_MAP)
+PPOM_TEXTURE2D(uOcclusionMap, PPOM_BINDING_OCCLUSION_MAP)
+PPOM_TEXTURE2D(uEmissiveMap, PPOM_BINDING_EMISSIVE_MAP)
 
 PPOM_CORE_END
 

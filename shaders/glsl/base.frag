@@ -8,4 +8,9 @@ layout(location = 1) flat in uint vTriangle;
 layout(location = 2) in vec3 vBary;
 layout(location = 0) out vec4 oColor;
 
-void main() { oColor = ppomBaseFragment(vObj, vTriangle, vBary, gl_FragCoord); }
+void main()
+{
+    PpomFragment f = ppomBaseFragment(vObj, vTriangle, vBary, gl_FragCoord);
+    if (!f.covered) discard;  // alphaMode MASK
+    oColor = f.color;
+}
