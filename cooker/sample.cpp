@@ -3,6 +3,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <OpenImageIO/imageio.h>
+
 #include "sample.h"
 #include "report.h"
 #include "write.h"
@@ -86,7 +88,49 @@ struct SampleScene {
     samples::Height height;
     double scale, offset;
     glm::vec3 color;
+    std::vector<std::pair<std::string, samples::Rgba8>> maps;  // file name, image: the textured sample's
 };
+
+void saveRgba8Png(const samples::Rgba8& image, const std::string& path)
+{
+    auto output = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+    if (!output || !output->open(path, spec) || !output->write_image(OIIO::TypeDesc::UINT8, image.texels.data()) ||
+        !output->close())
+        fail(Status::Write, path + ": cannot write material map");
+}
+
+// The textured sample: a 2 x 2 wall of bricks (samples::texturedBricks) whose colour, normal and
+// occlusion-roughness-metallic maps come with its height map, as an artist's bricks would.
+SampleScene texturedSample()
+{
+    const float scale = 0.06f, unitsPerUv = 2.0f;  // samples::plane(.., 1): 2 units per unit of UV
+    samples::TexturedBricks bricks = samples::texturedBricks(512, 4, 8, scale, unitsPerUv);
+    SampleScene scene{"textured", samples::plane(16, 1.0f), "textured_height", bricks.height, scale, 0.0, {1.0f, 1.0f, 1.0f}, {}};
+    scene.maps = {{"textured_basecolor.png", bricks.baseColor},
+                  {"textured_orm.png", bricks.occlusionRoughnessMetallic},
+                  {"textured_normal.png", bricks.normal}};
+    return scene;
+}
+
+// The sample's maps as the material's textures: base colour, metallic-roughness and occlusion
+// from the one ORM image (glTF's packing), normal. Images by URI beside the source; the cooked
+// GLB embeds them.
+void addMaterialMaps(Asset& asset, const SampleScene& scene)
+{
+    if (scene.maps.empty()) return;
+    Json& doc = asset.doc;
+    for (const auto& [file, image] : scene.maps) {
+        doc["images"].push_back({{"uri", file}});
+        doc["textures"].push_back({{"source", doc["images"].size() - 1}, {"sampler", 0}});
+    }
+    doc["samplers"] = Json::array({{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
+    Json& material = doc["materials"][0];
+    material["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}},
+                                        {"metallicFactor", 1.0}, {"roughnessFactor", 1.0}};
+    material["occlusionTexture"] = {{"index", 1}, {"strength", 1.0}};
+    material["normalTexture"] = {{"index", 2}, {"scale", 1.0}};
+}
 
 }  // namespace
 
@@ -100,11 +144,17 @@ CookResult cookBuiltinSample(const Settings& settings)
                           {0.75f, 0.35f, 0.25f}});
         scenes.push_back({"cylinder", samples::cylinder(70, 50, 0.5f, 2.0f), "thin", samples::thinFeatures(512, 512), 0.05,
                           0.0, {0.6f, 0.6f, 0.65f}});
+        scenes.push_back(texturedSample());
         for (const SampleScene& scene : scenes) {
             fs::path dir(settings.output);
             std::string source = (dir / (std::string(scene.name) + ".source.glb")).string();
             std::string heightPath = (dir / (std::string(scene.heightName) + ".png")).string();
-            writeAsset(meshAsset(scene.mesh, scene.name, scene.color), source);
+            for (const auto& [file, image] : scene.maps) saveRgba8Png(image, (dir / file).string());
+            Asset asset = meshAsset(scene.mesh, scene.name, scene.color);
+            addMaterialMaps(asset, scene);
+            asset.path = source;  // the maps' URIs resolve from here
+            asset.baseDir = dir.string();
+            writeAsset(std::move(asset), source);
             saveHeightImagePng(toImage(scene.height, heightPath), heightPath);
 
             Settings one = settings;

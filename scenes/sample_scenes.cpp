@@ -203,4 +203,59 @@ Height checker(int width, int height, int cells)
     return map;
 }
 
+namespace {
+
+uint8_t unorm8(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+// A small integer hash to [0, 1): per-brick colour variation without a random engine.
+float hash01(uint32_t x)
+{
+    x ^= x >> 16;
+    x *= 0x7feb352dU;
+    x ^= x >> 15;
+    x *= 0x846ca68bU;
+    x ^= x >> 16;
+    return float(x & 0xFFFFFFu) / float(0x1000000);
+}
+
+}  // namespace
+
+TexturedBricks texturedBricks(int size, int across, int down, float heightScale, float unitsPerUv)
+{
+    TexturedBricks out;
+    out.height = bricks(size, size, across, down);
+    for (Rgba8* map : {&out.baseColor, &out.occlusionRoughnessMetallic, &out.normal})
+        *map = Rgba8{size, size, std::vector<uint8_t>(size_t(size) * size_t(size) * 4)};
+    auto h = [&](int x, int y) {  // wrapped, as the sampler repeats
+        x = ((x % size) + size) % size;
+        y = ((y % size) + size) % size;
+        return float(out.height.texels[size_t(y) * size_t(size) + size_t(x)]) / 65535.0f;
+    };
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            float bu = (float(x) + 0.5f) / float(size) * float(across), bv = (float(y) + 0.5f) / float(size) * float(down);
+            int row = int(std::floor(bv));
+            if (row % 2) bu += 0.5f;
+            uint32_t brick = uint32_t(row) * 977u + uint32_t(int(std::floor(bu)) % across + across);
+            float face = h(x, y), tint = hash01(brick), grain = hash01(uint32_t(y * size + x) * 31u + 7u);
+            size_t at = (size_t(y) * size_t(size) + size_t(x)) * 4;
+            // Mortar where the groove is, brick colour on the faces, blended over the bevel.
+            float r = 0.68f + 0.1f * grain, g = 0.66f + 0.1f * grain, b = 0.62f + 0.1f * grain;
+            float br = 0.72f + 0.22f * tint + 0.05f * grain, bg = 0.36f + 0.16f * tint, bb = 0.26f + 0.1f * tint;
+            const float w = std::clamp(face * 1.5f, 0.0f, 1.0f);
+            uint8_t* c = &out.baseColor.texels[at];
+            c[0] = unorm8(r + (br - r) * w), c[1] = unorm8(g + (bg - g) * w), c[2] = unorm8(b + (bb - b) * w), c[3] = 255;
+            uint8_t* orm = &out.occlusionRoughnessMetallic.texels[at];
+            orm[0] = unorm8(0.45f + 0.55f * w), orm[1] = unorm8(0.95f - 0.4f * w + 0.05f * grain), orm[2] = 0, orm[3] = 255;
+            // Tangent space: x along +u, y toward decreasing v (glTF's up), z out; the slope of
+            // the relief per object unit from central differences one texel apart.
+            float hu = (h(x + 1, y) - h(x - 1, y)) * float(size) * 0.5f * heightScale / unitsPerUv;
+            float hv = (h(x, y + 1) - h(x, y - 1)) * float(size) * 0.5f * heightScale / unitsPerUv;
+            glm::vec3 n = glm::normalize(glm::vec3(-hu, hv, 1.0f));
+            uint8_t* nm = &out.normal.texels[at];
+            nm[0] = unorm8(0.5f * n.x + 0.5f), nm[1] = unorm8(0.5f * n.y + 0.5f), nm[2] = unorm8(0.5f * n.z + 0.5f), nm[3] = 255;
+        }
+    return out;
+}
+
 }  // namespace ppom::samples

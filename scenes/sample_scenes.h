@@ -44,4 +44,21 @@ Height noise(int width, int height, uint32_t seed);
 // A checker of steps: cells alternately low and high with vertical walls.
 Height checker(int width, int height, int cells);
 
+// An 8-bit RGBA image, row-major, row 0 = v 0 (the image's top row, glTF's UV origin).
+struct Rgba8 {
+    int width = 0, height = 0;
+    std::vector<uint8_t> texels;  // width * height * 4
+};
+
+// A brick wall's material authored together with its height map, for the textured sample: base
+// colour (sRGB; bricks in varied reds, mortar grey), the glTF occlusion-roughness-metallic map
+// (R occlusion: darker in the grooves; G roughness: mortar rougher; B metallic 0) and a
+// tangent-space normal map holding exactly the slopes of the relief: heightScale object units
+// per unit height and unitsPerUv object units per unit of u and of v (an isotropic mapping).
+struct TexturedBricks {
+    Height height;
+    Rgba8 baseColor, occlusionRoughnessMetallic, normal;
+};
+TexturedBricks texturedBricks(int size, int bricksAcross, int bricksDown, float heightScale, float unitsPerUv);
+
 }  // namespace ppom::samples

@@ -58,12 +58,61 @@ void uvGradients(const Corner c[3], glm::dvec3& gu, glm::dvec3& gv)
     gv = ((g22 * d1.y - g12 * d2.y) * e1 + (g11 * d2.y - g12 * d1.y) * e2) / det;
 }
 
+// The base triangle's tangent frame for a normal map, as the shader builds it (ppomMappedNormal):
+// TANGENT interpolated when the primitive has it, else the normal slot's UV gradient with the
+// handedness of its UVs. Written per micro-vertex, so the reference's base pass takes the
+// TANGENT path and shades in the base triangle's frame, not in the displaced micro-triangle's.
+glm::dvec4 baseTangent(const Primitive& p, const Material& m, const Corner c[3], const uint32_t v[3], glm::dvec3 b,
+                       glm::dvec3 normal)
+{
+    if (!p.tangents.empty()) {
+        glm::dvec4 t(0.0);
+        for (int k = 0; k < 3; ++k) t += b[k] * glm::dvec4(glm::make_vec4(&p.tangents[v[k] * 4]));
+        return t;
+    }
+    size_t set = size_t(m.normalTexture.texCoord);
+    Corner q[3] = {c[0], c[1], c[2]};
+    for (int k = 0; k < 3; ++k)
+        q[k].t = set < p.texCoords.size() && !p.texCoords[set].empty() ? glm::dvec2(glm::make_vec2(&p.texCoords[set][v[k] * 2]))
+                                                                       : glm::dvec2(0.0);
+    glm::dvec3 gu, gv;
+    uvGradients(q, gu, gv);
+    double handed = glm::dot(glm::cross(normal, gu), gv) <= 0.0 ? 1.0 : -1.0;
+    return glm::dvec4(gu, handed);
+}
+
+// The material's streams at barycentrics b of the base triangle with vertices v, appended to out.
+void appendStreams(const Primitive& p, const Material* m, const Corner c[3], const uint32_t v[3], glm::dvec3 b,
+                   glm::dvec3 baseNormal, Primitive& out)
+{
+    for (size_t n = 0; n < p.texCoords.size(); ++n) {
+        if (p.texCoords[n].empty()) continue;
+        glm::dvec2 uv(0.0);
+        for (int k = 0; k < 3; ++k) uv += b[k] * glm::dvec2(glm::make_vec2(&p.texCoords[n][v[k] * 2]));
+        out.texCoords[n].insert(out.texCoords[n].end(), {float(uv.x), float(uv.y)});
+    }
+    if (!p.colors.empty()) {
+        glm::dvec4 color(0.0);
+        for (int k = 0; k < 3; ++k) color += b[k] * glm::dvec4(glm::make_vec4(&p.colors[v[k] * 4]));
+        out.colors.insert(out.colors.end(), {float(color.r), float(color.g), float(color.b), float(color.a)});
+    }
+    if (m && m->normalTexture.texture >= 0) {
+        glm::dvec4 t = baseTangent(p, *m, c, v, b, baseNormal);
+        out.tangents.insert(out.tangents.end(), {float(t.x), float(t.y), float(t.z), float(t.w)});
+    }
+}
+
 void appendTriangle(const Primitive& p, const Material* m, const HeightMap* map, size_t tri, const MicroMeshOptions& o,
                     Primitive& out)
 {
+    // With a normal map the shader ignores the relief's normal (ppom_material.h), so the micro-mesh
+    // carries the base normal and the map does the rest, as in the prism render.
+    const bool normalMapped = m && m->normalTexture.texture >= 0;
+    uint32_t corner[3];
     Corner c[3];
     for (int k = 0; k < 3; ++k) {
         uint32_t v = p.indices[tri * 3 + size_t(k)];
+        corner[k] = v;
         c[k].v = glm::dvec3(glm::make_vec3(&p.positions[v * 3]));
         const std::vector<float>& dirs = p.extrusion.empty() ? p.normals : p.extrusion;
         c[k].n = glm::dvec3(glm::make_vec3(&dirs[v * 3]));
@@ -93,7 +142,8 @@ void appendTriangle(const Primitive& p, const Material* m, const HeightMap* map,
             double h = height(uv);
             glm::dvec3 pos = b.x * (c[0].v + h * c[0].n) + b.y * (c[1].v + h * c[1].n) + b.z * (c[2].v + h * c[2].n);
             glm::dvec3 normal = glm::normalize(b.x * c[0].n + b.y * c[1].n + b.z * c[2].n);
-            if (map) {
+            appendStreams(p, m, c, corner, b, normal, out);
+            if (map && !normalMapped) {
                 double hu = (height(uv + glm::dvec2(texel.x, 0)) - height(uv - glm::dvec2(texel.x, 0))) / (2 * texel.x);
                 double hv = (height(uv + glm::dvec2(0, texel.y)) - height(uv - glm::dvec2(0, texel.y))) / (2 * texel.y);
                 glm::dvec3 bent = normal - (hu * gu + hv * gv);
@@ -121,6 +171,8 @@ CookedScene displacedMicroMesh(const CookedScene& cooked, const MicroMeshOptions
 {
     CookedScene out;
     out.materials = cooked.materials;
+    out.textures = cooked.textures;
+    out.images = cooked.images;
     for (Material& m : out.materials) m.heightMap = -1;
     std::copy(cooked.boundsMin, cooked.boundsMin + 3, out.boundsMin);
     std::copy(cooked.boundsMax, cooked.boundsMax + 3, out.boundsMax);
@@ -132,6 +184,7 @@ CookedScene displacedMicroMesh(const CookedScene& cooked, const MicroMeshOptions
         micro.mesh = p.mesh;
         micro.primitive = p.primitive;
         micro.material = p.material;
+        micro.texCoords.resize(p.texCoords.size());
         for (size_t t = 0; t < p.triangleCount(); ++t) appendTriangle(p, m, map, t, options, micro);
         micro.extrusion = micro.normals;  // the base shader reads its normal from here
         count += micro.triangleCount();

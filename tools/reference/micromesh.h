@@ -16,7 +16,9 @@ struct MicroMeshOptions {
 // A scene whose primitives are the displaced micro-meshes of `cooked`'s. Each vertex's normal
 // (and extrusion, which the base shader reads as its normal) is the displaced surface's shading
 // normal, computed with the same first-order formula the shaders use, so a base-mesh render of it
-// differs from a prism POM render by geometry only. Materials lose their height maps.
+// differs from a prism POM render by geometry only. Materials lose their height maps and keep
+// their textures: each micro-vertex carries the base triangle's UV sets, COLOR_0 and (for a normal
+// map) its tangent frame, interpolated, so the reference shades the same material the same way.
 CookedScene displacedMicroMesh(const CookedScene& cooked, const MicroMeshOptions& options, size_t* triangles = nullptr);
 
 }  // namespace ppom::reference
