@@ -263,3 +263,38 @@ TEST(Accuracy, TwistedShellEndToEnd)
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 12: the textured sample (base colour, ORM and normal maps) with prism POM against the
+// reference, which carries the same material on its micro-mesh: the colour bound stays a
+// statement about geometry and shading, not about textures one side lacks. Shadows and AO off:
+// the reference has no height field to take horizons from.
+TEST(Accuracy, TexturedPrismPomAgainstTheReference)
+{
+    const std::string path = test::sampleDir() + "/textured.glb";
+    LoadResult loaded = loadCookedScene(path);
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    CookedScene micro = reference::displacedMicroMesh(loaded.scene, {1.0, 512});
+    // The control: a reference that lost its base colour map must fall far below the bound.
+    CookedScene untextured = micro;
+    untextured.materials[0].baseColorTexture.texture = -1;
+    RenderSettings base, prism;
+    base.method = Method::Base;
+    for (float yaw : {30.0f, 75.0f}) {
+        Camera camera = test::sampleCamera(loaded.scene, yaw, 35, 2.4f);
+        compare::Render ppom = toRender(test::render(loaded.scene, camera, prism), camera);
+        compare::Metrics m = compare::compareRenders(toRender(test::render(micro, camera, base), camera), ppom, 0.06);
+        compare::Metrics control = compare::compareRenders(toRender(test::render(untextured, camera, base), camera), ppom, 0.06);
+        std::printf("textured yaw %.0f ppom: mismatch %zu (%.3f/silhouette px) depth p95 %.4f PSNR %.2f (untextured reference %.2f)\n",
+                    yaw, m.coverageMismatch, m.mismatchPerSilhouette, m.depthP95, m.psnr, control.psnr);
+        SCOPED_TRACE(yaw);
+        // Measured 36.9 dB (yaw 30) and 34.3 dB (yaw 75) at 256 px; bound 3 dB below the lower.
+        EXPECT_GE(m.psnr, 31.0);
+        EXPECT_LE(control.psnr, 31.0 - 6.0);
+        EXPECT_LE(m.mismatchPerSilhouette, 0.2);  // measured 0.011 and 0.070
+        EXPECT_LE(m.depthP95, 0.03);               // measured 0.009 and 0.012
+    }
+}
+
+}  // namespace
