@@ -200,3 +200,49 @@ TEST(Material, DoubleSidedDrawsBackFacesOfTheBaseMesh)
 }
 
 }  // namespace
+
+namespace {
+
+// The HLSL entry points (cross-compiled through SPIR-V) shade the textured material as the GLSL
+// ones do: same tolerance as Render.HlslPathMatchesGlsl.
+TEST(Material, HlslPathMatchesGlslOnTheTexturedSample)
+{
+    CookedScene scene = wall();
+    Camera camera = wallCamera(scene);
+    for (Method method : {Method::Ppom, Method::Pom, Method::Base}) {
+        RenderSettings glsl;
+        glsl.method = method;
+        glsl.shadows = glsl.ambientOcclusion = true;
+        RenderSettings hlsl = glsl;
+        hlsl.shaders = ShaderSource::Hlsl;
+        test::Image a = test::render(scene, camera, glsl, 160), b = test::render(scene, camera, hlsl, 160);
+        ASSERT_FALSE(b.rgba.empty());
+        size_t differing = 0;
+        for (size_t i = 0; i < a.rgba.size(); i += 4) {
+            int d = 0;
+            for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.rgba[i + size_t(c)]) - int(b.rgba[i + size_t(c)])));
+            differing += d > 2;
+        }
+        EXPECT_LE(differing, a.rgba.size() / 4 / 200) << "method " << int(method);
+    }
+}
+
+// BLEND: a half-transparent wall lets the clear colour through (alpha below 1, colour about half)
+// and is drawn after the opaque primitives.
+TEST(Material, BlendIsDrawnTranslucent)
+{
+    CookedScene opaque = wall(), blended = opaque;
+    blended.materials[0].alphaMode = AlphaMode::Blend;
+    blended.materials[0].baseColor[3] = 0.5f;
+    Camera camera = wallCamera(opaque);
+    test::Image a = renderWith(opaque, Method::Ppom, camera), b = renderWith(blended, Method::Ppom, camera);
+    EXPECT_EQ(a.coverage(), b.coverage());
+    double alpha = 0;
+    for (size_t i = 3; i < b.rgba.size(); i += 4) alpha += b.rgba[i] ? b.rgba[i] : 0;
+    alpha /= double(b.coverage());
+    EXPECT_NEAR(alpha, 0.5 * 255, 2.0);  // 0.5 over the clear alpha 0: each pixel blended once
+    Stats sa = statsOf(a), sb = statsOf(b);
+    EXPECT_NEAR(sb.luma / sa.luma, 0.5, 0.05);
+}
+
+}  // namespace

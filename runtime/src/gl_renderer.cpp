@@ -271,8 +271,10 @@ private:
         return order;
     }
 
-    // BLEND: "over" in colour; alpha accumulates coverage. No depth writes, so what lies behind a
-    // blended surface and is drawn after it still shows.
+    // BLEND: "over" in colour; alpha accumulates coverage. Depth writes stay on: prism POM may
+    // shade one pixel from two hull fragments that find the same hit (about 6 % of pixels), and
+    // only the depth test keeps the second from blending it twice. The cost: within one blended
+    // primitive, a nearer layer drawn first hides the layers behind it.
     static void setBlending(bool on)
     {
         if (on) {
@@ -281,7 +283,6 @@ private:
         } else {
             glDisable(GL_BLEND);
         }
-        glDepthMask(on ? GL_FALSE : GL_TRUE);
     }
 
     // The programs of one frame; the inside pass is built only when a camera is in a shell.
