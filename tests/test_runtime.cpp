@@ -2,6 +2,8 @@
 // data is an error value naming the file, never a crash or an out-of-bounds read.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 
 #include <ppom/format.h>
@@ -329,6 +331,113 @@ TEST(Runtime, ReadsTheMetallicRoughnessMaterial)
     m["alphaMode"] = "CLIP";
     s.saveJson();
     expectRejected(s.gltf, "'alphaMode' is not OPAQUE, MASK or BLEND");
+}
+
+}  // namespace
+
+namespace {
+
+// Appends `values` to the .bin as a new accessor (and bufferView); returns the accessor index.
+template <typename T>
+size_t appendAccessor(CookedSphere& s, const std::vector<T>& values, int componentType, const char* type, size_t count,
+                      bool normalized = false)
+{
+    std::vector<uint8_t> bin = readBytes(s.bin);
+    while (bin.size() % 4) bin.push_back(0);
+    size_t offset = bin.size();
+    bin.resize(offset + values.size() * sizeof(T));
+    std::memcpy(bin.data() + offset, values.data(), values.size() * sizeof(T));
+    writeBytes(s.bin, bin);
+    s.doc["buffers"][0]["byteLength"] = bin.size();
+    s.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
+    Json accessor = {{"bufferView", s.doc["bufferViews"].size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
+    if (normalized) accessor["normalized"] = true;
+    s.doc["accessors"].push_back(accessor);
+    return s.doc["accessors"].size() - 1;
+}
+
+// Issue 12 part 1's data: each TEXCOORD_n a slot uses, COLOR_0 (here normalized unsigned bytes,
+// VEC3) and TANGENT decoded per vertex; the images the slots use decoded to RGBA8 with their
+// samplers, the unused ones left alone; an undecodable one named; images count in the budget.
+TEST(Runtime, DecodesTheMaterialStreamsAndImages)
+{
+    CookedSphere s;
+    Json& attributes = s.doc["meshes"][0]["primitives"][0]["attributes"];
+    const size_t n = s.doc["accessors"][attributes["POSITION"].get<size_t>()]["count"];
+    std::vector<float> uv1(n * 2), tangents(n * 4);
+    std::vector<uint8_t> colors(n * 3);
+    for (size_t v = 0; v < n; ++v) {
+        uv1[v * 2] = float(v), uv1[v * 2 + 1] = 0.5f;
+        tangents[v * 4] = 1.0f, tangents[v * 4 + 3] = v % 2 ? -1.0f : 1.0f;
+        colors[v * 3] = 255, colors[v * 3 + 1] = 51, colors[v * 3 + 2] = 0;
+    }
+    attributes["TEXCOORD_1"] = appendAccessor(s, uv1, 5126, "VEC2", n);
+    attributes["TANGENT"] = appendAccessor(s, tangents, 5126, "VEC4", n);
+    attributes["COLOR_0"] = appendAccessor(s, colors, 5121, "VEC3", n, true);
+    writeBytes(s.dir.file("unused.png"), {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 1, 2, 3});
+    s.doc["images"] = Json::array({{{"uri", "sample/bricks.png"}, {"name", "bricks"}}, {{"uri", "unused.png"}}});
+    s.doc["samplers"] = Json::array({{{"wrapS", 33071}, {"magFilter", 9728}}});
+    s.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}, {{"source", 1}}});
+    Json& m = s.doc["materials"][0];
+    m["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}, {"texCoord", 1}};
+    m["normalTexture"] = {{"index", 0}, {"texCoord", 1}};
+    s.saveJson();
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    const Primitive& p = r.scene.primitives[0];
+    ASSERT_EQ(p.texCoords.size(), 2u);
+    EXPECT_TRUE(p.texCoords[0].empty()) << "no slot uses TEXCOORD_0";
+    ASSERT_EQ(p.texCoords[1].size(), n * 2);
+    EXPECT_FLOAT_EQ(p.texCoords[1][2 * 7], 7.0f);
+    ASSERT_EQ(p.colors.size(), n * 4);
+    EXPECT_FLOAT_EQ(p.colors[1], 0.2f);
+    EXPECT_FLOAT_EQ(p.colors[3], 1.0f);  // VEC3: alpha 1
+    ASSERT_EQ(p.tangents.size(), n * 4);
+    EXPECT_FLOAT_EQ(p.tangents[4 + 3], -1.0f);
+    ASSERT_EQ(r.scene.textures.size(), 2u);
+    EXPECT_EQ(r.scene.textures[0].wrapS, Wrap::Clamp);
+    EXPECT_EQ(r.scene.textures[0].wrapT, Wrap::Repeat);
+    EXPECT_EQ(r.scene.textures[0].magFilter, 9728);
+    ASSERT_EQ(r.scene.images.size(), 2u);
+    EXPECT_EQ(r.scene.images[0].width, 512u);
+    EXPECT_EQ(r.scene.images[0].rgba.size(), size_t(512) * 512 * 4);
+    EXPECT_EQ(r.scene.images[1].width, 0u) << "an image no slot uses is not decoded";
+    EXPECT_EQ(validateScene(r.scene), "");
+
+    // The budget counts the decoded image: enough for the arrays, not for 512 x 512 x 4 bytes twice.
+    LoadOptions tight;
+    tight.memoryBudget = 1u << 20;
+    LoadResult over = loadCookedScene(s.gltf, tight);
+    EXPECT_FALSE(over.ok);
+    EXPECT_NE(over.error.find("images[0] 'bricks'"), std::string::npos) << over.error;
+    EXPECT_NE(over.error.find("memory budget"), std::string::npos) << over.error;
+
+    m["emissiveTexture"] = {{"index", 1}};  // now the broken image is used
+    s.saveJson();
+    expectRejected(s.gltf, "images[1] (unused.png): cannot be decoded");
+    writeBytes(s.dir.file("unused.png"), {'G', 'I', 'F', '8', '9', 'a', 0, 0});
+    expectRejected(s.gltf, "images[1] (unused.png): not a PNG or JPEG file");
+}
+
+// sceneProblems checks the material streams' sizes and the material references.
+TEST(Runtime, SceneProblemsCheckTheMaterialStreams)
+{
+    CookedSphere s;
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    CookedScene scene = r.scene;
+    scene.primitives[0].colors.assign(8, 1.0f);
+    scene.primitives[0].texCoords = {{}, {0.0f, 1.0f}};
+    scene.primitives[0].tangents.assign(4, 0.0f);
+    scene.textures.push_back({3, Wrap::Repeat, Wrap::Repeat, 0, 0});
+    std::vector<std::string> problems = sceneProblems(scene);
+    auto mentions = [&](const std::string& what) {
+        return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) { return p.find(what) != std::string::npos; });
+    };
+    EXPECT_TRUE(mentions("COLOR_0 has 8 values")) << ::testing::PrintToString(problems);
+    EXPECT_TRUE(mentions("TEXCOORD_1 has 2 values"));
+    EXPECT_TRUE(mentions("TANGENT has 4 values"));
+    EXPECT_TRUE(mentions("texture 0: image out of range"));
 }
 
 }  // namespace
