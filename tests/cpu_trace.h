@@ -22,6 +22,33 @@ inline glm::mat4 firstInstanceModel(const CookedScene& scene, const Primitive& p
     return glm::mat4(1.0f);
 }
 
+// Binds the material of primitive `p` as the GL backend does: the packed streams, the material
+// block and the slots' RGBA8 images (base colour and emissive sRGB; level 0 only: the C++ side
+// samples without derivatives). `streams` must outlive the binding.
+inline void bindMaterial(const CookedScene& scene, const Primitive& p)
+{
+    using namespace core;
+    static thread_local MaterialStreams streams;
+    const Material* m = p.material >= 0 ? &scene.materials[size_t(p.material)] : nullptr;
+    streams = packMaterialStreams(p, m);
+    bMaterialStreams = cpuBufferOf(streams.values);
+    ppomMaterial = makeMaterialBlock(m, streams);
+    CpuTexture* maps[PPOM_MATERIAL_SLOTS] = {&uBaseColorMap, &uMetallicRoughnessMap, &uNormalMap, &uOcclusionMap, &uEmissiveMap};
+    for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
+        *maps[k] = CpuTexture{};  // unbound: white
+        int t = m ? materialSlot(*m, k)->texture : -1;
+        if (t < 0 || scene.textures[size_t(t)].image < 0) continue;
+        const Texture& texture = scene.textures[size_t(t)];
+        const Image& image = scene.images[size_t(texture.image)];
+        if (image.width == 0) continue;
+        maps[k]->levels = 1;
+        maps[k]->level[0] = {int(image.width), int(image.height), nullptr, image.rgba.data()};
+        maps[k]->wrapS = int(texture.wrapS);
+        maps[k]->wrapT = int(texture.wrapT);
+        maps[k]->srgb = k == 0 || k == 4;
+    }
+}
+
 // Binds primitive `p` of `scene` (at its first instance's transform) (with its material's height map and `settings`) as the frame
 // layer's resources on this thread (the buffers point into the scene: keep it alive). eyeObj:
 // the camera in object space (read by the fragment functions, not by the trace).
@@ -52,6 +79,7 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     in.map = &shape;
     in.settings = &settings;
     ppomFrame = makeFrameBlock(in);
+    bindMaterial(scene, p);
 }
 
 struct CpuHit {

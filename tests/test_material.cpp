@@ -4,6 +4,9 @@
 // normal map authored with the relief shades like the relief's own normal.
 #include <glm/gtc/type_ptr.hpp>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "cpu_trace.h"
 #include "render_util.h"
 
 using namespace ppom;
@@ -243,6 +246,61 @@ TEST(Material, BlendIsDrawnTranslucent)
     EXPECT_NEAR(alpha, 0.5 * 255, 2.0);  // 0.5 over the clear alpha 0: each pixel blended once
     Stats sa = statsOf(a), sb = statsOf(b);
     EXPECT_NEAR(sb.luma / sa.luma, 0.5, 0.05);
+}
+
+}  // namespace
+
+namespace {
+
+// The C++ frame layer shades the material as the GPU does (ppom_cpu.h samples the maps bilinearly
+// at level 0): the base mesh rendered at about one texel per pixel (so the GPU's mip level is
+// about 0 too) against ppomBaseFragment run on the CPU at the same pixels' points.
+TEST(Material, CppFrameLayerShadesLikeTheGpu)
+{
+    CookedScene scene = wall();
+    Camera camera = test::sampleCamera(scene, 0, 70, 1.6f);
+    RenderSettings s;
+    s.method = Method::Base;
+    const int size = 384;
+    test::Image gpu = test::render(scene, camera, s, size);
+    const Primitive& p = scene.primitives[0];
+    test::bindPrimitive(scene, p, s, glm::make_vec3(camera.eye));
+    core::ppomFrame.lightObj = glm::vec4(glm::normalize(glm::make_vec3(DirectionalLight{}.towardLight)), 0.0f);  // identity model
+    glm::mat4 view = glm::lookAt(glm::make_vec3(camera.eye), glm::make_vec3(camera.target), glm::make_vec3(camera.up));
+    glm::mat4 proj = glm::perspective(glm::radians(camera.fovYDegrees), 1.0f, camera.nearPlane, camera.farPlane);
+    glm::mat4 inverse = glm::inverse(proj * view);
+    std::vector<int> differences;
+    for (int y = 8; y < size; y += 23)
+        for (int x = 8; x < size; x += 23) {
+            if (!gpu.covered(x, y)) continue;
+            glm::vec2 ndc((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(size) * 2.0f);
+            glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+            glm::vec3 o = glm::vec3(a) / a.w, d = glm::vec3(b) / b.w - o;
+            glm::vec3 point = o - d * (o.y / d.y);  // the wall lies in y = 0
+            for (uint32_t t = 0; t < p.triangleCount(); ++t) {
+                glm::vec3 v0 = glm::make_vec3(&p.positions[p.indices[t * 3] * 3]), v1 = glm::make_vec3(&p.positions[p.indices[t * 3 + 1] * 3]),
+                          v2 = glm::make_vec3(&p.positions[p.indices[t * 3 + 2] * 3]);
+                float area = glm::cross(v1 - v0, v2 - v0).y;
+                glm::vec3 bary(glm::cross(v1 - point, v2 - point).y / area, glm::cross(v2 - point, v0 - point).y / area, 0.0f);
+                bary.z = 1.0f - bary.x - bary.y;
+                if (bary.x < 0 || bary.y < 0 || bary.z < 0) continue;
+                core::PpomFragment f = core::ppomBaseFragment(point, t, bary, glm::vec4(float(x) + 0.5f, float(size - y) - 0.5f, 0.5f, 1.0f));
+                const uint8_t* g = &gpu.rgba[(size_t(y) * size + size_t(x)) * 4];
+                int worst = 0;
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(g[c]) - int(std::lround(std::clamp(f.color[c], 0.0f, 1.0f) * 255.0f))));
+                differences.push_back(worst);
+                break;
+            }
+        }
+    ASSERT_GT(differences.size(), 100u);
+    std::sort(differences.begin(), differences.end());
+    int median = differences[differences.size() / 2], p90 = differences[differences.size() * 9 / 10];
+    std::printf("CPU vs GPU at %zu pixels: median %d/255, 90th percentile %d/255, worst %d/255\n", differences.size(), median, p90,
+                differences.back());
+    // Measured: median 0, 90th percentile 1, worst 6 (a brick edge, where GPU and CPU round the
+    // texel position differently).
+    EXPECT_LE(median, 1);
+    EXPECT_LE(p90, 3);
 }
 
 }  // namespace
