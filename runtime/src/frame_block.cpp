@@ -74,7 +74,9 @@ core::PpomMaterial makeMaterialBlock(const Material* material, const MaterialStr
     b.baseColor = glm::make_vec4(m.baseColor);
     b.emissive = {m.emissive[0], m.emissive[1], m.emissive[2], m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f};
     b.pbr = {m.metallic, m.roughness, m.normalTexture.scale, m.occlusionTexture.texture >= 0 ? m.occlusionTexture.scale : 0.0f};
-    b.flags = {int(m.alphaMode), m.doubleSided ? 1 : 0, m.normalTexture.texture >= 0 ? 1 : 0, 0};
+    int textured = 0;
+    for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) textured |= materialSlot(m, k)->texture >= 0 ? 1 << k : 0;
+    b.flags = {int(m.alphaMode), m.doubleSided ? 1 : 0, m.normalTexture.texture >= 0 ? 1 : 0, textured};
     b.streams = {streams.slotOffset[0], streams.slotOffset[1], streams.slotOffset[2], streams.slotOffset[3]};
     b.streams2 = {streams.slotOffset[4], streams.colorOffset, streams.tangentOffset, 0};
     for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) uvRows(materialSlot(m, k)->transform, b.uvRow[2 * k], b.uvRow[2 * k + 1]);

@@ -94,8 +94,11 @@ PPOM_INLINE vec4 ppomSampleSlot(int slot, PpomSlotUv s)
     return PPOM_SAMPLE_GRAD(uEmissiveMap, s.uv, s.dx, s.dy);
 }
 
+// A slot without a texture reads white without the UV work or the sample (what its 1x1 white
+// would give): untextured materials cost what they did before textures.
 PPOM_INLINE vec4 ppomMaterialTexel(PpomPrism p, int slot, vec3 bary, vec3 dPdx, vec3 dPdy)
 {
+    if ((ppomMaterial.flags.w & (1 << slot)) == 0) return PPOM_VEC4(1.0f);
     return ppomSampleSlot(slot, ppomSlotUv(p, slot, bary, dPdx, dPdy));
 }
 

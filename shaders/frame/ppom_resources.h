@@ -36,7 +36,7 @@ struct PpomMaterial {
     vec4 baseColor;     // baseColorFactor (linear RGBA)
     vec4 emissive;      // emissiveFactor; w: alphaCutoff under MASK, else -1
     vec4 pbr;           // metallicFactor, roughnessFactor, normalTexture.scale, occlusionTexture.strength
-    ivec4 flags;        // alphaMode (0 opaque, 1 mask, 2 blend), doubleSided, has a normal map, unused
+    ivec4 flags;        // alphaMode (0 opaque, 1 mask, 2 blend), doubleSided, has a normal map, bit k: slot k has a texture
     ivec4 streams;      // UV stream offsets of slots 0..3
     ivec4 streams2;     // slot 4's; COLOR_0 (4 per vertex); TANGENT (4 per vertex); unused (< 0: absent)
     vec4 uvRow[10];     // the slots' UV transforms
