@@ -46,6 +46,12 @@ Asset meshAsset(const samples::Mesh& mesh, const std::string& materialName, glm:
     addStream(n * 24, n * 8, 34962, n, 5126, "VEC2");
     append(bytes, mesh.indices);
     addStream(n * 32, mesh.indices.size() * 4, 34963, mesh.indices.size(), 5125, "SCALAR");
+    const bool tangents = mesh.tangents.size() == n;
+    if (tangents) {
+        size_t offset = bytes.size();
+        append(bytes, mesh.tangents);
+        addStream(offset, n * 16, 34962, n, 5126, "VEC4");
+    }
 
     asset.doc = {{"asset", {{"version", "2.0"}, {"generator", "ppom built-in sample"}}},
                  {"scene", 0},
@@ -59,6 +65,7 @@ Asset meshAsset(const samples::Mesh& mesh, const std::string& materialName, glm:
                      {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}, {"material", 0}}}}}}},
                  {"accessors", accessors},
                  {"bufferViews", views}};
+    if (tangents) asset.doc["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = 4;
     asset.buffers.push_back(std::move(bytes));
     return asset;
 }

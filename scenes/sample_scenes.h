@@ -15,6 +15,7 @@ struct Mesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> uvs;
     std::vector<uint32_t> indices;
+    std::vector<glm::vec4> tangents;  // optional (glTF TANGENT: xyz toward +u, w the bitangent sign)
 };
 
 // Latitude-longitude sphere with a UV seam at u = 0/1 and split pole vertices:
@@ -24,7 +25,8 @@ Mesh uvSphere(int slices, int stacks, float radius);
 Mesh cylinder(int slices, int rings, float radius, float height);
 // Cube with hard normals: 24 vertices (4 per face), 12 triangles.
 Mesh cube(float halfSize);
-// Square grid in the xz-plane facing +y, UVs 0..1 across.
+// Square grid in the xz-plane facing +y, UVs 0..1 across (u along +x, v along +z), with tangents
+// (+x; the bitangent cross(N, T) = -z points toward decreasing v: w = +1).
 Mesh plane(int cells, float halfSize);
 // Torus around +y: 2 * rings * sides triangles, UV seams on both circles.
 Mesh torus(int rings, int sides, float majorRadius, float minorRadius);

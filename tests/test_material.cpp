@@ -76,7 +76,7 @@ TEST(Material, TexturedSampleLoadsItsMapsAndStreams)
     ASSERT_EQ(scene.primitives.size(), 1u);
     ASSERT_GE(scene.primitives[0].texCoords.size(), 1u);
     EXPECT_EQ(scene.primitives[0].texCoords[0].size(), scene.primitives[0].vertexCount() * 2);
-    EXPECT_TRUE(scene.primitives[0].tangents.empty());  // the sample has none: the per-triangle frame
+    EXPECT_EQ(scene.primitives[0].tangents.size(), scene.primitives[0].vertexCount() * 4);
 }
 
 // Base colour: the bricks' reds against the same wall in white.
@@ -149,25 +149,29 @@ TEST(Material, MetallicAndRoughnessChangeTheHighlight)
     EXPECT_GT(shiny.maxLuma, rough.maxLuma + 20.0);
 }
 
-// The normal map authored with the height map shades like the height field's own normal, while
+// The normal map authored with the height map shades like the height field's own normal (in the
+// frame of TANGENT, and in the per-triangle frame from the UVs without it), while
 // the same map with its slopes negated (x and y flipped: grooves turned into ridges) shades
 // differently. They agree to a few levels, not exactly: the map is 8-bit and mipmapped (filtered
 // where minified), the height normal is central differences at level 0. Measured at 160 px:
 // 3.1/255 (prism POM) and 2.2/255 (base mesh) against 15.8 and 9.5 for the negated map.
 TEST(Material, NormalMapAuthoredWithTheReliefMatchesTheHeightNormal)
 {
-    CookedScene mapped = wall(), fromHeight = mapped, flipped = mapped;
+    CookedScene mapped = wall(), fromHeight = mapped, flipped = mapped, untangented = mapped;
+    untangented.primitives[0].tangents.clear();
     fromHeight.materials[0].normalTexture.texture = -1;
     Image& map = slotImage(flipped, flipped.materials[0].normalTexture);
     for (size_t i = 0; i < map.rgba.size(); i += 4) map.rgba[i] = uint8_t(255 - map.rgba[i]), map.rgba[i + 1] = uint8_t(255 - map.rgba[i + 1]);
     Camera camera = wallCamera(mapped);
     for (Method method : {Method::Ppom, Method::Base}) {
         test::Image a = renderWith(mapped, method, camera), b = renderWith(fromHeight, method, camera),
-                    c = renderWith(flipped, method, camera);
-        double same = meanDifference(a, b), changed = meanDifference(c, b);
-        std::printf("method %d: normal map vs height normal %.2f/255, flipped map %.2f/255\n", int(method), same, changed);
+                    c = renderWith(flipped, method, camera), d = renderWith(untangented, method, camera);
+        double same = meanDifference(a, b), changed = meanDifference(c, b), frames = meanDifference(a, d);
+        std::printf("method %d: normal map vs height normal %.2f/255, flipped map %.2f/255, TANGENT vs UV frame %.2f/255\n",
+                    int(method), same, changed, frames);
         EXPECT_LT(same, 5.0);
         EXPECT_GT(changed, 2.5 * same);
+        EXPECT_LT(frames, 0.5) << "the plane's TANGENT is its UV frame";
     }
 }
 

@@ -16,7 +16,7 @@ check() { # description, condition (a command)
 
 "$cook" -o "$work/sample" >/dev/null 2>&1 || { echo "FAIL: ppom-cook could not cook the sample"; exit 1; }
 
-"$validate" "$work/sample/sphere.glb" "$work/sample/cylinder.glb" >"$work/out" 2>"$work/err"
+"$validate" "$work/sample/sphere.glb" "$work/sample/cylinder.glb" "$work/sample/textured.glb" >"$work/out" 2>"$work/err"
 rc=$?
 check "valid sample: exit 0 (got $rc)" '[ $rc -eq 0 ]'
 check "valid sample: nothing on stderr" '[ ! -s "$work/err" ]'
