@@ -113,7 +113,9 @@ SampleScene texturedSample()
 {
     const float scale = 0.06f, unitsPerUv = 2.0f;  // samples::plane(.., 1): 2 units per unit of UV
     samples::TexturedBricks bricks = samples::texturedBricks(512, 4, 8, scale, unitsPerUv);
-    SampleScene scene{"textured", samples::plane(16, 1.0f), "textured_height", bricks.height, scale, 0.0, {1.0f, 1.0f, 1.0f}, {}};
+    samples::Mesh wall = samples::plane(16, 1.0f);
+    wall.tangents.assign(wall.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // a normal map wants TANGENT (the validator warns otherwise)
+    SampleScene scene{"textured", wall, "textured_height", bricks.height, scale, 0.0, {1.0f, 1.0f, 1.0f}, {}};
     scene.maps = {{"textured_basecolor.png", bricks.baseColor},
                   {"textured_orm.png", bricks.occlusionRoughnessMetallic},
                   {"textured_normal.png", bricks.normal}};

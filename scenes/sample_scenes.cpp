@@ -90,7 +90,6 @@ Mesh plane(int cells, float h)
             m.positions.push_back({h * (2 * u - 1), 0.0f, h * (2 * v - 1)});
             m.normals.push_back({0, 1, 0});
             m.uvs.push_back({u, v});
-            m.tangents.push_back({1, 0, 0, 1});
         }
     const uint32_t row = uint32_t(cells + 1);
     for (int j = 0; j < cells; ++j)

@@ -25,8 +25,8 @@ Mesh uvSphere(int slices, int stacks, float radius);
 Mesh cylinder(int slices, int rings, float radius, float height);
 // Cube with hard normals: 24 vertices (4 per face), 12 triangles.
 Mesh cube(float halfSize);
-// Square grid in the xz-plane facing +y, UVs 0..1 across (u along +x, v along +z), with tangents
-// (+x; the bitangent cross(N, T) = -z points toward decreasing v: w = +1).
+// Square grid in the xz-plane facing +y, UVs 0..1 across (u along +x, v along +z). No tangents
+// (its glTF TANGENT would be (1, 0, 0, 1): the bitangent cross(N, T) = -z points toward decreasing v).
 Mesh plane(int cells, float halfSize);
 // Torus around +y: 2 * rings * sides triangles, UV seams on both circles.
 Mesh torus(int rings, int sides, float majorRadius, float minorRadius);
