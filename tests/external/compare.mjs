@@ -11,6 +11,12 @@
 //   node compare.mjs identical NAME A.png B.png MAX_CHANNEL_DIFF
 //     RGBA byte comparison: pixels that differ and the largest channel difference; passes when
 //     that difference is <= MAX_CHANNEL_DIFF (0: pixel-identical).
+//   node compare.mjs color NAME A.png B.png MIN_R
+//     Colour agreement where lighting differs (the viewer lights by an environment and tone-maps,
+//     ppom by one directional light, linear): Pearson correlation over the pixels both cover of the
+//     chroma R - G (red bricks against grey mortar), which a change of brightness does not move.
+//     Passes when r >= MIN_R. color-below: passes when r < MIN_R, with B mirrored left to right
+//     (the control: the same images with the texture out of place score low).
 //   node compare.mjs binary NAME A.png
 //     Passes when every alpha is 0 or 255 (no antialiased edge pixels).
 // Prints one "PASS name: ..." or "FAIL name: ..." line; exit 0 on pass, 1 on fail.
@@ -107,6 +113,26 @@ try {
                    `(${above ? "must exceed" : "bound"} ${limit}), XOR farther than 1 px from both silhouettes: ${far1}, ` +
                    `than 2 px: ${far2}`;
             if (diffPath) fs.writeFileSync(diffPath, png.encode({ width: w, height: h, channels: 3, depth: 8, data: diff }));
+        } else if (mode === "color" || mode === "color-below") {
+            const mirrored = mode === "color-below";
+            const chroma = (img, x, y) => {
+                const i = (y * w + x) * img.channels;
+                return img.data[i] - img.data[i + 1];
+            };
+            const alpha = (img, x, y) => img.data[(y * w + x) * img.channels + img.channels - 1];
+            let count = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+            for (let y = 0; y < h; ++y)
+                for (let x = 0; x < w; ++x) {
+                    const xb = mirrored ? w - 1 - x : x;
+                    if (!alpha(a, x, y) || !alpha(b, xb, y)) continue;
+                    const va = chroma(a, x, y), vb = chroma(b, xb, y);
+                    ++count; sa += va; sb += vb; saa += va * va; sbb += vb * vb; sab += va * vb;
+                }
+            const cov = sab / count - (sa / count) * (sb / count);
+            const r = cov / Math.sqrt((saa / count - (sa / count) ** 2) * (sbb / count - (sb / count) ** 2));
+            pass = count > 1000 && (mirrored ? r < limit : r >= limit);
+            line = `R - G correlation ${r.toFixed(3)} over ${count} pixels both cover${mirrored ? " (B mirrored)" : ""} ` +
+                   `(${mirrored ? "must stay below" : "bound"} ${limit})`;
         } else if (mode === "identical") {
             if (a.channels !== b.channels) throw new Error("channel counts differ");
             let differing = 0, maxDiff = 0, covered = 0;
