@@ -66,7 +66,8 @@ struct Material {
 // otherwise), decoded once however many nodes instance it (see Instance). Invariants checked by
 // the loader (and sceneProblems): every index < vertexCount(); every prism triangle < the
 // triangle count and ascending; bounds lo <= hi; neighbour links in range and symmetric;
-// diagonal bytes < 8; extrusion.size() == positions.size().
+// diagonal bytes < 8; extrusion.size() == positions.size(); each material stream empty or one
+// element per vertex.
 struct Primitive {
     int mesh = 0;
     int primitive = 0;
