@@ -59,5 +59,22 @@ check "within budget: exit 0 (got $rc)" '[ $rc -eq 0 ]'
 rc=$?
 check "budget 0: usage error, exit 1 (got $rc)" '[ $rc -eq 1 ]'
 
+# A material image that does not decode (issue 12: the loader decodes the images material slots
+# use): the textured sample's GLB with its base colour image's bytes cut short.
+python3 - "$work/sample/textured.glb" "$work/broken-image.glb" <<'PY' || { echo "FAIL: could not write broken-image.glb"; exit 1; }
+import json, struct, sys
+data = bytearray(open(sys.argv[1], "rb").read())
+json_len = struct.unpack_from("<I", data, 12)[0]  # GLB: 12-byte header, then the JSON chunk, then BIN
+doc = json.loads(data[20:20 + json_len])
+view = doc["bufferViews"][doc["images"][0]["bufferView"]]
+start = 20 + json_len + 8 + view.get("byteOffset", 0)
+data[start + 16:start + view["byteLength"]] = bytes(view["byteLength"] - 16)  # keep the signature and IHDR length, zero the rest
+open(sys.argv[2], "wb").write(data)
+PY
+"$validate" "$work/broken-image.glb" 2>"$work/err"
+rc=$?
+check "undecodable image: exit 2 (got $rc)" '[ $rc -eq 2 ]'
+check "undecodable image: file and image named" 'grep -qF "Error: $work/broken-image.glb: images[0]" "$work/err" && grep -q "cannot be decoded" "$work/err"'
+
 [ $fail -eq 0 ] && echo "PASS: ppom-validate"
 exit $fail
