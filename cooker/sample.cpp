@@ -3,6 +3,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <OpenImageIO/imageio.h>
+
 #include "sample.h"
 #include "report.h"
 #include "write.h"
@@ -44,6 +46,12 @@ Asset meshAsset(const samples::Mesh& mesh, const std::string& materialName, glm:
     addStream(n * 24, n * 8, 34962, n, 5126, "VEC2");
     append(bytes, mesh.indices);
     addStream(n * 32, mesh.indices.size() * 4, 34963, mesh.indices.size(), 5125, "SCALAR");
+    const bool tangents = mesh.tangents.size() == n;
+    if (tangents) {
+        size_t offset = bytes.size();
+        append(bytes, mesh.tangents);
+        addStream(offset, n * 16, 34962, n, 5126, "VEC4");
+    }
 
     asset.doc = {{"asset", {{"version", "2.0"}, {"generator", "ppom built-in sample"}}},
                  {"scene", 0},
@@ -57,6 +65,7 @@ Asset meshAsset(const samples::Mesh& mesh, const std::string& materialName, glm:
                      {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}, {"material", 0}}}}}}},
                  {"accessors", accessors},
                  {"bufferViews", views}};
+    if (tangents) asset.doc["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = 4;
     asset.buffers.push_back(std::move(bytes));
     return asset;
 }
@@ -86,7 +95,51 @@ struct SampleScene {
     samples::Height height;
     double scale, offset;
     glm::vec3 color;
+    std::vector<std::pair<std::string, samples::Rgba8>> maps;  // file name, image: the textured sample's
 };
+
+void saveRgba8Png(const samples::Rgba8& image, const std::string& path)
+{
+    auto output = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+    if (!output || !output->open(path, spec) || !output->write_image(OIIO::TypeDesc::UINT8, image.texels.data()) ||
+        !output->close())
+        fail(Status::Write, path + ": cannot write material map");
+}
+
+// The textured sample: a 2 x 2 wall of bricks (samples::texturedBricks) whose colour, normal and
+// occlusion-roughness-metallic maps come with its height map, as an artist's bricks would.
+SampleScene texturedSample()
+{
+    const float scale = 0.06f, unitsPerUv = 2.0f;  // samples::plane(.., 1): 2 units per unit of UV
+    samples::TexturedBricks bricks = samples::texturedBricks(512, 4, 8, scale, unitsPerUv);
+    samples::Mesh wall = samples::plane(16, 1.0f);
+    wall.tangents.assign(wall.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // a normal map wants TANGENT (the validator warns otherwise)
+    SampleScene scene{"textured", wall, "textured_height", bricks.height, scale, 0.0, {1.0f, 1.0f, 1.0f}, {}};
+    scene.maps = {{"textured_basecolor.png", bricks.baseColor},
+                  {"textured_orm.png", bricks.occlusionRoughnessMetallic},
+                  {"textured_normal.png", bricks.normal}};
+    return scene;
+}
+
+// The sample's maps as the material's textures: base colour, metallic-roughness and occlusion
+// from the one ORM image (glTF's packing), normal. Images by URI beside the source; the cooked
+// GLB embeds them.
+void addMaterialMaps(Asset& asset, const SampleScene& scene)
+{
+    if (scene.maps.empty()) return;
+    Json& doc = asset.doc;
+    for (const auto& [file, image] : scene.maps) {
+        doc["images"].push_back({{"uri", file}});
+        doc["textures"].push_back({{"source", doc["images"].size() - 1}, {"sampler", 0}});
+    }
+    doc["samplers"] = Json::array({{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
+    Json& material = doc["materials"][0];
+    material["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}},
+                                        {"metallicFactor", 1.0}, {"roughnessFactor", 1.0}};
+    material["occlusionTexture"] = {{"index", 1}, {"strength", 1.0}};
+    material["normalTexture"] = {{"index", 2}, {"scale", 1.0}};
+}
 
 }  // namespace
 
@@ -100,11 +153,17 @@ CookResult cookBuiltinSample(const Settings& settings)
                           {0.75f, 0.35f, 0.25f}});
         scenes.push_back({"cylinder", samples::cylinder(70, 50, 0.5f, 2.0f), "thin", samples::thinFeatures(512, 512), 0.05,
                           0.0, {0.6f, 0.6f, 0.65f}});
+        scenes.push_back(texturedSample());
         for (const SampleScene& scene : scenes) {
             fs::path dir(settings.output);
             std::string source = (dir / (std::string(scene.name) + ".source.glb")).string();
             std::string heightPath = (dir / (std::string(scene.heightName) + ".png")).string();
-            writeAsset(meshAsset(scene.mesh, scene.name, scene.color), source);
+            for (const auto& [file, image] : scene.maps) saveRgba8Png(image, (dir / file).string());
+            Asset asset = meshAsset(scene.mesh, scene.name, scene.color);
+            addMaterialMaps(asset, scene);
+            asset.path = source;  // the maps' URIs resolve from here
+            asset.baseDir = dir.string();
+            writeAsset(std::move(asset), source);
             saveHeightImagePng(toImage(scene.height, heightPath), heightPath);
 
             Settings one = settings;

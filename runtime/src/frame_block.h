@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 #include <ppom/gl_renderer.h>
+#include <ppom_bindings.h>
 #include <ppom_resources.h>
 
 namespace ppom {
@@ -40,5 +41,25 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in);
 // shaders/frame/ppom_frame.h): a header of level offsets and sizes, then levels >= 1 of the chain
 // as 16-bit texels, two to a word. Level 0 stays in the texture only.
 std::vector<uint32_t> packMaxMip(const HeightMap& map);
+// A primitive's material streams packed into one float array (bMaterialStreams), and where each
+// lies: per slot (PPOM_MATERIAL_SLOTS order) the UV set it reads, COLOR_0, TANGENT; -1 absent.
+struct MaterialStreams {
+    std::vector<float> values;
+    int slotOffset[PPOM_MATERIAL_SLOTS] = {-1, -1, -1, -1, -1};
+    int colorOffset = -1, tangentOffset = -1;
+};
+// `material` may be null (the glTF default material: no texture, so only COLOR_0).
+MaterialStreams packMaterialStreams(const Primitive& p, const Material* material);
+
+// The material block for `material` (null: glTF's default material) over `streams`.
+core::PpomMaterial makeMaterialBlock(const Material* material, const MaterialStreams& streams);
+
+// The slots of a Material in PPOM_MATERIAL_SLOTS order.
+inline const TextureSlot* materialSlot(const Material& m, int k)
+{
+    const TextureSlot* slots[PPOM_MATERIAL_SLOTS] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
+                                                      &m.occlusionTexture, &m.emissiveTexture};
+    return slots[k];
+}
 
 }  // namespace ppom

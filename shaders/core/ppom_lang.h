@@ -19,6 +19,9 @@
 //   PPOM_GATHER_RED(tex, uv)          the red channel of the 2x2 level-0 texels a bilinear sample at uv
 //                                     reads, unfiltered: (0,1) (1,1) (1,0) (0,0), as GLSL and HLSL order them
 //   PPOM_TEXTURE_SIZE(tex, lv, size)  statement: size = level lv's size in texels (ivec2)
+//   PPOM_SAMPLE_GRAD(tex, uv, dx, dy) filtered, mipmapped sample with explicit UV derivatives
+//   PPOM_DDX(v), PPOM_DDY(v)          screen-space derivatives of a fragment value (0 in C++: one
+//                                     point has no neighbours, so C++ samples level 0)
 //
 // In C++ the resources are thread_local variables that the caller points at its data (see
 // ppom_cpu.h): the CPU tracer then runs exactly the fetch, decode and trace code the GPU runs.
@@ -78,6 +81,9 @@ using uint = unsigned int;
 #define PPOM_TEXEL_FETCH(tex, texel, level) cpuTexelFetch((tex), (texel), (level))
 #define PPOM_GATHER_RED(tex, uv) cpuGatherRed((tex), (uv))
 #define PPOM_TEXTURE_SIZE(tex, level, size) size = cpuTextureSize((tex), (level))
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) cpuSampleGrad((tex), (uv), (dx), (dy))
+#define PPOM_DDX(v) ((v) * 0.0f)
+#define PPOM_DDY(v) ((v) * 0.0f)
 #elif defined(PPOM_HLSL)
 #define vec2 float2
 #define vec3 float3
@@ -125,6 +131,9 @@ using uint = unsigned int;
         tex.GetDimensions(uint(level), sizeX_, sizeY_, levels_); \
         size = int2(int(sizeX_), int(sizeY_)); \
     }
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) tex.SampleGrad(tex##Sampler, (uv), (dx), (dy))
+#define PPOM_DDX(v) ddx(v)
+#define PPOM_DDY(v) ddy(v)
 #else  // GLSL
 #define PPOM_CORE_BEGIN
 #define PPOM_CORE_END
@@ -146,6 +155,9 @@ using uint = unsigned int;
 #define PPOM_TEXEL_FETCH(tex, texel, level) texelFetch(tex, (texel), (level))
 #define PPOM_GATHER_RED(tex, uv) textureGather(tex, (uv), 0)
 #define PPOM_TEXTURE_SIZE(tex, level, size) size = textureSize(tex, (level))
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
+#define PPOM_DDX(v) dFdx(v)
+#define PPOM_DDY(v) dFdy(v)
 #endif
 
 #endif
