@@ -127,6 +127,53 @@ TEST(Walk, FindsWhatTracingEveryPrismFinds)
     expectSameHits("cylinder.glb", 120, -10, 48);
 }
 
+// A hop's entry into the neighbour is the exit from the prism before, exactly (the same point,
+// the shared slab's face): only the new exit is computed, and consecutive segments meet.
+TEST(Walk, HopsEnterWhereThePreviousPrismLeft)
+{
+    CookedScene scene = test::loadSample("cylinder.glb");
+    const Primitive& p = scene.primitives[0];
+    Camera camera = test::sampleCamera(scene, 30, 20);
+    glm::vec3 o = glm::make_vec3(camera.eye);
+    test::bindPrimitive(scene, p, RenderSettings{}, o);
+    core::PpomMarchParams m = core::ppomMarchParams(1.0f);
+    m.heightScale = 0.0f;  // a flat surface far below: every ray walks until it leaves the shell
+    m.heightOffset = -1e3f;
+    size_t hops = 0, exact = 0;
+    const int size = 48;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            glm::vec3 d = pixelRay(camera, size, x, y);
+            auto crossed = crossedPrisms(o, d, p.prismCount());
+            if (crossed.empty()) continue;
+            int steps = 0;
+            uint32_t current = crossed.front().second;
+            core::PpomTrace r = core::ppomTraceOne(current, o, d, m, steps);
+            for (int i = 0; i < 64 && r.inside && r.exit.face >= 2; ++i) {
+                uint32_t link = core::ppomNeighbor(current, r.exit.face - 2);
+                if (link >= PPOM_NEIGHBOR_SENTINELS) break;
+                core::PpomHop hop = core::ppomNoHop();
+                int k = r.exit.face - 2, k1 = (k + 1) % 3;
+                hop.toEdge = int(link & 3u), hop.t = r.exit.t, hop.w = r.exit.w;
+                hop.along = r.exit.bary[k1] / (r.exit.bary[k] + r.exit.bary[k1]);
+                hop.from1 = r.prism.v[k1];
+                core::PpomTrace next = core::ppomTraceEntering(link >> 2, o, d, hop, m, steps);
+                if (!next.inside) break;
+                // Where the ray passes above (or below) the neighbour's part of the slab, it leaves
+                // the shell and the neighbour's own faces decide (the re-entry through its top).
+                if (r.exit.w >= next.prism.wlo && r.exit.w <= next.prism.whi) {
+                    ++hops;
+                    exact += next.entry.t == r.exit.t && next.entry.face == 2 + int(link & 3u);
+                }
+                current = link >> 2;
+                r = next;
+            }
+        }
+    std::printf("%zu hops onto the neighbour's part of the slab, %zu entering exactly where the previous prism left\n", hops, exact);
+    EXPECT_GT(hops, 500u);
+    EXPECT_EQ(exact, hops);
+}
+
 // The probe sees a walk that stops short: without hops, rays that cross a shared slab above the
 // surface lose their hit.
 TEST(Walk, WithoutHopsTheProbeSeesMissingHits)

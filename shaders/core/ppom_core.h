@@ -429,14 +429,16 @@ PPOM_INLINE void ppomNoteCrossing(float t, float tTol, vec3 bary, float w, int f
     if (facing * q.x > 0.0f && x.at.t >= q.z && x.at.t <= q.w) ppomKeep(x, q.y, s.answer1);
 }
 
-// Every crossing of the ray os + t d with the prism's five faces (t0 + t along the caller's ray).
-PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTol, float minMargin, bool full,
+// Every crossing of the ray os + t d with the prism's five faces (t0 + t along the caller's ray),
+// but face `skip` (-1: none), whose crossing the caller knows.
+PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTol, float minMargin, bool full, int skip,
                                PPOM_INOUT(PpomScan) s)
 {
     float up = p.whi >= p.wlo ? 1.0f : -1.0f;
     vec3 hit;
     vec3 hit2;
     for (int cap = 0; cap < 2; ++cap) {
+        if (cap == skip) continue;
         float w = cap == 0 ? p.wlo : p.whi;
         vec3 c0 = p.v[0] + w * p.n[0];
         vec3 c1 = p.v[1] + w * p.n[1];
@@ -450,6 +452,7 @@ PPOM_INLINE void ppomScanPrism(PpomPrism p, vec3 os, vec3 d, float t0, float tTo
         }
     }
     for (int k = 0; k < 3; ++k) {
+        if (2 + k == skip) continue;
         int k1 = k == 2 ? 0 : k + 1;
         vec3 a0 = p.v[k] + p.wlo * p.n[k];
         vec3 b0 = p.v[k1] + p.wlo * p.n[k1];
@@ -507,7 +510,13 @@ PPOM_INLINE bool ppomOriginInside(PpomPrism p, vec3 o, PPOM_INOUT(PpomPoint) ent
 // last entering one (closed as above); where nothing pairs up, the nearest and the furthest.
 // Open ends take more scans of the faces (about 1 % of a sphere's fragments, 16 % of a
 // 7,000-triangle cylinder's at 512^2).
-PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
+//
+// `known` (face >= 0): the ray enters through that face there (the walk's previous prism left
+// through the shared slab at that point, which is the same bilinear surface): the face is not
+// tested again, the point counts as a trusted entering crossing, and only the new exit is found.
+// Neighbouring segments then meet exactly.
+PPOM_INLINE bool ppomPrismSegmentFrom(PpomPrism prism, vec3 o, vec3 d, PpomPoint known, PPOM_OUT(PpomPoint) entry,
+                                      PPOM_OUT(PpomPoint) exit)
 {
     // Work in coordinates relative to the base triangle's first corner, with the origin moved along
     // the ray to the point nearest it: the face tests then see offsets of the prism's size instead
@@ -531,7 +540,8 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(Ppom
     {
         // The common case, compiled on its own: the trusted ends, one entering and one leaving.
         PpomScan q = ppomNewScan(none, none);
-        ppomScanPrism(p, os, d, t0, tTol, minMargin, false, q);
+        if (known.face >= 0) ppomNoteCrossing(known.t, tTol, known.bary, known.w, known.face, -1.0f, 1.0f, minMargin, false, q);
+        ppomScanPrism(p, os, d, t0, tTol, minMargin, false, known.face, q);
         entry = q.near_.at;
         exit = q.far_.at;
         if (!q.crosses) return false;  // no crossing, or only touching ones
@@ -566,8 +576,9 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(Ppom
             query0 = entered ? none : vec4(-1.0f, 1.0f, -inf, near_.at.t + tTol);
             query1 = leaves ? none : vec4(1.0f, -1.0f, (entered ? max(far_.at.t, entry.t) : far_.at.t) - tTol, inf);
         }
+        // (A known entry was kept by the first scan as the trusted near end: these scans only close the exit.)
         PpomScan q = ppomNewScan(query0, query1);
-        ppomScanPrism(p, os, d, t0, tTol, minMargin, true, q);
+        ppomScanPrism(p, os, d, t0, tTol, minMargin, true, known.face, q);
         if (closeEnds) {
             if (!entered) entry = q.answer0.found ? q.answer0.at : q.nearest.at;
             if (!leaves) exit = q.answer1.found && q.answer1.at.t >= entry.t - tTol ? q.answer1.at : q.furthest.at;
@@ -586,6 +597,17 @@ PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(Ppom
     }
     exit.t = max(exit.t, entry.t);
     return true;
+}
+
+// The segment with every face tested.
+PPOM_INLINE bool ppomPrismSegment(PpomPrism prism, vec3 o, vec3 d, PPOM_OUT(PpomPoint) entry, PPOM_OUT(PpomPoint) exit)
+{
+    PpomPoint none;
+    none.t = 0.0f;
+    none.bary = PPOM_VEC3(0.0f);
+    none.w = 0.0f;
+    none.face = -1;
+    return ppomPrismSegmentFrom(prism, o, d, none, entry, exit);
 }
 
 // ---- marching the height field ------------------------------------------------------------------

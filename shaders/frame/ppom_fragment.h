@@ -27,12 +27,58 @@ struct PpomTrace {
     float s;         // hit parameter along entry -> exit; < 0: no hit in this prism
 };
 
-PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, PPOM_INOUT(int) steps)
+// How the walk came into a prism: the previous prism left at ray parameter t and height w through
+// the slab over its edge from0 -> from1, at `along` (0 at from0, 1 at from1); the neighbour's edge
+// across it is `toEdge`. toEdge -1: not by a hop.
+struct PpomHop {
+    int toEdge;
+    float t;
+    float w;
+    float along;
+    vec3 from1;
+};
+
+PPOM_INLINE PpomHop ppomNoHop()
+{
+    PpomHop h;
+    h.toEdge = -1;
+    h.t = 0.0f;
+    h.w = 0.0f;
+    h.along = 0.0f;
+    h.from1 = PPOM_VEC3(0.0f);
+    return h;
+}
+
+// The hop's exit as this prism's entry: the same point of the shared slab (welded directions, the
+// same bilinear surface), its barycentrics moved onto this prism's edge (which runs the other way
+// on a consistently wound mesh: the corners decide). face -1 where the point is not on this
+// prism's part of the slab (the ray passes above or below it): then every face is tested.
+// (Selects, not dynamic indexing: llvmpipe keeps a dynamically indexed vector in memory.)
+PPOM_INLINE float ppomComponent(vec3 v, int i) { return i == 0 ? v.x : (i == 1 ? v.y : v.z); }
+PPOM_INLINE vec3 ppomCorner(PpomPrism p, int i) { return i == 0 ? p.v[0] : (i == 1 ? p.v[1] : p.v[2]); }
+
+PPOM_INLINE PpomPoint ppomHopEntry(PpomPrism p, PpomHop hop)
+{
+    PpomPoint e;
+    e.t = hop.t;
+    e.w = hop.w;
+    e.bary = PPOM_VEC3(0.0f);
+    e.face = -1;
+    if (hop.toEdge < 0 || hop.w < p.wlo || hop.w > p.whi) return e;
+    int j = hop.toEdge;
+    bool reversed = length(ppomCorner(p, j) - hop.from1) <= length(ppomCorner(p, j == 2 ? 0 : j + 1) - hop.from1);
+    float atJ = reversed ? hop.along : 1.0f - hop.along;  // the weight of corner j; 1 - atJ of corner j + 1
+    e.bary = j == 0 ? vec3(atJ, 1.0f - atJ, 0.0f) : (j == 1 ? vec3(0.0f, atJ, 1.0f - atJ) : vec3(1.0f - atJ, 0.0f, atJ));
+    e.face = 2 + j;
+    return e;
+}
+
+PPOM_INLINE PpomTrace ppomTraceEntering(uint prism, vec3 o, vec3 d, PpomHop hop, PpomMarchParams m, PPOM_INOUT(int) steps)
 {
     PpomTrace r;
     r.prism = ppomLoadPrism(prism);
     r.s = -1.0f;
-    r.inside = ppomPrismSegment(r.prism, o, d, r.entry, r.exit);
+    r.inside = ppomPrismSegmentFrom(r.prism, o, d, ppomHopEntry(r.prism, hop), r.entry, r.exit);
     if (!r.inside) return r;
     r.s = ppomFirstHit(ppomPrismUv(r.prism, r.entry.bary), r.entry.w, ppomPrismUv(r.prism, r.exit.bary), r.exit.w, m, steps);
     // Entering through a slab already below the surface: across a shared edge the surface was hit
@@ -42,12 +88,19 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
     return r;
 }
 
+// The ray through one prism, every face tested.
+PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, PPOM_INOUT(int) steps)
+{
+    return ppomTraceEntering(prism, o, d, ppomNoHop(), m, steps);
+}
+
 // The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
 // The rasterizer and the exact ray test round differently at shared edges (most at grazing
 // angles): a ray that misses its own prism entirely belongs to a neighbour, tried in turn. Then
 // the walk, front to back: without a hit, follow the ray out through the exit slab into the
 // neighbour, until the first hit, until it leaves the shell (through a top, a boundary slab, or
-// above the neighbour: a re-entry has its own fragment) or up to the hop cap.
+// above the neighbour: a re-entry has its own fragment) or up to the hop cap. The entry into the
+// neighbour is the exit here: only the new exit is computed (ppomPrismSegmentFrom).
 // One loop with one ppomTraceOne: a software rasterizer runs every copy of a call on every
 // fragment, taken or not (llvmpipe: a separate retry loop cost 25-30 % of the frame).
 PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarchParams m, PPOM_INOUT(int) steps)
@@ -56,16 +109,26 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     int retries = 0;      // neighbours of the rasterized prism tried after it missed
     int hops = 0;
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
+    PpomHop hop = ppomNoHop();
     PpomTrace r;
     for (int i = 0; i <= 3 + ppomFrame.walk.x; ++i) {
-        r = ppomTraceOne(current, o, d, m, steps);
+        r = ppomTraceEntering(current, o, d, hop, m, steps);
         crossed = crossed || r.inside;
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
             for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
         } else if (r.inside && r.s < 0.0f && hops < ppomFrame.walk.x && r.exit.face >= 2) {
             next = ppomNeighbor(current, r.exit.face - 2);
-            if (next < PPOM_NEIGHBOR_SENTINELS) hops += 1;
+            if (next < PPOM_NEIGHBOR_SENTINELS) {
+                hops += 1;
+                int k = r.exit.face - 2, k1 = k == 2 ? 0 : k + 1;
+                float a = ppomComponent(r.exit.bary, k), b = ppomComponent(r.exit.bary, k1);
+                hop.toEdge = int(next & 3u);
+                hop.t = r.exit.t;
+                hop.w = r.exit.w;
+                hop.along = b / max(a + b, 1e-20f);
+                hop.from1 = ppomCorner(r.prism, k1);
+            }
         }
         if (next >= PPOM_NEIGHBOR_SENTINELS) break;
         current = next >> 2;
