@@ -29,7 +29,7 @@ Bounds boundsFor(const std::string& scene)
     if (scene == "cylinder-thin") return {0.50, 0.03, 26.0};  // one-texel ridges: sub-pixel at 256^2
     if (scene == "torus-noise") return {0.02, 0.005, 45.0};
     if (scene == "cube-checker") return {0.02, 0.01, 38.0};
-    if (scene == "plane-noise-grazing") return {0.20, 0.01, 27.0};
+    if (scene == "plane-noise-grazing") return {0.15, 0.01, 27.0};
     if (scene == "lowpoly-sphere-tall") return {0.10, 0.06, 28.0};
     ADD_FAILURE() << "no bounds for " << scene;
     return {0, 0, 0};
