@@ -90,4 +90,31 @@ inline Image render(const CookedScene& scene, const Camera& camera, const Render
     return image;
 }
 
+// The HLSL entry points (cross-compiled through SPIR-V) render `scene` as the GLSL ones do, for
+// prism POM, classic POM and the base mesh, shadows and AO on. Stated tolerance: at most 0.5 % of
+// the pixels differ by more than 2/255 in any channel; coverage identical.
+inline void expectHlslMatchesGlsl(const CookedScene& scene, const Camera& camera, int size)
+{
+    for (Method method : {Method::Ppom, Method::Pom, Method::Base}) {
+        RenderSettings glsl;
+        glsl.method = method;
+        glsl.shadows = glsl.ambientOcclusion = true;
+        RenderSettings hlsl = glsl;
+        hlsl.shaders = ShaderSource::Hlsl;
+        Image a = render(scene, camera, glsl, size), b = render(scene, camera, hlsl, size);
+        ASSERT_FALSE(b.rgba.empty());
+        size_t differing = 0, coverage = 0;
+        int worst = 0;
+        for (size_t i = 0; i < a.rgba.size(); i += 4) {
+            int d = 0;
+            for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.rgba[i + size_t(c)]) - int(b.rgba[i + size_t(c)])));
+            differing += d > 2;
+            worst = std::max(worst, d);
+            coverage += (a.rgba[i + 3] > 0) != (b.rgba[i + 3] > 0);
+        }
+        EXPECT_LE(differing, a.rgba.size() / 4 / 200) << "method " << int(method) << ", worst " << worst;
+        EXPECT_EQ(coverage, 0u) << "method " << int(method);
+    }
+}
+
 }  // namespace ppom::test

@@ -215,23 +215,7 @@ namespace {
 TEST(Material, HlslPathMatchesGlslOnTheTexturedSample)
 {
     CookedScene scene = wall();
-    Camera camera = wallCamera(scene);
-    for (Method method : {Method::Ppom, Method::Pom, Method::Base}) {
-        RenderSettings glsl;
-        glsl.method = method;
-        glsl.shadows = glsl.ambientOcclusion = true;
-        RenderSettings hlsl = glsl;
-        hlsl.shaders = ShaderSource::Hlsl;
-        test::Image a = test::render(scene, camera, glsl, 160), b = test::render(scene, camera, hlsl, 160);
-        ASSERT_FALSE(b.rgba.empty());
-        size_t differing = 0;
-        for (size_t i = 0; i < a.rgba.size(); i += 4) {
-            int d = 0;
-            for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.rgba[i + size_t(c)]) - int(b.rgba[i + size_t(c)])));
-            differing += d > 2;
-        }
-        EXPECT_LE(differing, a.rgba.size() / 4 / 200) << "method " << int(method);
-    }
+    test::expectHlslMatchesGlsl(scene, wallCamera(scene), 160);
 }
 
 // BLEND: a half-transparent wall lets the clear colour through (alpha below 1, colour about half)

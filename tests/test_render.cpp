@@ -94,27 +94,7 @@ TEST(Render, ZeroHeightRendersLikeTheBaseMesh)
 TEST(Render, HlslPathMatchesGlsl)
 {
     CookedScene scene = test::loadSample("sphere.glb");
-    Camera camera = test::sampleCamera(scene, 30, 20);
-    for (Method method : {Method::Ppom, Method::Pom, Method::Base}) {
-        RenderSettings glsl;
-        glsl.method = method;
-        glsl.shadows = glsl.ambientOcclusion = true;
-        RenderSettings hlsl = glsl;
-        hlsl.shaders = ShaderSource::Hlsl;
-        test::Image a = test::render(scene, camera, glsl), b = test::render(scene, camera, hlsl);
-        ASSERT_FALSE(b.rgba.empty());
-        size_t differing = 0;
-        int worst = 0;
-        for (size_t i = 0; i < a.rgba.size(); i += 4) {
-            int d = 0;
-            for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.rgba[i + size_t(c)]) - int(b.rgba[i + size_t(c)])));
-            differing += d > 2;
-            worst = std::max(worst, d);
-        }
-        // Stated tolerance: at most 0.5 % of pixels differ by more than 2/255 in any channel.
-        EXPECT_LE(differing, a.rgba.size() / 4 / 200) << "method " << int(method) << ", worst " << worst;
-        EXPECT_EQ(coverageMismatch(a, b), 0u) << "method " << int(method);
-    }
+    test::expectHlslMatchesGlsl(scene, test::sampleCamera(scene, 30, 20), 256);
 }
 
 }  // namespace
