@@ -115,6 +115,17 @@ inline CpuHit traceBound(glm::vec3 o, glm::vec3 d, size_t prismCount)
     return best;
 }
 
+// World-space ray direction through the centre of pixel (x, y) of a size x size view (row 0 at
+// the top); the ray starts at camera.eye.
+inline glm::vec3 pixelRay(const Camera& c, int size, int x, int y)
+{
+    glm::mat4 view = glm::lookAt(glm::make_vec3(c.eye), glm::make_vec3(c.target), glm::make_vec3(c.up));
+    glm::mat4 proj = glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.nearPlane, c.farPlane);
+    glm::vec2 ndc((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(size) * 2.0f);
+    glm::vec4 farPoint = glm::inverse(proj * view) * glm::vec4(ndc, 1.0f, 1.0f);
+    return glm::normalize(glm::vec3(farPoint) / farPoint.w - glm::make_vec3(c.eye));
+}
+
 inline CpuHit traceCpu(const CookedScene& scene, const Primitive& p, glm::vec3 o, glm::vec3 d, const RenderSettings& s)
 {
     bindPrimitive(scene, p, s, o);

@@ -14,18 +14,6 @@ struct Agreement {
     double worstDistance = 0.0;
 };
 
-// World-space ray through the centre of pixel (x, y) (row 0 at the top).
-void pixelRay(const Camera& c, int size, int x, int y, glm::vec3& o, glm::vec3& d)
-{
-    glm::mat4 view = glm::lookAt(glm::make_vec3(c.eye), glm::make_vec3(c.target), glm::make_vec3(c.up));
-    glm::mat4 proj = glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.nearPlane, c.farPlane);
-    glm::mat4 inverse = glm::inverse(proj * view);
-    glm::vec2 ndc((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(size) * 2.0f);
-    glm::vec4 farPoint = inverse * glm::vec4(ndc, 1.0f, 1.0f);
-    o = glm::make_vec3(c.eye);
-    d = glm::normalize(glm::vec3(farPoint) / farPoint.w - o);
-}
-
 // Distance along the ray of the GPU's depth-buffer point at the pixel.
 float gpuDistance(const Camera& c, int size, int x, int y, float depth)
 {
@@ -47,8 +35,7 @@ Agreement compare(const CookedScene& scene, const Camera& camera, const RenderSe
     Agreement a;
     for (int i = 0; i < samples; ++i) {
         int x = coordinate(rng), y = coordinate(rng);
-        glm::vec3 o, d;
-        pixelRay(camera, size, x, y, o, d);
+        glm::vec3 o = glm::make_vec3(camera.eye), d = test::pixelRay(camera, size, x, y);
         test::CpuHit cpu = test::traceCpu(scene, p, o, d, s);
         bool gpuHit = gpu.covered(x, y);
         ++a.pixels;

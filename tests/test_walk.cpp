@@ -15,24 +15,21 @@ struct WalkProbe {
     size_t pixels = 0, everyPrismHits = 0, walkHits = 0, differ = 0;
 };
 
-glm::vec3 pixelRay(const Camera& c, int size, int x, int y)
-{
-    glm::mat4 view = glm::lookAt(glm::make_vec3(c.eye), glm::make_vec3(c.target), glm::make_vec3(c.up));
-    glm::mat4 proj = glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.nearPlane, c.farPlane);
-    glm::vec2 ndc((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(size) * 2.0f);
-    glm::vec4 farPoint = glm::inverse(proj * view) * glm::vec4(ndc, 1.0f, 1.0f);
-    return glm::normalize(glm::vec3(farPoint) / farPoint.w - glm::make_vec3(c.eye));
-}
+// A prism the ray crosses, and where it enters.
+struct Crossing {
+    uint32_t prism;
+    core::PpomPoint entry;
+};
 
 // The prisms the ray crosses, by entry t.
-std::vector<std::pair<float, uint32_t>> crossedPrisms(glm::vec3 o, glm::vec3 d, size_t prismCount)
+std::vector<Crossing> crossedPrisms(glm::vec3 o, glm::vec3 d, size_t prismCount)
 {
-    std::vector<std::pair<float, uint32_t>> out;
+    std::vector<Crossing> out;
     for (uint32_t k = 0; k < prismCount; ++k) {
         core::PpomPoint entry, exit;
-        if (core::ppomPrismSegment(core::ppomLoadPrism(k), o, d, entry, exit)) out.push_back({entry.t, k});
+        if (core::ppomPrismSegment(core::ppomLoadPrism(k), o, d, entry, exit)) out.push_back({k, entry});
     }
-    std::sort(out.begin(), out.end());
+    std::sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) { return a.entry.t < b.entry.t; });
     return out;
 }
 
@@ -42,28 +39,27 @@ float hitDistance(const core::PpomTrace& r, glm::vec3 o, glm::vec3 d)
     return glm::dot(p - o, d);
 }
 
-void describe(glm::vec3 o, glm::vec3 d, const std::vector<std::pair<float, uint32_t>>& crossed, size_t shown)
+void describe(glm::vec3 o, glm::vec3 d, const std::vector<Crossing>& crossed, size_t shown)
 {
     core::PpomMarchParams m = core::ppomMarchParams(1.0f);
     for (size_t i = 0; i < std::min(crossed.size(), shown); ++i) {
         int steps = 0;
-        core::PpomTrace r = core::ppomTraceOne(crossed[i].second, o, d, m, steps);
-        std::printf("    prism %u: entry t %.5f face %d, exit t %.5f face %d, s %.4f, links %08x %08x %08x\n", crossed[i].second,
-                    r.entry.t, r.entry.face, r.exit.t, r.exit.face, r.s, core::ppomNeighbor(crossed[i].second, 0),
-                    core::ppomNeighbor(crossed[i].second, 1), core::ppomNeighbor(crossed[i].second, 2));
+        uint32_t k = crossed[i].prism;
+        core::PpomTrace r = core::ppomTraceOne(k, o, d, m, steps);
+        std::printf("    prism %u: entry t %.5f face %d, exit t %.5f face %d, s %.4f, links %08x %08x %08x\n", k, r.entry.t,
+                    r.entry.face, r.exit.t, r.exit.face, r.s, core::ppomNeighbor(k, 0), core::ppomNeighbor(k, 1),
+                    core::ppomNeighbor(k, 2));
     }
 }
 
 // Whether the ray enters `prism` through a face the boundary hull rasterizes (ppom_hull.h): its
 // top, a slab over an edge without a neighbour, or the exposed strip of a shared slab.
-bool drawnEntry(glm::vec3 o, glm::vec3 d, uint32_t prism)
+bool drawnEntry(const Crossing& c)
 {
-    core::PpomPoint entry, exit;
-    if (!core::ppomPrismSegment(core::ppomLoadPrism(prism), o, d, entry, exit)) return false;
-    if (entry.face == 1) return true;
-    if (entry.face < 2) return false;
-    uint32_t link = core::ppomNeighbor(prism, entry.face - 2);
-    return link >= PPOM_NEIGHBOR_SENTINELS || entry.w >= core::ppomPrismRange(link >> 2).y;
+    if (c.entry.face == 1) return true;
+    if (c.entry.face < 2) return false;
+    uint32_t link = core::ppomNeighbor(c.prism, c.entry.face - 2);
+    return link >= PPOM_NEIGHBOR_SENTINELS || c.entry.w >= core::ppomPrismRange(link >> 2).y;
 }
 
 // Every pixel of a size x size view: the nearest hit over every prism (each traced on its own, as
@@ -79,17 +75,17 @@ WalkProbe probe(const CookedScene& scene, const Camera& camera, const RenderSett
     WalkProbe w;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
-            glm::vec3 d = glm::normalize(glm::vec3(toObject * glm::vec4(pixelRay(camera, size, x, y), 0.0f)));
+            glm::vec3 d = glm::normalize(glm::vec3(toObject * glm::vec4(test::pixelRay(camera, size, x, y), 0.0f)));
             ++w.pixels;
             test::CpuHit every = test::traceBound(o, d, p.prismCount());
             w.everyPrismHits += every.hit;
             auto crossed = crossedPrisms(o, d, p.prismCount());
             bool hit = false;
             float t = 0.0f;
-            for (const auto& [entryT, prism] : crossed) {
-                if (!drawnEntry(o, d, prism)) continue;
+            for (const Crossing& c : crossed) {
+                if (!drawnEntry(c)) continue;
                 int steps = 0;
-                core::PpomTrace walked = core::ppomTraceFromHull(o, d, prism, m, steps);
+                core::PpomTrace walked = core::ppomTraceFromHull(o, d, c.prism, m, steps);
                 if (!walked.inside || walked.s < 0.0f) continue;
                 float tw = hitDistance(walked, o, d);
                 if (!hit || tw < t) t = tw, hit = true;
@@ -143,11 +139,11 @@ TEST(Walk, HopsEnterWhereThePreviousPrismLeft)
     const int size = 48;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
-            glm::vec3 d = pixelRay(camera, size, x, y);
+            glm::vec3 d = test::pixelRay(camera, size, x, y);
             auto crossed = crossedPrisms(o, d, p.prismCount());
             if (crossed.empty()) continue;
             int steps = 0;
-            uint32_t current = crossed.front().second;
+            uint32_t current = crossed.front().prism;
             core::PpomTrace r = core::ppomTraceOne(current, o, d, m, steps);
             for (int i = 0; i < 64 && r.inside && r.exit.face >= 2; ++i) {
                 uint32_t link = core::ppomNeighbor(current, r.exit.face - 2);

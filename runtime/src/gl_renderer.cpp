@@ -104,8 +104,7 @@ GpuHeightMap uploadHeightMap(const HeightMap& map)
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_S, GLint(glWrap(map.wrapS)));
     glTextureParameteri(gpu.texture, GL_TEXTURE_WRAP_T, GLint(glWrap(map.wrapT)));
     glTextureParameteri(gpu.texture, GL_TEXTURE_MAX_LEVEL, gpu.shape.levels - 1);
-    std::vector<uint32_t> maxMip = packMaxMip(map);
-    gpu.maxMip = makeBuffer(maxMip.data(), maxMip.size() * sizeof(uint32_t));
+    gpu.maxMip = makeBuffer(packMaxMip(map));
     return gpu;
 }
 
@@ -192,8 +191,7 @@ public:
         glTextureSubImage2D(flatTexture_, 0, 0, 0, 1, 1, GL_RED, GL_UNSIGNED_SHORT, &zero);
         HeightMap flat;
         flat.levels.push_back({1, 1, {0}});
-        std::vector<uint32_t> flatMaxMip = packMaxMip(flat);
-        flatMaxMip_ = makeBuffer(flatMaxMip.data(), flatMaxMip.size() * sizeof(uint32_t));
+        flatMaxMip_ = makeBuffer(packMaxMip(flat));
         static const uint8_t white[4] = {255, 255, 255, 255};
         glCreateTextures(GL_TEXTURE_2D, 1, &whiteTexture_);
         glTextureStorage2D(whiteTexture_, 1, GL_RGBA8, 1, 1);

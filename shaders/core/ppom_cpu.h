@@ -77,15 +77,6 @@ inline const CpuTextureLevel& cpuLevel(const CpuTexture& t, int level)
     return t.level[level];
 }
 
-// texelFetch: no wrapping (GL leaves out-of-range fetches undefined; here they throw).
-inline vec4 cpuTexelFetch(const CpuTexture& t, ivec2 texel, int level)
-{
-    const CpuTextureLevel& l = cpuLevel(t, level);
-    if (texel.x < 0 || texel.y < 0 || texel.x >= l.width || texel.y >= l.height)
-        throw std::out_of_range("texel fetch outside level " + std::to_string(level));
-    return vec4(float(l.texels[size_t(texel.y) * size_t(l.width) + size_t(texel.x)]) / 65535.0f, 0.0f, 0.0f, 1.0f);
-}
-
 inline float cpuSrgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 // One RGBA8 texel, wrapped, as GL returns it (sRGB decoded for colour textures).
@@ -140,12 +131,6 @@ inline vec4 cpuGatherRed(const CpuTexture& t, vec2 uv)
     int x0 = int(std::floor(uv.x * float(l.width) - 0.5f)), y0 = int(std::floor(uv.y * float(l.height) - 0.5f));
     return vec4(cpuWrappedTexel(t, l, x0, y0 + 1), cpuWrappedTexel(t, l, x0 + 1, y0 + 1), cpuWrappedTexel(t, l, x0 + 1, y0),
                 cpuWrappedTexel(t, l, x0, y0));
-}
-
-inline ivec2 cpuTextureSize(const CpuTexture& t, int level)
-{
-    const CpuTextureLevel& l = cpuLevel(t, level);
-    return ivec2(l.width, l.height);
 }
 
 }  // namespace ppom::core

@@ -15,10 +15,8 @@
 //   PPOM_MUL(M, v)                    matrix times column vector, as GLSL's M * v
 //   PPOM_ATOMIC_ADD(counters, i, n)   counters[i] += n, atomically
 //   PPOM_SAMPLE_LOD(tex, uv, lod)     filtered sample of level lod, a vec4
-//   PPOM_TEXEL_FETCH(tex, texel, lv)  one texel of level lv, unfiltered, a vec4
 //   PPOM_GATHER_RED(tex, uv)          the red channel of the 2x2 level-0 texels a bilinear sample at uv
 //                                     reads, unfiltered: (0,1) (1,1) (1,0) (0,0), as GLSL and HLSL order them
-//   PPOM_TEXTURE_SIZE(tex, lv, size)  statement: size = level lv's size in texels (ivec2)
 //   PPOM_SAMPLE_GRAD(tex, uv, dx, dy) filtered, mipmapped sample with explicit UV derivatives
 //   PPOM_DDX(v), PPOM_DDY(v)          screen-space derivatives of a fragment value (0 in C++: one
 //                                     point has no neighbours, so C++ samples level 0)
@@ -78,9 +76,7 @@ using uint = unsigned int;
 #define PPOM_MUL(M, v) ((M) * (v))
 #define PPOM_ATOMIC_ADD(counters, i, n) (counters).add((i), (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) cpuSampleLod((tex), (uv), (lod))
-#define PPOM_TEXEL_FETCH(tex, texel, level) cpuTexelFetch((tex), (texel), (level))
 #define PPOM_GATHER_RED(tex, uv) cpuGatherRed((tex), (uv))
-#define PPOM_TEXTURE_SIZE(tex, level, size) size = cpuTextureSize((tex), (level))
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) cpuSampleGrad((tex), (uv), (dx), (dy))
 #define PPOM_DDX(v) ((v) * 0.0f)
 #define PPOM_DDY(v) ((v) * 0.0f)
@@ -111,10 +107,9 @@ using uint = unsigned int;
 #define PPOM_UNIFORM_BLOCK(Type, slot, instance) [[vk::binding(slot)]] ConstantBuffer<Type> instance;
 #define PPOM_BUFFER(Block, slot, T, name) [[vk::binding(slot)]] StructuredBuffer<T> name;
 #define PPOM_COUNTER_BUFFER(Block, slot, name) [[vk::binding(slot)]] RWStructuredBuffer<uint> name;
-// In GL the sampler state is the texture's own, so the separate SamplerState only feeds
-// SampleLevel. After cross-compilation SampleLevel reads a sampler2D made of texture + sampler and
-// Load/GetDimensions one made of texture + SPIRV-Cross's dummy sampler;
-// --combined-samplers-inherit-bindings gives both the texture's binding, i.e. its texture unit.
+// In GL the sampler state is the texture's own, so the separate SamplerState only feeds the
+// sampling calls. After cross-compilation they read a sampler2D made of texture + sampler;
+// --combined-samplers-inherit-bindings gives it the texture's binding, i.e. its texture unit.
 #define PPOM_TEXTURE2D(name, slot) \
     [[vk::binding(slot)]] Texture2D<float4> name; \
     [[vk::binding(slot)]] SamplerState name##Sampler;
@@ -123,14 +118,7 @@ using uint = unsigned int;
 #define PPOM_MUL(M, v) mul((v), (M))
 #define PPOM_ATOMIC_ADD(counters, i, n) InterlockedAdd(counters[i], (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) tex.SampleLevel(tex##Sampler, (uv), (lod))
-#define PPOM_TEXEL_FETCH(tex, texel, level) tex.Load(int3((texel), (level)))
 #define PPOM_GATHER_RED(tex, uv) tex.GatherRed(tex##Sampler, (uv))
-#define PPOM_TEXTURE_SIZE(tex, level, size) \
-    { \
-        uint sizeX_, sizeY_, levels_; \
-        tex.GetDimensions(uint(level), sizeX_, sizeY_, levels_); \
-        size = int2(int(sizeX_), int(sizeY_)); \
-    }
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) tex.SampleGrad(tex##Sampler, (uv), (dx), (dy))
 #define PPOM_DDX(v) ddx(v)
 #define PPOM_DDY(v) ddy(v)
@@ -152,9 +140,7 @@ using uint = unsigned int;
 #define PPOM_MUL(M, v) ((M) * (v))
 #define PPOM_ATOMIC_ADD(counters, i, n) atomicAdd(counters[i], (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
-#define PPOM_TEXEL_FETCH(tex, texel, level) texelFetch(tex, (texel), (level))
 #define PPOM_GATHER_RED(tex, uv) textureGather(tex, (uv), 0)
-#define PPOM_TEXTURE_SIZE(tex, level, size) size = textureSize(tex, (level))
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
 #define PPOM_DDX(v) dFdx(v)
 #define PPOM_DDY(v) dFdy(v)

@@ -66,7 +66,8 @@ PPOM_INLINE PpomPoint ppomHopEntry(PpomPrism p, PpomHop hop)
     e.face = -1;
     if (hop.toEdge < 0 || hop.w < p.wlo || hop.w > p.whi) return e;
     int j = hop.toEdge;
-    bool reversed = length(ppomCorner(p, j) - hop.from1) <= length(ppomCorner(p, j == 2 ? 0 : j + 1) - hop.from1);
+    vec3 toStart = ppomCorner(p, j) - hop.from1, toEnd = ppomCorner(p, j == 2 ? 0 : j + 1) - hop.from1;
+    bool reversed = dot(toStart, toStart) <= dot(toEnd, toEnd);
     float atJ = reversed ? hop.along : 1.0f - hop.along;  // the weight of corner j; 1 - atJ of corner j + 1
     e.bary = j == 0 ? vec3(atJ, 1.0f - atJ, 0.0f) : (j == 1 ? vec3(0.0f, atJ, 1.0f - atJ) : vec3(1.0f - atJ, 0.0f, atJ));
     e.face = 2 + j;

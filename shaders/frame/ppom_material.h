@@ -95,7 +95,8 @@ PPOM_INLINE vec4 ppomSampleSlot(int slot, PpomSlotUv s)
 }
 
 // A slot without a texture reads white without the UV work or the sample (what its 1x1 white
-// would give): untextured materials cost what they did before textures.
+// would give): on a GPU the branch is uniform and skips it; llvmpipe runs it anyway (the material
+// shading added about 5 % to the sphere's prism POM frame and doubled the base mesh's).
 PPOM_INLINE vec4 ppomMaterialTexel(PpomPrism p, int slot, vec3 bary, vec3 dPdx, vec3 dPdy)
 {
     if ((ppomMaterial.flags.w & (1 << slot)) == 0) return PPOM_VEC4(1.0f);
