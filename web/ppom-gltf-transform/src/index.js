@@ -3,6 +3,6 @@ export { PPOMPrismShell } from './ppom-prism-shell.js';
 export { PrismShell } from './prism-shell.js';
 export { PrismShellMaterial } from './prism-shell-material.js';
 export { HeightMap } from './height-map.js';
-export { dropStalePrismShells, shellProblem } from './stale-shells.js';
+export { applyStaleShellRule, dropStalePrismShells, shellProblem } from './stale-shells.js';
 export { baseGeometryFingerprint } from './fingerprint.js';
 export { PPOM_PRISM_SHELL, FORMAT_VERSION, HEIGHT_FORMAT_R16_UNORM, WrapMode, STREAMS, levelSizes } from './constants.js';

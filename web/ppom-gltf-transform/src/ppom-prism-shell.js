@@ -6,7 +6,7 @@ import { HeightMap } from './height-map.js';
 import { PrismShell } from './prism-shell.js';
 import { PrismShellMaterial } from './prism-shell-material.js';
 import { readPrismShell } from './read.js';
-import { dropStalePrismShells } from './stale-shells.js';
+import { applyStaleShellRule } from './stale-shells.js';
 import { assignStreamUsage, queueHeightLevels, usedByShells, writePrismShell } from './write.js';
 
 /**
@@ -16,11 +16,11 @@ import { assignStreamUsage, queueHeightLevels, usedByShells, writePrismShell } f
  * ```js
  * const io = new NodeIO().registerExtensions([PPOMPrismShell]);
  * const document = await io.read('cooked.glb');
- * await document.transform(dedup(), prune({ keepAttributes: true }));
+ * await document.transform(dedup(), prune());
  * await io.write('out.glb', document); // shells of changed primitives are dropped, with a warning
  * ```
  *
- * Writing mutates the document: stale shells are detached first (see {@link dropStalePrismShells}).
+ * Writing mutates the document: stale shells are detached first (see {@link applyStaleShellRule}).
  */
 export class PPOMPrismShell extends Extension {
   static EXTENSION_NAME = PPOM_PRISM_SHELL;
@@ -53,7 +53,7 @@ export class PPOMPrismShell extends Extension {
 
   prewrite(context, propertyType) {
     if (propertyType === PropertyType.ACCESSOR) {
-      this.#kept = dropStalePrismShells(this.document, { refuse: this.#refuseStaleShells });
+      this.#kept = applyStaleShellRule(this.document, { refuse: this.#refuseStaleShells });
       assignStreamUsage(context, this.#kept);
     } else if (propertyType === PropertyType.BUFFER) {
       const { heightMaps } = usedByShells(this, this.#kept);

@@ -7,9 +7,15 @@ import { PPOM_PRISM_SHELL, PropertyTypeName, STREAMS } from './constants.js';
 import { baseGeometryFingerprint, changedParts } from './fingerprint.js';
 import { describePrimitive } from './describe.js';
 
-// Draco re-encodes the primitive on write and its encoder reorders vertices and triangles, so the
-// shell's indices into them would point at other vertices: refused whenever the document uses it.
-const REORDERING_COMPRESSION = ['KHR_draco_mesh_compression'];
+// Compression that glTF-Transform applies while writing, which the document's arrays do not show:
+const INCOMPATIBLE_COMPRESSION = {
+  // Draco re-encodes the primitive and its encoder reorders vertices and triangles, so the shell's
+  // indices into them would point at other vertices.
+  KHR_draco_mesh_compression: 'reorders vertices and triangles when it encodes',
+  // meshopt compresses every accessor's buffer view, the shell's too, and
+  // ppom's loader does not decode EXT_meshopt_compression.
+  EXT_meshopt_compression: "would compress the shell's streams, which ppom's loader does not decode",
+};
 
 function streamProblem(primitive, shell) {
   const vertices = primitive.getAttribute('POSITION')?.getCount();
@@ -46,6 +52,18 @@ function restoreHeightMapUV(document, primitive, shell) {
 }
 
 /**
+ * After a pass swapped the UV accessor for another with the same data (the fingerprint held), the
+ * shell follows it, so the old accessor is not kept alive, and written, by the shell's reference alone.
+ */
+function followHeightMapUV(primitive, shell) {
+  const current = primitive.getAttribute(`TEXCOORD_${primitive.getMaterial().getExtension(PPOM_PRISM_SHELL).getTexCoord()}`);
+  const previous = shell.getHeightMapUV();
+  if (previous === current) return;
+  shell.setHeightMapUV(current);
+  if (previous && previous.listParents().every((parent) => parent.propertyType === PropertyType.ROOT)) previous.dispose();
+}
+
+/**
  * glTF-Transform keeps every accessor's full array and writes a sparse one as "sparse" only on request
  * (sparse()); the format wants plain streams, so a stream marked sparse is written dense, unchanged.
  */
@@ -55,9 +73,8 @@ function writeStreamsDense(shell) {
 
 /** Why `shell` cannot be written on `primitive`, or null when it can. */
 export function shellProblem(document, primitive, shell) {
-  const compression = REORDERING_COMPRESSION.find((name) =>
-    document.getRoot().listExtensionsUsed().some((ext) => ext.extensionName === name));
-  if (compression) return `${compression} reorders vertices and triangles when it encodes`;
+  const compression = document.getRoot().listExtensionsUsed().find((ext) => ext.extensionName in INCOMPATIBLE_COMPRESSION);
+  if (compression) return `${compression.extensionName} ${INCOMPATIBLE_COMPRESSION[compression.extensionName]}`;
   if (primitive.getMode() !== Primitive.Mode.TRIANGLES) return 'it is no longer a triangle list';
   const material = primitive.getMaterial()?.getExtension(PPOM_PRISM_SHELL);
   if (!material) return `its material carries no ${PPOM_PRISM_SHELL} object`;
@@ -82,10 +99,10 @@ function disposeShell(shell) {
 
 /**
  * Applies the rule to every prism shell of `document`: detaches stale shells (or throws, with
- * `refuse`), disposes shells left on no primitive and accessors only they used.
+ * `refuse`), disposes shells left on no primitive and accessors only they used. The writer runs it.
  * @returns {{primitive: Primitive, shell: PrismShell}[]} the shells that will be written
  */
-export function dropStalePrismShells(document, { refuse = false } = {}) {
+export function applyStaleShellRule(document, { refuse = false } = {}) {
   const logger = document.getLogger();
   const extension = document.getRoot().listExtensionsUsed().find((ext) => ext.extensionName === PPOM_PRISM_SHELL);
   if (!extension) return [];
@@ -105,6 +122,7 @@ export function dropStalePrismShells(document, { refuse = false } = {}) {
       const problem = shellProblem(document, primitive, shell);
       if (!problem) {
         writeStreamsDense(shell);
+        followHeightMapUV(primitive, shell);
         kept.push({ primitive, shell });
         continue;
       }
@@ -120,4 +138,16 @@ export function dropStalePrismShells(document, { refuse = false } = {}) {
   }
   if (problems.length) throw new Error(`Refusing to write stale prism shells:\n${problems.join('\n')}`);
   return kept;
+}
+
+/**
+ * The rule as a glTF-Transform transform, for `document.transform(..., dropStalePrismShells())`.
+ * Writing applies it anyway; run it as the last transform when the output uses EXT_meshopt_compression,
+ * whose writer step runs before this extension's and would otherwise keep a dropped shell's streams as
+ * unused (compressed) accessors.
+ */
+export function dropStalePrismShells(options = {}) {
+  return (document) => {
+    applyStaleShellRule(document, options);
+  };
 }

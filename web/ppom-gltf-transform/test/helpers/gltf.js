@@ -2,6 +2,7 @@
 // read -> transform -> write step every test makes.
 import { createRequire } from 'node:module';
 import { NodeIO } from '@gltf-transform/core';
+import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { PPOMPrismShell } from '../../src/index.js';
 import { parseGlb } from './glb.js';
 
@@ -20,14 +21,19 @@ export function recordingLogger() {
   };
 }
 
+/** glTF-Transform's own extensions (KHR_mesh_quantization for quantize, ...) and ours. */
+export const WITH_PRISM_SHELL = [...ALL_EXTENSIONS, PPOMPrismShell];
+export const WITHOUT_PRISM_SHELL = ALL_EXTENSIONS;
+
 /**
  * Reads `file`, applies `transforms`, writes a GLB. `extensions`: the extension classes to register
- * (PPOMPrismShell by default). `configure(document)` runs before the transforms.
+ * (WITH_PRISM_SHELL by default). `configure(document)` runs before the transforms;
+ * `dependencies` go to io.registerDependencies (meshopt.encoder).
  * @returns {{bytes: Uint8Array, glb: {json, bin}, logger, document}}
  */
-export async function roundTrip(file, transforms = [], { extensions = [PPOMPrismShell], configure } = {}) {
+export async function roundTrip(file, transforms = [], { extensions = WITH_PRISM_SHELL, configure, dependencies = {} } = {}) {
   const logger = recordingLogger();
-  const io = new NodeIO().setLogger(logger).registerExtensions(extensions);
+  const io = new NodeIO().setLogger(logger).registerExtensions(extensions).registerDependencies(dependencies);
   const document = await io.read(file);
   document.setLogger(logger);
   if (configure) configure(document);
