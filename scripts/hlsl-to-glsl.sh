@@ -40,7 +40,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/hlsl-to-glsl.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 
 # glslangValidator prints the input's name on success; keep its output for failures only.
-if ! glslangValidator -D -e main -S "$stage" -V -Od -I"$shaders" "${defines[@]}" -o "$tmp/shader.spv" "$in" \
+if ! glslangValidator -D -e main -S "$stage" -V -Od --auto-sampled-textures -DPPOM_API_GL -I"$shaders" "${defines[@]}" -o "$tmp/shader.spv" "$in" \
   >"$tmp/glslang.log" 2>&1; then
   echo "hlsl-to-glsl: glslang failed on $in ($stage${defines:+ ${defines[*]}}):" >&2
   cat "$tmp/glslang.log" >&2

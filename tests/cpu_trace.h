@@ -7,10 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include <ppom/gl_renderer.h>
+#include <ppom/render_plan.h>
 #include <ppom_fragment.h>
-
-#include "frame_block.h"
 
 namespace ppom::test {
 
@@ -22,58 +20,73 @@ inline glm::mat4 firstInstanceModel(const CookedScene& scene, const Primitive& p
     return glm::mat4(1.0f);
 }
 
-// Binds the material of primitive `p` as the GL backend does: the packed streams, the material
-// block and the slots' RGBA8 images (base colour and emissive sRGB; level 0 only: the C++ side
-// samples without derivatives). `streams` must outlive the binding.
+// The draw plan's resources of `scene` (ppom/render_plan.h), made once per scene: the CPU tracer
+// binds the same streams, material block and textures as the GPU backends.
+inline const SceneResources& resourcesOf(const CookedScene& scene)
+{
+    static thread_local const CookedScene* prepared = nullptr;
+    static thread_local SceneResources resources;
+    if (prepared != &scene || resources.primitives.size() != scene.primitives.size()) {
+        resources = prepareScene(scene);
+        prepared = &scene;
+    }
+    return resources;
+}
+
+inline core::CpuBuffer<uint32_t> cpuWords(const BufferBytes& b) { return {static_cast<const uint32_t*>(b.data), b.size / 4}; }
+inline core::CpuBuffer<float> cpuFloats(const BufferBytes& b) { return {static_cast<const float*>(b.data), b.size / 4}; }
+
+// Binds the material of primitive `p` as the plan's resources give it: the packed streams, the
+// material block and the slots' RGBA8 images in their colour space (level 0 only: the C++ side
+// samples without derivatives).
 inline void bindMaterial(const CookedScene& scene, const Primitive& p)
 {
     using namespace core;
-    static thread_local MaterialStreams streams;
-    const Material* m = p.material >= 0 ? &scene.materials[size_t(p.material)] : nullptr;
-    streams = packMaterialStreams(p, m);
-    bMaterialStreams = cpuBufferOf(streams.values);
-    ppomMaterial = makeMaterialBlock(m, streams);
+    const SceneResources& resources = resourcesOf(scene);
+    const PrimitiveResources& r = resources.primitives[size_t(&p - scene.primitives.data())];
+    bMaterialStreams = cpuFloats(r.buffers[int(PrimitiveBuffer::MaterialStreams)]);
+    ppomMaterial = r.materialBlock;
     CpuTexture* maps[PPOM_MATERIAL_SLOTS] = {&uBaseColorMap, &uMetallicRoughnessMap, &uNormalMap, &uOcclusionMap, &uEmissiveMap};
     for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
         *maps[k] = CpuTexture{};  // unbound: white
-        int t = m ? materialSlot(*m, k)->texture : -1;
-        if (t < 0 || scene.textures[size_t(t)].image < 0) continue;
-        const Texture& texture = scene.textures[size_t(t)];
+        if (r.maps[k] < 0) continue;
+        const MaterialTexture& texture = resources.textures[size_t(r.maps[k])];
         const Image& image = scene.images[size_t(texture.image)];
-        if (image.width == 0) continue;
         maps[k]->levels = 1;
         maps[k]->level[0] = {int(image.width), int(image.height), nullptr, image.rgba.data()};
-        maps[k]->wrapS = int(texture.wrapS);
-        maps[k]->wrapT = int(texture.wrapT);
-        maps[k]->srgb = k == 0 || k == 4;
+        maps[k]->wrapS = int(texture.sampler.wrapS);
+        maps[k]->wrapT = int(texture.sampler.wrapT);
+        maps[k]->srgb = texture.srgb;
     }
 }
 
-// Binds primitive `p` of `scene` (at its first instance's transform) (with its material's height map and `settings`) as the frame
-// layer's resources on this thread (the buffers point into the scene: keep it alive). eyeObj:
-// the camera in object space (read by the fragment functions, not by the trace).
+// Binds primitive `p` of `scene` (at its first instance's transform, with its material's height
+// map and `settings`) as the frame layer's resources on this thread (the buffers point into the
+// scene and its plan resources: keep it alive). eyeObj: the camera in object space (read by the
+// fragment functions, not by the trace).
 inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const RenderSettings& settings,
                           glm::vec3 eyeObj = glm::vec3(0.0f))
 {
     using namespace core;
-    bPositions = cpuBufferOf(p.positions);
-    bExtrusion = cpuBufferOf(p.extrusion);
-    bUvs = cpuBufferOf(p.uvs);
-    bIndices = cpuBufferOf(p.indices);
-    bPrismTriangles = cpuBufferOf(p.prismTriangles);
-    bBounds = cpuBufferOf(p.bounds);
-    bDiagonals = cpuBufferOf(p.diagonals);
-    bNeighbors = cpuBufferOf(p.neighbors);
+    const SceneResources& resources = resourcesOf(scene);
+    const PrimitiveResources& r = resources.primitives[size_t(&p - scene.primitives.data())];
+    using B = PrimitiveBuffer;
+    bPositions = cpuFloats(r.buffers[int(B::Positions)]);
+    bExtrusion = cpuFloats(r.buffers[int(B::Extrusion)]);
+    bUvs = cpuFloats(r.buffers[int(B::Uvs)]);
+    bIndices = cpuWords(r.buffers[int(B::Indices)]);
+    bPrismTriangles = cpuWords(r.buffers[int(B::Prisms)]);
+    bBounds = cpuWords(r.buffers[int(B::Bounds)]);
+    bDiagonals = cpuWords(r.buffers[int(B::Diagonals)]);
+    bNeighbors = cpuWords(r.buffers[int(B::Neighbors)]);
     const Material& m = scene.materials[size_t(p.material)];
     const HeightMap& map = scene.heightMaps[size_t(m.heightMap)];
     uHeightMap.levels = int(std::min<size_t>(map.levels.size(), CpuTexture::kMaxLevels));
     for (int k = 0; k < uHeightMap.levels; ++k)
         uHeightMap.level[k] = {int(map.levels[size_t(k)].width), int(map.levels[size_t(k)].height), map.levels[size_t(k)].texels.data()};
-    static thread_local std::vector<uint32_t> maxMip;  // the bound buffer of the last bound primitive
-    maxMip = packMaxMip(map);
-    bMaxMip = cpuBufferOf(maxMip);
-    uHeightMap.wrapS = int(map.wrapS);
-    uHeightMap.wrapT = int(map.wrapT);
+    bMaxMip = cpuBufferOf(resources.maxMip[size_t(m.heightMap)]);
+    uHeightMap.wrapS = int(resources.heightMapSamplers[size_t(m.heightMap)].wrapS);
+    uHeightMap.wrapT = int(resources.heightMapSamplers[size_t(m.heightMap)].wrapT);
     HeightMapShape shape = shapeOf(map);
     FrameInputs in;
     in.model = firstInstanceModel(scene, p);
@@ -119,8 +132,8 @@ inline CpuHit traceBound(glm::vec3 o, glm::vec3 d, size_t prismCount)
 // the top); the ray starts at camera.eye.
 inline glm::vec3 pixelRay(const Camera& c, int size, int x, int y)
 {
-    glm::mat4 view = glm::lookAt(glm::make_vec3(c.eye), glm::make_vec3(c.target), glm::make_vec3(c.up));
-    glm::mat4 proj = glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.nearPlane, c.farPlane);
+    glm::mat4 view = viewMatrix(c);
+    glm::mat4 proj = projectionMatrix(c, 1.0f, ClipDepth::MinusOneToOne);
     glm::vec2 ndc((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(size) * 2.0f);
     glm::vec4 farPoint = glm::inverse(proj * view) * glm::vec4(ndc, 1.0f, 1.0f);
     return glm::normalize(glm::vec3(farPoint) / farPoint.w - glm::make_vec3(c.eye));

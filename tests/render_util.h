@@ -100,7 +100,7 @@ inline void expectHlslMatchesGlsl(const CookedScene& scene, const Camera& camera
         glsl.method = method;
         glsl.shadows = glsl.ambientOcclusion = true;
         RenderSettings hlsl = glsl;
-        hlsl.shaders = ShaderSource::Hlsl;
+        hlsl.shaders = ShaderLanguage::Hlsl;
         Image a = render(scene, camera, glsl, size), b = render(scene, camera, hlsl, size);
         ASSERT_FALSE(b.rgba.empty());
         size_t differing = 0, coverage = 0;

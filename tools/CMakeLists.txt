@@ -17,6 +17,10 @@ target_link_libraries(ppom_compare PRIVATE OpenImageIO::OpenImageIO ppom_warning
 add_library(ppom_render_app STATIC render/render_app.cpp)
 target_include_directories(ppom_render_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(ppom_render_app PUBLIC ppom::gl ppom_offscreen ppom_micromesh PRIVATE ppom::cli CLI11::CLI11 ppom_warnings)
+if(PPOM_HAVE_VULKAN)
+  target_link_libraries(ppom_render_app PUBLIC ppom::vk)
+  target_compile_definitions(ppom_render_app PRIVATE PPOM_HAVE_VULKAN=1)
+endif()
 
 add_executable(ppom-render render/main.cpp)
 target_link_libraries(ppom-render PRIVATE ppom_render_app ppom_warnings)

@@ -1,5 +1,5 @@
 // frame_block.cpp - see frame_block.h.
-#include "frame_block.h"
+#include <ppom/frame_block.h>
 
 #include <cmath>
 

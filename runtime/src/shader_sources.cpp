@@ -92,8 +92,7 @@ bool expand(const std::string& path, Expansion& x, int depth)
 // "<program>.<stage>[.<feature>][.PPOM_USE_COUNTERS].glsl", as cmake/PpomShaderVariants.cmake.
 std::string crossCompiledFile(const ShaderVariant& v, const char* stage)
 {
-    return "hlsl-glsl/" + v.program + "." + stage + (v.feature.empty() ? "" : "." + v.feature) +
-           (v.counters ? ".PPOM_USE_COUNTERS" : "") + ".glsl";
+    return "hlsl-glsl/" + variantFileName(v, stage) + ".glsl";
 }
 
 bool isListed(const ShaderVariant& v)

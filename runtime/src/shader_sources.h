@@ -7,20 +7,14 @@
 #include <string>
 #include <vector>
 
+#include <ppom/render_plan.h>  // ShaderVariant
+
 namespace ppom {
 
 // Embedded files by path relative to shaders/ ("glsl/prism.frag", "core/ppom_core.h",
 // "ppom_variants.txt", and "hlsl-glsl/<variant file>.glsl" for cross-compiled HLSL). Defined in
 // the generated shader_embed.cpp.
 const std::map<std::string, std::string>& embeddedShaderFiles();
-
-// One program of the variant list: "prism" or "base", a feature switch ("" for none) and
-// whether the statistics counters are compiled in.
-struct ShaderVariant {
-    std::string program;
-    std::string feature;
-    bool counters = true;
-};
 
 // The variants of shaders/ppom_variants.txt (each listed once, counters on).
 std::vector<ShaderVariant> listedShaderVariants();

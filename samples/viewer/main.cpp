@@ -273,10 +273,10 @@ void methodSection(ppom::RenderSettings& s)
     ImGui::RadioButton("base", &method, int(ppom::Method::Base));
     s.method = ppom::Method(method);
     int shaders = int(s.shaders);
-    ImGui::RadioButton("GLSL", &shaders, int(ppom::ShaderSource::Glsl));
+    ImGui::RadioButton("GLSL", &shaders, int(ppom::ShaderLanguage::Glsl));
     ImGui::SameLine();
-    ImGui::RadioButton("HLSL (cross-compiled)", &shaders, int(ppom::ShaderSource::Hlsl));
-    s.shaders = ppom::ShaderSource(shaders);
+    ImGui::RadioButton("HLSL (cross-compiled)", &shaders, int(ppom::ShaderLanguage::Hlsl));
+    s.shaders = ppom::ShaderLanguage(shaders);
     ImGui::Checkbox("show prism hulls (debug)", &s.showHull);
 }
 

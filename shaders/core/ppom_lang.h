@@ -5,12 +5,25 @@
 // Shared code uses GLSL names (vec3, mix, fract, inversesqrt); HLSL maps them here. Out parameters
 // are written PPOM_OUT(type) name; vector constructors from one scalar are PPOM_VEC3(x), PPOM_VEC4(x).
 //
-// Resources (declared by ../frame/ppom_resources.h only):
-//   PPOM_UNIFORM_BLOCK(Type, slot, instance)  a std140 block of struct Type, read as instance.m
-//   PPOM_BUFFER(Block, slot, T, name)         a read-only array, read as name[i]
-//   PPOM_COUNTER_BUFFER(Block, slot, name)    uints that shaders add to atomically
-//   PPOM_TEXTURE2D(name, slot)                a filtered 2D texture with mip levels
+// The target API (the entry points' build picks one; GLSL compiled for Vulkan by glslang -V
+// defines VULKAN, which selects PPOM_API_VULKAN):
+//   PPOM_API_GL      OpenGL 4.5 (the default for GLSL, and for HLSL cross-compiled to GLSL)
+//   PPOM_API_VULKAN  Vulkan 1.2, from GLSL or HLSL
+//   PPOM_API_D3D12   Direct3D 12 (the default for HLSL: register() spaces, for DXC)
+// It decides where resources bind (ppom_bindings.h: GL binding points, or Vulkan set/binding and
+// D3D12 register space/index) and the clip-depth convention.
+//
+// Resources (declared by ../frame/ppom_resources.h only), each named by its entry R of ppom_bindings.h:
+//   PPOM_UNIFORM_BLOCK(Type, R, instance)  a std140 block of struct Type, read as instance.m
+//   PPOM_BUFFER(Block, R, T, name)         a read-only array, read as PPOM_LOAD(name, i)
+//   PPOM_COUNTER_BUFFER(Block, R, name)    uints that shaders add to atomically
+//   PPOM_TEXTURE2D(name, R)                a filtered 2D texture with mip levels
 // Operations on them:
+//   PPOM_LOAD(buffer, i)              element i of a read-only array: every storage-buffer read goes
+//                                     through it (a target without storage buffers reads a data
+//                                     texture instead)
+//   PPOM_WINDOW_DEPTH(clip)           window depth of a clip-space point, in the API's convention
+//   PPOM_VERTEX_INDEX                 (GLSL entry points) the vertex's index in the draw
 //   PPOM_XY(v), PPOM_XYZ(v)           the leading components of a vector (glm has no swizzles)
 //   PPOM_MUL(M, v)                    matrix times column vector, as GLSL's M * v
 //   PPOM_ATOMIC_ADD(counters, i, n)   counters[i] += n, atomically
@@ -67,10 +80,13 @@ using uint = unsigned int;
 #define PPOM_VEC2(x) vec2(x)
 #define PPOM_VEC3(x) vec3(x)
 #define PPOM_VEC4(x) vec4(x)
-#define PPOM_UNIFORM_BLOCK(Type, slot, instance) inline thread_local Type instance;
-#define PPOM_BUFFER(Block, slot, T, name) inline thread_local CpuBuffer<T> name;
-#define PPOM_COUNTER_BUFFER(Block, slot, name) inline thread_local CpuCounters name;
-#define PPOM_TEXTURE2D(name, slot) inline thread_local CpuTexture name;
+#define PPOM_UNIFORM_BLOCK(Type, R, instance) inline thread_local Type instance;
+#define PPOM_BUFFER(Block, R, T, name) inline thread_local CpuBuffer<T> name;
+#define PPOM_COUNTER_BUFFER(Block, R, name) inline thread_local CpuCounters name;
+#define PPOM_TEXTURE2D(name, R) inline thread_local CpuTexture name;
+#define PPOM_LOAD(buffer, i) (buffer)[i]
+// The C++ tracer reproduces the OpenGL backend's depth.
+#define PPOM_WINDOW_DEPTH(clip) (0.5f * (clip).z / (clip).w + 0.5f)
 #define PPOM_XY(v) vec2(v)
 #define PPOM_XYZ(v) vec3(v)
 #define PPOM_MUL(M, v) ((M) * (v))
@@ -104,15 +120,34 @@ using uint = unsigned int;
 // pragma is what it honours.) glslang turns HLSL rows into SPIR-V columns, so the cross-compiled
 // GLSL reads plain column-major mat4 and M * v, exactly as the native GLSL.
 #pragma pack_matrix(row_major)
-#define PPOM_UNIFORM_BLOCK(Type, slot, instance) [[vk::binding(slot)]] ConstantBuffer<Type> instance;
-#define PPOM_BUFFER(Block, slot, T, name) [[vk::binding(slot)]] StructuredBuffer<T> name;
-#define PPOM_COUNTER_BUFFER(Block, slot, name) [[vk::binding(slot)]] RWStructuredBuffer<uint> name;
-// In GL the sampler state is the texture's own, so the separate SamplerState only feeds the
-// sampling calls. After cross-compilation they read a sampler2D made of texture + sampler;
-// --combined-samplers-inherit-bindings gives it the texture's binding, i.e. its texture unit.
-#define PPOM_TEXTURE2D(name, slot) \
-    [[vk::binding(slot)]] Texture2D<float4> name; \
-    [[vk::binding(slot)]] SamplerState name##Sampler;
+#if !defined(PPOM_API_GL) && !defined(PPOM_API_VULKAN) && !defined(PPOM_API_D3D12)
+#define PPOM_API_D3D12 1
+#endif
+#define PPOM_PASTE_(a, b) a##b
+#define PPOM_PASTE(a, b) PPOM_PASTE_(a, b)
+// Direct3D 12: register class + index in space = set. Vulkan: [[vk::binding]] (glslang reads it,
+// DXC with -spirv too). HLSL cross-compiled for OpenGL: the SPIR-V binding is the GL binding point.
+#define PPOM_REGISTER(kind, R) : register(PPOM_PASTE(kind, PPOM_BINDING_##R), PPOM_PASTE(space, PPOM_SET_##R))
+#if defined(PPOM_API_GL)
+#define PPOM_VK_BINDING(R) [[vk::binding(PPOM_GL_##R, 0)]]
+#else
+#define PPOM_VK_BINDING(R) [[vk::binding(PPOM_BINDING_##R, PPOM_SET_##R)]]
+#endif
+#define PPOM_UNIFORM_BLOCK(Type, R, instance) PPOM_VK_BINDING(R) ConstantBuffer<Type> instance PPOM_REGISTER(b, R);
+#define PPOM_BUFFER(Block, R, T, name) PPOM_VK_BINDING(R) StructuredBuffer<T> name PPOM_REGISTER(t, R);
+#define PPOM_COUNTER_BUFFER(Block, R, name) PPOM_VK_BINDING(R) RWStructuredBuffer<uint> name PPOM_REGISTER(u, R);
+// A texture and its sampler share the index (tN and sN are separate register classes in D3D12).
+// For SPIR-V, glslang's --auto-sampled-textures merges each pair into one combined image sampler
+// at the texture's binding, as Vulkan GLSL and OpenGL declare it: one descriptor per binding.
+#define PPOM_TEXTURE2D(name, R) \
+    PPOM_VK_BINDING(R) Texture2D<float4> name PPOM_REGISTER(t, R); \
+    PPOM_VK_BINDING(R) SamplerState name##Sampler PPOM_REGISTER(s, R);
+#define PPOM_LOAD(buffer, i) (buffer)[i]
+#if defined(PPOM_API_GL)
+#define PPOM_WINDOW_DEPTH(clip) (0.5f * (clip).z / (clip).w + 0.5f)
+#else
+#define PPOM_WINDOW_DEPTH(clip) ((clip).z / (clip).w)
+#endif
 #define PPOM_XY(v) (v).xy
 #define PPOM_XYZ(v) (v).xyz
 #define PPOM_MUL(M, v) mul((v), (M))
@@ -131,10 +166,24 @@ using uint = unsigned int;
 #define PPOM_VEC2(x) vec2(x)
 #define PPOM_VEC3(x) vec3(x)
 #define PPOM_VEC4(x) vec4(x)
-#define PPOM_UNIFORM_BLOCK(Type, slot, instance) layout(std140, binding = slot) uniform Type##Block { Type instance; };
-#define PPOM_BUFFER(Block, slot, T, name) layout(std430, binding = slot) readonly buffer Block { T name[]; };
-#define PPOM_COUNTER_BUFFER(Block, slot, name) layout(std430, binding = slot) buffer Block { uint name[]; };
-#define PPOM_TEXTURE2D(name, slot) layout(binding = slot) uniform sampler2D name;
+#if defined(VULKAN) && !defined(PPOM_API_VULKAN)
+#define PPOM_API_VULKAN 1
+#endif
+#if defined(PPOM_API_VULKAN)
+#define PPOM_LAYOUT(R) set = PPOM_SET_##R, binding = PPOM_BINDING_##R
+#define PPOM_VERTEX_INDEX gl_VertexIndex
+#define PPOM_WINDOW_DEPTH(clip) ((clip).z / (clip).w)
+#else
+#define PPOM_API_GL 1
+#define PPOM_LAYOUT(R) binding = PPOM_GL_##R
+#define PPOM_VERTEX_INDEX gl_VertexID
+#define PPOM_WINDOW_DEPTH(clip) (0.5f * (clip).z / (clip).w + 0.5f)
+#endif
+#define PPOM_UNIFORM_BLOCK(Type, R, instance) layout(std140, PPOM_LAYOUT(R)) uniform Type##Block { Type instance; };
+#define PPOM_BUFFER(Block, R, T, name) layout(std430, PPOM_LAYOUT(R)) readonly buffer Block { T name[]; };
+#define PPOM_COUNTER_BUFFER(Block, R, name) layout(std430, PPOM_LAYOUT(R)) buffer Block { uint name[]; };
+#define PPOM_TEXTURE2D(name, R) layout(PPOM_LAYOUT(R)) uniform sampler2D name;
+#define PPOM_LOAD(buffer, i) (buffer)[i]
 #define PPOM_XY(v) (v).xy
 #define PPOM_XYZ(v) (v).xyz
 #define PPOM_MUL(M, v) ((M) * (v))

@@ -1,36 +1,102 @@
-// ppom_bindings.h - where the shader pack expects its resources, for C++, GLSL and HLSL alike
-// (preprocessor definitions only). An engine that takes the installed shaders binds by these.
+// ppom_bindings.h - where the shader pack expects its resources: one table for C++, GLSL and HLSL
+// alike (preprocessor definitions only), from which ppom_lang.h spells each API's declaration.
+// An engine binds by these; the build checks every compiled SPIR-V module against them, and
+// installs the table as JSON (share/ppom/shaders/ppom_bindings.json, made by ppom-bindings).
 //
-// OpenGL: PPOM_BINDING_FRAME is a uniform-buffer binding, PPOM_BINDING_HEIGHT_MAP a texture unit,
-// every other binding a shader-storage-buffer binding. HLSL through SPIR-V: the same numbers are
-// the [[vk::binding]] slots.
+// Every resource R has one unique place per API:
+//   PPOM_SET_R, PPOM_BINDING_R  Vulkan descriptor set and binding; Direct3D 12 register space and
+//                               index (register(bN) for uniform blocks, tN for read-only buffers and
+//                               textures, uN for the read-write counters, sN for a texture's sampler)
+//   PPOM_GL_R                   the OpenGL binding point in its own namespace (uniform-buffer
+//                               binding, shader-storage-buffer binding or texture unit)
+// Set 0 changes per draw (an instance of a primitive) and per pass; set 1 per primitive.
 #ifndef PPOM_BINDINGS_H
 #define PPOM_BINDINGS_H
 
-#define PPOM_BINDING_FRAME 0          // uniform block PpomFrame (ppom_resources.h)
-#define PPOM_BINDING_HEIGHT_MAP 0     // R16 texture, mip levels = the max-mip chain
-#define PPOM_BINDING_POSITIONS 1      // float x3 per vertex: base positions, object space
-#define PPOM_BINDING_EXTRUSION 2      // float x3 per vertex: welded extrusion directions
-#define PPOM_BINDING_UVS 3            // float x2 per vertex: height-map texture coordinates
-#define PPOM_BINDING_INDICES 4        // uint x3 per triangle
-#define PPOM_BINDING_PRISMS 5         // uint per prism: its base triangle
-#define PPOM_BINDING_BOUNDS 6         // uint per prism: height-bound texels, lo | hi << 16
-#define PPOM_BINDING_DIAGONALS 7      // uint per prism: slab split bits
-#define PPOM_BINDING_COUNTERS 8       // uint x4, read-write: the PPOM_COUNTER_* slots
-#define PPOM_BINDING_TRIANGLE_LIST 9  // uint per drawn triangle (base passes)
-#define PPOM_BINDING_NEIGHBORS 10     // uint x3 per prism: links (prism << 2 | edge) or sentinels
-#define PPOM_BINDING_MATERIAL_STREAMS 11  // float: the material's vertex streams packed (PpomMaterial's offsets)
-#define PPOM_BINDING_MAX_MIP 12       // uint: the max-mip levels >= 1 for the exact hit (layout: ppom_frame.h)
+#define PPOM_SET_DRAW 0
+#define PPOM_SET_PRIMITIVE 1
 
-// The material (ppom_material.h): a uniform block and five texture units. An absent slot binds a
-// 1x1 white texture, so one shader variant serves every material.
-#define PPOM_BINDING_MATERIAL 1             // uniform block PpomMaterial (ppom_resources.h)
-#define PPOM_BINDING_BASE_COLOR_MAP 1       // sRGB RGBA8, mipmapped, the glTF sampler
-#define PPOM_BINDING_METALLIC_ROUGHNESS_MAP 2  // linear: G roughness, B metallic
-#define PPOM_BINDING_NORMAL_MAP 3           // linear: tangent-space normal
-#define PPOM_BINDING_OCCLUSION_MAP 4        // linear: R occlusion
-#define PPOM_BINDING_EMISSIVE_MAP 5         // sRGB
-#define PPOM_MATERIAL_SLOTS 5               // slot order: base colour, metallic-roughness, normal, occlusion, emissive
+// -- set 0: per draw -----------------------------------------------------------------------------
+// uniform block PpomFrame (ppom_resources.h): camera, light, transform, height and march settings
+#define PPOM_SET_FRAME 0
+#define PPOM_BINDING_FRAME 0
+#define PPOM_GL_FRAME 0
+// R16 unorm texture, mip levels = the max-mip chain; level 0 sampled bilinearly and gathered
+#define PPOM_SET_HEIGHT_MAP 0
+#define PPOM_BINDING_HEIGHT_MAP 1
+#define PPOM_GL_HEIGHT_MAP 0
+// uint: the max-mip levels >= 1 for the exact hit (layout: ppom_frame.h; filled by ppom::packMaxMip)
+#define PPOM_SET_MAX_MIP 0
+#define PPOM_BINDING_MAX_MIP 2
+#define PPOM_GL_MAX_MIP 12
+// uint x4, read-write: the PPOM_COUNTER_* slots (only variants built with PPOM_USE_COUNTERS)
+#define PPOM_SET_COUNTERS 0
+#define PPOM_BINDING_COUNTERS 3
+#define PPOM_GL_COUNTERS 8
+// uint per drawn triangle (base passes): every triangle, or those without a prism
+#define PPOM_SET_TRIANGLE_LIST 0
+#define PPOM_BINDING_TRIANGLE_LIST 4
+#define PPOM_GL_TRIANGLE_LIST 9
+
+// -- set 1: per primitive ------------------------------------------------------------------------
+// float x3 per vertex: base positions, object space
+#define PPOM_SET_POSITIONS 1
+#define PPOM_BINDING_POSITIONS 0
+#define PPOM_GL_POSITIONS 1
+// float x3 per vertex: welded extrusion directions (the normals for a primitive without a shell)
+#define PPOM_SET_EXTRUSION 1
+#define PPOM_BINDING_EXTRUSION 1
+#define PPOM_GL_EXTRUSION 2
+// float x2 per vertex: height-map texture coordinates
+#define PPOM_SET_UVS 1
+#define PPOM_BINDING_UVS 2
+#define PPOM_GL_UVS 3
+// uint x3 per triangle
+#define PPOM_SET_INDICES 1
+#define PPOM_BINDING_INDICES 3
+#define PPOM_GL_INDICES 4
+// uint per prism: its base triangle
+#define PPOM_SET_PRISMS 1
+#define PPOM_BINDING_PRISMS 4
+#define PPOM_GL_PRISMS 5
+// uint per prism: height-bound texels, lo | hi << 16
+#define PPOM_SET_BOUNDS 1
+#define PPOM_BINDING_BOUNDS 5
+#define PPOM_GL_BOUNDS 6
+// uint per prism: slab split bits
+#define PPOM_SET_DIAGONALS 1
+#define PPOM_BINDING_DIAGONALS 6
+#define PPOM_GL_DIAGONALS 7
+// uint x3 per prism: links (prism << 2 | edge) or sentinels
+#define PPOM_SET_NEIGHBORS 1
+#define PPOM_BINDING_NEIGHBORS 7
+#define PPOM_GL_NEIGHBORS 10
+// float: the material's vertex streams packed (PpomMaterial's offsets)
+#define PPOM_SET_MATERIAL_STREAMS 1
+#define PPOM_BINDING_MATERIAL_STREAMS 8
+#define PPOM_GL_MATERIAL_STREAMS 11
+// uniform block PpomMaterial (ppom_resources.h)
+#define PPOM_SET_MATERIAL 1
+#define PPOM_BINDING_MATERIAL 9
+#define PPOM_GL_MATERIAL 1
+// The material maps (ppom_material.h), RGBA8 with mip levels and the glTF sampler. An absent slot
+// binds a 1x1 white texture, so one shader variant serves every material.
+#define PPOM_SET_BASE_COLOR_MAP 1  // sRGB
+#define PPOM_BINDING_BASE_COLOR_MAP 10
+#define PPOM_GL_BASE_COLOR_MAP 1
+#define PPOM_SET_METALLIC_ROUGHNESS_MAP 1  // linear: G roughness, B metallic
+#define PPOM_BINDING_METALLIC_ROUGHNESS_MAP 11
+#define PPOM_GL_METALLIC_ROUGHNESS_MAP 2
+#define PPOM_SET_NORMAL_MAP 1  // linear: tangent-space normal
+#define PPOM_BINDING_NORMAL_MAP 12
+#define PPOM_GL_NORMAL_MAP 3
+#define PPOM_SET_OCCLUSION_MAP 1  // linear: R occlusion
+#define PPOM_BINDING_OCCLUSION_MAP 13
+#define PPOM_GL_OCCLUSION_MAP 4
+#define PPOM_SET_EMISSIVE_MAP 1  // sRGB
+#define PPOM_BINDING_EMISSIVE_MAP 14
+#define PPOM_GL_EMISSIVE_MAP 5
+#define PPOM_MATERIAL_SLOTS 5  // slot order: base colour, metallic-roughness, normal, occlusion, emissive
 
 // Slots of the counter buffer.
 #define PPOM_COUNTER_MARCH_STEPS 0

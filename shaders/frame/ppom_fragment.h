@@ -112,13 +112,13 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
     PpomHop hop = ppomNoHop();
     PpomTrace r;
-    for (int i = 0; i <= 3 + ppomFrame.walk.x; ++i) {
+    for (int i = 0; i <= 3 + ppomHopCap(); ++i) {
         r = ppomTraceEntering(current, o, d, hop, m, steps);
         crossed = crossed || r.inside;
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
             for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
-        } else if (r.inside && r.s < 0.0f && hops < ppomFrame.walk.x && r.exit.face >= 2) {
+        } else if (r.inside && r.s < 0.0f && hops < ppomHopCap() && r.exit.face >= 2) {
             next = ppomNeighbor(current, r.exit.face - 2);
             if (next < PPOM_NEIGHBOR_SENTINELS) {
                 hops += 1;
@@ -162,7 +162,7 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     f.depth = fragCoord.z;
     return f;
 #endif
-    vec3 o = PPOM_XYZ(ppomFrame.cameraObj);
+    vec3 o = ppomCameraObj();
     vec3 d = normalize(hullObj - o);
 #ifdef PPOM_USE_INSIDE_PASS
     // The camera is in the shell: the renderer draws the hulls' back faces too, and this pass
@@ -186,7 +186,7 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     float w = mix(r.entry.w, r.exit.w, r.s);
     vec4 clip = ppomClipOf(ppomPrismPoint(r.prism, bary, w));
     f.covered = true;
-    f.depth = clamp(0.5f * clip.z / clip.w + 0.5f, 0.0f, 1.0f);
+    f.depth = clamp(PPOM_WINDOW_DEPTH(clip), 0.0f, 1.0f);
     PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
     bool keep = true;
     f.color = ppomShade(r.prism, bary, mix(uv0, uv1, r.s), w, m, ppomPixelRotation(PPOM_XY(fragCoord)),
@@ -205,7 +205,7 @@ PPOM_INLINE void ppomClassicPom(PpomPrism p, vec3 bary, vec3 pointObj, PpomMarch
     vec3 gu, gv;
     ppomUvGradients(p, gu, gv);
     vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
-    vec3 d = normalize(pointObj - PPOM_XYZ(ppomFrame.cameraObj));
+    vec3 d = normalize(pointObj - ppomCameraObj());
     float dn = dot(d, n);
     if (!(dn < -1e-4f)) return;  // grazing or from behind (and NaN): no offset
     float depth = p.whi - p.wlo;

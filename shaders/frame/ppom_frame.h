@@ -18,41 +18,41 @@ PPOM_INLINE float ppomHeightOfTexel(float scale, float offset, uint texel) { ret
 // An if, not ?: - HLSL's ?: evaluates both sides, and only the chosen buffer may be read.
 PPOM_INLINE vec3 ppomFetch3(uint base, bool extrusion)
 {
-    if (extrusion) return vec3(bExtrusion[base], bExtrusion[base + 1u], bExtrusion[base + 2u]);
-    return vec3(bPositions[base], bPositions[base + 1u], bPositions[base + 2u]);
+    if (extrusion) return vec3(PPOM_LOAD(bExtrusion, base), PPOM_LOAD(bExtrusion, base + 1u), PPOM_LOAD(bExtrusion, base + 2u));
+    return vec3(PPOM_LOAD(bPositions, base), PPOM_LOAD(bPositions, base + 1u), PPOM_LOAD(bPositions, base + 2u));
 }
 
 // KHR_texture_transform: T * R * S.
 PPOM_INLINE vec2 ppomTransformUv(vec2 uv)
 {
-    vec2 s = uv * PPOM_XY(ppomFrame.uvScale);
-    float c = cos(ppomFrame.uvOffsetRot.z), n = sin(ppomFrame.uvOffsetRot.z);
-    return vec2(c * s.x + n * s.y, -n * s.x + c * s.y) + PPOM_XY(ppomFrame.uvOffsetRot);
+    vec2 s = uv * ppomUvScale();
+    float c = cos(ppomUvRotation()), n = sin(ppomUvRotation());
+    return vec2(c * s.x + n * s.y, -n * s.x + c * s.y) + ppomUvOffset();
 }
 
 // Corner k of triangle `tri` into p (position, extrusion direction, transformed UV).
 PPOM_INLINE void ppomLoadCorner(uint tri, int k, PPOM_INOUT(PpomPrism) p)
 {
-    uint vtx = bIndices[tri * 3u + uint(k)];
+    uint vtx = PPOM_LOAD(bIndices, tri * 3u + uint(k));
     p.v[k] = ppomFetch3(vtx * 3u, false);
     p.n[k] = ppomFetch3(vtx * 3u, true);
-    p.t[k] = ppomTransformUv(vec2(bUvs[vtx * 2u], bUvs[vtx * 2u + 1u]));
+    p.t[k] = ppomTransformUv(vec2(PPOM_LOAD(bUvs, vtx * 2u), PPOM_LOAD(bUvs, vtx * 2u + 1u)));
 }
 
 // Height range (wlo, whi) of prism `prism` in object units; a negative height scale swaps the
 // stored bounds.
 PPOM_INLINE vec2 ppomPrismRange(uint prism)
 {
-    uint b = bBounds[prism];
-    float w0 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b & 0xFFFFu);
-    float w1 = ppomHeightOfTexel(ppomFrame.height.x, ppomFrame.height.y, b >> 16);
+    uint b = PPOM_LOAD(bBounds, prism);
+    float w0 = ppomHeightOfTexel(ppomHeightScale(), ppomHeightOffset(), b & 0xFFFFu);
+    float w1 = ppomHeightOfTexel(ppomHeightScale(), ppomHeightOffset(), b >> 16);
     return vec2(min(w0, w1), max(w0, w1));
 }
 
 PPOM_INLINE PpomPrism ppomLoadPrism(uint prism)
 {
     PpomPrism p;
-    uint tri = bPrismTriangles[prism];
+    uint tri = PPOM_LOAD(bPrismTriangles, prism);
     for (int k = 0; k < 3; ++k) ppomLoadCorner(tri, k, p);
     vec2 range = ppomPrismRange(prism);
     p.wlo = range.x;
@@ -67,7 +67,7 @@ PPOM_INLINE PpomPrism ppomLoadBaseTriangle(uint tri)
 {
     PpomPrism p;
     for (int k = 0; k < 3; ++k) ppomLoadCorner(tri, k, p);
-    float w0 = ppomFrame.height.y, w1 = ppomFrame.height.x + ppomFrame.height.y;
+    float w0 = ppomHeightOffset(), w1 = ppomHeightScale() + ppomHeightOffset();
     p.wlo = min(w0, w1);
     p.whi = max(w0, w1);
     p.tri = tri;
@@ -77,7 +77,7 @@ PPOM_INLINE PpomPrism ppomLoadBaseTriangle(uint tri)
 // Neighbour link of `prism` across slab k, or a sentinel (>= PPOM_NEIGHBOR_SENTINELS).
 #define PPOM_NEIGHBOR_SENTINELS 0xFFFFFFFCu
 #define PPOM_NEIGHBOR_NONE 0xFFFFFFFFu  // a sentinel: no prism to go on to
-PPOM_INLINE uint ppomNeighbor(uint prism, int k) { return bNeighbors[prism * 3u + uint(k)]; }
+PPOM_INLINE uint ppomNeighbor(uint prism, int k) { return PPOM_LOAD(bNeighbors, prism * 3u + uint(k)); }
 
 // ---- the height callbacks of ppom_core.h ----
 
@@ -95,7 +95,7 @@ PPOM_INLINE float ppomFilteredMaxHeight(vec2 uv, int level) { return PPOM_SAMPLE
 #define PPOM_MAX_MIP_TEXELS 64u
 PPOM_INLINE ivec2 ppomLevelSize(int level)
 {
-    uint sizes = bMaxMip[32u + uint(level)];
+    uint sizes = PPOM_LOAD(bMaxMip, 32u + uint(level));
     return ivec2(int(sizes & 0xFFFFu), int(sizes >> 16));
 }
 
@@ -115,7 +115,7 @@ PPOM_INLINE int ppomWrap(int i, int n, int mode)
 // its wrap modes apply; exact 16-bit values), reordered from the gather's (0,1) (1,1) (1,0) (0,0).
 PPOM_INLINE vec4 ppomPatchTexels(ivec2 corner)
 {
-    vec4 g = PPOM_GATHER_RED(uHeightMap, (vec2(corner) + PPOM_VEC2(1.0f)) / vec2(ppomFrame.height.z, ppomFrame.height.w));
+    vec4 g = PPOM_GATHER_RED(uHeightMap, (vec2(corner) + PPOM_VEC2(1.0f)) / ppomHeightMapSize());
     return vec4(g.w, g.z, g.x, g.y);
 }
 
@@ -123,9 +123,9 @@ PPOM_INLINE vec4 ppomPatchTexels(ivec2 corner)
 PPOM_INLINE float ppomBoundTexel(ivec2 texel, int level)
 {
     ivec2 size = ppomLevelSize(level);
-    uint x = uint(ppomWrap(texel.x, size.x, ppomFrame.wrap.x)), y = uint(ppomWrap(texel.y, size.y, ppomFrame.wrap.y));
-    uint index = bMaxMip[uint(level)] + y * uint(size.x) + x;
-    uint word = bMaxMip[PPOM_MAX_MIP_TEXELS + index / 2u];
+    uint x = uint(ppomWrap(texel.x, size.x, ppomWrapS())), y = uint(ppomWrap(texel.y, size.y, ppomWrapT()));
+    uint index = PPOM_LOAD(bMaxMip, uint(level)) + y * uint(size.x) + x;
+    uint word = PPOM_LOAD(bMaxMip, PPOM_MAX_MIP_TEXELS + index / 2u);
     return float((index & 1u) != 0u ? word >> 16 : word & 0xFFFFu) / 65535.0f;
 }
 
@@ -134,16 +134,16 @@ PPOM_INLINE float ppomBoundTexel(ivec2 texel, int level)
 PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
 {
     PpomMarchParams m;
-    m.heightScale = ppomFrame.height.x * fade;
-    m.heightOffset = ppomFrame.height.y * fade;
-    m.texSize = vec2(ppomFrame.height.z, ppomFrame.height.w);
-    m.minSteps = float(ppomFrame.steps.x);
-    m.maxSteps = float(ppomFrame.steps.y);
-    m.stepsPerTexel = ppomFrame.tuning.x;
-    m.refineSteps = ppomFrame.steps.z;
-    m.mipLevels = ppomFrame.steps.w;
-    m.hitTolerance = 1e-5f * abs(ppomFrame.height.x) * fade;
-    m.linearMarch = ppomFrame.walk.z;
+    m.heightScale = ppomHeightScale() * fade;
+    m.heightOffset = ppomHeightOffset() * fade;
+    m.texSize = ppomHeightMapSize();
+    m.minSteps = float(ppomMinSteps());
+    m.maxSteps = float(ppomMaxSteps());
+    m.stepsPerTexel = ppomStepsPerTexel();
+    m.refineSteps = ppomRefinementSteps();
+    m.mipLevels = ppomMipLevels();
+    m.hitTolerance = 1e-5f * abs(ppomHeightScale()) * fade;
+    m.linearMarch = ppomLinearMarchOn();
     return m;
 }
 
@@ -160,11 +160,11 @@ PPOM_INLINE vec4 ppomClipOf(vec3 pointObj) { return PPOM_MUL(ppomFrame.viewProj,
 // none beyond it; 0 disables fading.
 PPOM_INLINE float ppomFade(vec3 pointObj)
 {
-    if (ppomFrame.tuning.y <= 0.0f) return 1.0f;
+    if (ppomFadeDistance() <= 0.0f) return 1.0f;
     // (No local named "point": a keyword in HLSL.)
     vec3 pointWorld = PPOM_XYZ(PPOM_MUL(ppomFrame.model, vec4(pointObj, 1.0f)));
-    vec3 cameraWorld = PPOM_XYZ(PPOM_MUL(ppomFrame.model, vec4(PPOM_XYZ(ppomFrame.cameraObj), 1.0f)));
-    return clamp((ppomFrame.tuning.y - length(pointWorld - cameraWorld)) / (0.2f * ppomFrame.tuning.y), 0.0f, 1.0f);
+    vec3 cameraWorld = PPOM_XYZ(PPOM_MUL(ppomFrame.model, vec4(ppomCameraObj(), 1.0f)));
+    return clamp((ppomFadeDistance() - length(pointWorld - cameraWorld)) / (0.2f * ppomFadeDistance()), 0.0f, 1.0f);
 }
 
 // Counted only where PPOM_USE_COUNTERS is defined: the atomics serialize fragments on one cache

@@ -27,7 +27,7 @@ PPOM_INLINE vec2 ppomDrawnSlabRange(PpomPrism p, uint prism, int k)
 {
     uint link = ppomNeighbor(prism, k);
 #ifndef PPOM_USE_INSIDE_PASS
-    if (ppomFrame.walk.y != 0 && link < PPOM_NEIGHBOR_SENTINELS)
+    if (ppomBoundaryHullOnly() && link < PPOM_NEIGHBOR_SENTINELS)
         return vec2(max(ppomPrismRange(link >> 2).y, p.wlo), p.whi);
 #endif
     return vec2(p.wlo, p.whi);
@@ -58,7 +58,7 @@ PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corne
     vec2 range = ppomDrawnSlabRange(p, prism, k);
     if (range.x >= range.y) return p.v[k] + p.whi * p.n[k];
     bool firstHalf = (face - 2) % 2 == 0;
-    bool startToEnd = ((bDiagonals[prism] >> uint(k)) & 1u) != 0u;
+    bool startToEnd = ((PPOM_LOAD(bDiagonals, prism) >> uint(k)) & 1u) != 0u;
     int c = firstHalf ? (corner < 2 ? corner : (startToEnd ? 2 : 3)) : (corner > 0 ? corner + 1 : (startToEnd ? 0 : 1));
     return ppomSlabCorner(p, k, c, range.x, range.y);
 }
@@ -76,10 +76,10 @@ PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
 // the fragment stage can rebuild the triangle's frame from `tri` and `bary`.
 PPOM_INLINE vec3 ppomBaseVertex(int vertexId, PPOM_OUT(uint) tri, PPOM_OUT(vec3) bary)
 {
-    tri = bTriangleList[uint(vertexId) / 3u];
+    tri = PPOM_LOAD(bTriangleList, uint(vertexId) / 3u);
     int corner = vertexId % 3;
     bary = ppomCornerBary(corner);
-    return ppomFetch3(bIndices[tri * 3u + uint(corner)] * 3u, false);
+    return ppomFetch3(PPOM_LOAD(bIndices, tri * 3u + uint(corner)) * 3u, false);
 }
 
 PPOM_CORE_END

@@ -46,21 +46,21 @@ PPOM_INLINE vec2 ppomStreamUv(int offset, uint vtx)
 {
     if (offset < 0) return PPOM_VEC2(0.0f);
     uint b = uint(offset) + vtx * 2u;
-    return vec2(bMaterialStreams[b], bMaterialStreams[b + 1u]);
+    return vec2(PPOM_LOAD(bMaterialStreams, b), PPOM_LOAD(bMaterialStreams, b + 1u));
 }
 
 PPOM_INLINE vec4 ppomStream4(int offset, uint vtx)
 {
     uint b = uint(offset) + vtx * 4u;
-    return vec4(bMaterialStreams[b], bMaterialStreams[b + 1u], bMaterialStreams[b + 2u], bMaterialStreams[b + 3u]);
+    return vec4(PPOM_LOAD(bMaterialStreams, b), PPOM_LOAD(bMaterialStreams, b + 1u), PPOM_LOAD(bMaterialStreams, b + 2u), PPOM_LOAD(bMaterialStreams, b + 3u));
 }
 
 // A per-vertex RGBA stream at barycentrics `bary` of triangle `tri`; `fallback` when absent.
 PPOM_INLINE vec4 ppomInterpolate4(int offset, uint tri, vec3 bary, vec4 fallback)
 {
     if (offset < 0) return fallback;
-    return bary.x * ppomStream4(offset, bIndices[tri * 3u]) + bary.y * ppomStream4(offset, bIndices[tri * 3u + 1u]) +
-           bary.z * ppomStream4(offset, bIndices[tri * 3u + 2u]);
+    return bary.x * ppomStream4(offset, PPOM_LOAD(bIndices, tri * 3u)) + bary.y * ppomStream4(offset, PPOM_LOAD(bIndices, tri * 3u + 1u)) +
+           bary.z * ppomStream4(offset, PPOM_LOAD(bIndices, tri * 3u + 2u));
 }
 
 // Slot `slot`'s transformed UV at barycentrics `bary` of p's base triangle. dPdx, dPdy: the
@@ -69,7 +69,7 @@ PPOM_INLINE PpomSlotUv ppomSlotUv(PpomPrism p, int slot, vec3 bary, vec3 dPdx, v
 {
     int offset = ppomSlotStream(slot);
     PpomPrism q = p;
-    for (int k = 0; k < 3; ++k) q.t[k] = ppomStreamUv(offset, bIndices[p.tri * 3u + uint(k)]);
+    for (int k = 0; k < 3; ++k) q.t[k] = ppomStreamUv(offset, PPOM_LOAD(bIndices, p.tri * 3u + uint(k)));
     PpomSlotUv s;
     ppomUvGradients(q, s.gu, s.gv);
     vec2 uv = ppomPrismUv(q, bary);
@@ -99,7 +99,7 @@ PPOM_INLINE vec4 ppomSampleSlot(int slot, PpomSlotUv s)
 // shading added about 5 % to the sphere's prism POM frame and doubled the base mesh's).
 PPOM_INLINE vec4 ppomMaterialTexel(PpomPrism p, int slot, vec3 bary, vec3 dPdx, vec3 dPdy)
 {
-    if ((ppomMaterial.flags.w & (1 << slot)) == 0) return PPOM_VEC4(1.0f);
+    if ((ppomTexturedSlots() & (1 << slot)) == 0) return PPOM_VEC4(1.0f);
     return ppomSampleSlot(slot, ppomSlotUv(p, slot, bary, dPdx, dPdy));
 }
 
@@ -109,8 +109,8 @@ PPOM_INLINE vec3 ppomMappedNormal(PpomPrism p, vec3 n, vec3 bary, vec3 dPdx, vec
     PpomSlotUv s = ppomSlotUv(p, 2, bary, dPdx, dPdy);
     vec3 t = s.gu;
     float handed = dot(cross(n, s.gu), s.gv) <= 0.0f ? 1.0f : -1.0f;  // bitangent toward decreasing v
-    if (ppomMaterial.streams2.z >= 0) {
-        vec4 tangent = ppomInterpolate4(ppomMaterial.streams2.z, p.tri, bary, vec4(1.0f, 0.0f, 0.0f, 1.0f));
+    if (ppomTangentStream() >= 0) {
+        vec4 tangent = ppomInterpolate4(ppomTangentStream(), p.tri, bary, vec4(1.0f, 0.0f, 0.0f, 1.0f));
         t = PPOM_XYZ(tangent);
         handed = tangent.w < 0.0f ? -1.0f : 1.0f;
     }
@@ -120,7 +120,7 @@ PPOM_INLINE vec3 ppomMappedNormal(PpomPrism p, vec3 n, vec3 bary, vec3 dPdx, vec
     t = t / tl;
     vec3 b = cross(n, t) * handed;
     vec3 texel = PPOM_XYZ(ppomSampleSlot(2, s)) * 2.0f - PPOM_VEC3(1.0f);
-    texel = vec3(texel.x * ppomMaterial.pbr.z, texel.y * ppomMaterial.pbr.z, texel.z);
+    texel = vec3(texel.x * ppomNormalScale(), texel.y * ppomNormalScale(), texel.z);
     vec3 mapped = texel.x * t + texel.y * b + texel.z * n;
     float ml = length(mapped);
     return ml > 0.0f ? mapped / ml : n;
@@ -146,34 +146,34 @@ PPOM_INLINE vec4 ppomShade(PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchPa
                            vec3 dPdx, vec3 dPdy, bool onBase, PPOM_OUT(bool) keep)
 {
     vec4 base = ppomMaterial.baseColor * ppomMaterialTexel(p, 0, bary, dPdx, dPdy) *
-                ppomInterpolate4(ppomMaterial.streams2.y, p.tri, bary, PPOM_VEC4(1.0f));
-    keep = !(ppomMaterial.flags.x == 1 && base.w < ppomMaterial.emissive.w);
+                ppomInterpolate4(ppomColorStream(), p.tri, bary, PPOM_VEC4(1.0f));
+    keep = !(ppomAlphaMode() == 1 && base.w < ppomAlphaCutoff());
     vec4 mr = ppomMaterialTexel(p, 1, bary, dPdx, dPdy);
     PpomSurface surface;
     surface.baseColor = PPOM_XYZ(base);
-    surface.metallic = clamp(ppomMaterial.pbr.x * mr.z, 0.0f, 1.0f);
-    surface.roughness = clamp(ppomMaterial.pbr.y * mr.y, 0.0f, 1.0f);
+    surface.metallic = clamp(ppomMetallicFactor() * mr.z, 0.0f, 1.0f);
+    surface.roughness = clamp(ppomRoughnessFactor() * mr.y, 0.0f, 1.0f);
     vec3 gu, gv;
     ppomUvGradients(p, gu, gv);
     vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
-    vec3 v = normalize(PPOM_XYZ(ppomFrame.cameraObj) - pointObj);
+    vec3 v = normalize(ppomCameraObj() - pointObj);
     // A double-sided material seen from behind (only base triangles: the renderer culls back faces
     // otherwise) is shaded with the flipped normal and without the relief's shadow and AO.
     bool back = onBase && dot(cross(p.v[1] - p.v[0], p.v[2] - p.v[0]), v) < 0.0f;
     if (back) n = -n;
-    vec3 shading = ppomMaterial.flags.z != 0 ? ppomMappedNormal(p, n, bary, dPdx, dPdy) : ppomDisplacedNormal(n, gu, gv, uv, m);
-    vec3 l = PPOM_XYZ(ppomFrame.lightObj);
+    vec3 shading = ppomHasNormalMap() ? ppomMappedNormal(p, n, bary, dPdx, dPdy) : ppomDisplacedNormal(n, gu, gv, uv, m);
+    vec3 l = ppomLightObj();
     vec3 direct = ppomBrdfDirect(surface, shading, l, v) * PPOM_LIGHT_RADIANCE;
-    int samples = int(ppomFrame.tuning.w);
-    if (ppomFrame.switches.x != 0 && !back && dot(shading, l) > 0.0f)
-        direct = direct * ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomFrame.tuning.z, m);
+    int samples = ppomHorizonSamples();
+    if (ppomShadowsOn() && !back && dot(shading, l) > 0.0f)
+        direct = direct * ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomShadowSoftness(), m);
     float ao = 1.0f;
-    if (ppomFrame.switches.y != 0 && !back)
-        ao = ppomHorizonOcclusion(uv, h, n, gu, gv, ppomFrame.switches.z, pixelRotation, samples, m);
-    float occlusion = 1.0f + ppomMaterial.pbr.w * (ppomMaterialTexel(p, 3, bary, dPdx, dPdy).x - 1.0f);
+    if (ppomAmbientOcclusionOn() && !back)
+        ao = ppomHorizonOcclusion(uv, h, n, gu, gv, ppomAoDirections(), pixelRotation, samples, m);
+    float occlusion = 1.0f + ppomOcclusionStrength() * (ppomMaterialTexel(p, 3, bary, dPdx, dPdy).x - 1.0f);
     vec3 ambient = ppomBrdfAmbient(surface) * (PPOM_AMBIENT_RADIANCE * ao * occlusion);
-    vec3 emissive = PPOM_XYZ(ppomMaterial.emissive) * PPOM_XYZ(ppomMaterialTexel(p, 4, bary, dPdx, dPdy));
-    return vec4(direct + ambient + emissive, ppomMaterial.flags.x == 2 ? base.w : 1.0f);
+    vec3 emissive = ppomEmissiveFactor() * PPOM_XYZ(ppomMaterialTexel(p, 4, bary, dPdx, dPdy));
+    return vec4(direct + ambient + emissive, ppomAlphaMode() == 2 ? base.w : 1.0f);
 }
 
 PPOM_CORE_END

@@ -42,27 +42,66 @@ struct PpomMaterial {
     vec4 uvRow[10];     // the slots' UV transforms
 };
 
-PPOM_UNIFORM_BLOCK(PpomFrame, PPOM_BINDING_FRAME, ppomFrame)
-PPOM_UNIFORM_BLOCK(PpomMaterial, PPOM_BINDING_MATERIAL, ppomMaterial)
+PPOM_UNIFORM_BLOCK(PpomFrame, FRAME, ppomFrame)
+PPOM_UNIFORM_BLOCK(PpomMaterial, MATERIAL, ppomMaterial)
 
-PPOM_BUFFER(PpomPositions, PPOM_BINDING_POSITIONS, float, bPositions)
-PPOM_BUFFER(PpomExtrusion, PPOM_BINDING_EXTRUSION, float, bExtrusion)
-PPOM_BUFFER(PpomUvs, PPOM_BINDING_UVS, float, bUvs)
-PPOM_BUFFER(PpomIndices, PPOM_BINDING_INDICES, uint, bIndices)
-PPOM_BUFFER(PpomPrisms, PPOM_BINDING_PRISMS, uint, bPrismTriangles)
-PPOM_BUFFER(PpomBounds, PPOM_BINDING_BOUNDS, uint, bBounds)
-PPOM_BUFFER(PpomDiagonals, PPOM_BINDING_DIAGONALS, uint, bDiagonals)
-PPOM_BUFFER(PpomTriangleList, PPOM_BINDING_TRIANGLE_LIST, uint, bTriangleList)
-PPOM_BUFFER(PpomNeighbors, PPOM_BINDING_NEIGHBORS, uint, bNeighbors)
-PPOM_BUFFER(PpomMaxMip, PPOM_BINDING_MAX_MIP, uint, bMaxMip)
-PPOM_COUNTER_BUFFER(PpomCounters, PPOM_BINDING_COUNTERS, bCounters)
-PPOM_BUFFER(PpomMaterialStreams, PPOM_BINDING_MATERIAL_STREAMS, float, bMaterialStreams)
-PPOM_TEXTURE2D(uHeightMap, PPOM_BINDING_HEIGHT_MAP)
-PPOM_TEXTURE2D(uBaseColorMap, PPOM_BINDING_BASE_COLOR_MAP)
-PPOM_TEXTURE2D(uMetallicRoughnessMap, PPOM_BINDING_METALLIC_ROUGHNESS_MAP)
-PPOM_TEXTURE2D(uNormalMap, PPOM_BINDING_NORMAL_MAP)
-PPOM_TEXTURE2D(uOcclusionMap, PPOM_BINDING_OCCLUSION_MAP)
-PPOM_TEXTURE2D(uEmissiveMap, PPOM_BINDING_EMISSIVE_MAP)
+PPOM_BUFFER(PpomPositions, POSITIONS, float, bPositions)
+PPOM_BUFFER(PpomExtrusion, EXTRUSION, float, bExtrusion)
+PPOM_BUFFER(PpomUvs, UVS, float, bUvs)
+PPOM_BUFFER(PpomIndices, INDICES, uint, bIndices)
+PPOM_BUFFER(PpomPrisms, PRISMS, uint, bPrismTriangles)
+PPOM_BUFFER(PpomBounds, BOUNDS, uint, bBounds)
+PPOM_BUFFER(PpomDiagonals, DIAGONALS, uint, bDiagonals)
+PPOM_BUFFER(PpomTriangleList, TRIANGLE_LIST, uint, bTriangleList)
+PPOM_BUFFER(PpomNeighbors, NEIGHBORS, uint, bNeighbors)
+PPOM_BUFFER(PpomMaxMip, MAX_MIP, uint, bMaxMip)
+PPOM_COUNTER_BUFFER(PpomCounters, COUNTERS, bCounters)
+PPOM_BUFFER(PpomMaterialStreams, MATERIAL_STREAMS, float, bMaterialStreams)
+PPOM_TEXTURE2D(uHeightMap, HEIGHT_MAP)
+PPOM_TEXTURE2D(uBaseColorMap, BASE_COLOR_MAP)
+PPOM_TEXTURE2D(uMetallicRoughnessMap, METALLIC_ROUGHNESS_MAP)
+PPOM_TEXTURE2D(uNormalMap, NORMAL_MAP)
+PPOM_TEXTURE2D(uOcclusionMap, OCCLUSION_MAP)
+PPOM_TEXTURE2D(uEmissiveMap, EMISSIVE_MAP)
+
+// Named reads of the blocks' packed components: the frame layer reads the blocks only through
+// these (and the whole matrices and vectors), so a member's meaning is written once, here.
+PPOM_INLINE vec3 ppomCameraObj() { return PPOM_XYZ(ppomFrame.cameraObj); }
+PPOM_INLINE vec3 ppomLightObj() { return PPOM_XYZ(ppomFrame.lightObj); }
+PPOM_INLINE float ppomHeightScale() { return ppomFrame.height.x; }
+PPOM_INLINE float ppomHeightOffset() { return ppomFrame.height.y; }
+PPOM_INLINE vec2 ppomHeightMapSize() { return vec2(ppomFrame.height.z, ppomFrame.height.w); }  // level 0, texels
+PPOM_INLINE vec2 ppomUvOffset() { return PPOM_XY(ppomFrame.uvOffsetRot); }
+PPOM_INLINE float ppomUvRotation() { return ppomFrame.uvOffsetRot.z; }
+PPOM_INLINE vec2 ppomUvScale() { return PPOM_XY(ppomFrame.uvScale); }
+PPOM_INLINE int ppomMinSteps() { return ppomFrame.steps.x; }
+PPOM_INLINE int ppomMaxSteps() { return ppomFrame.steps.y; }
+PPOM_INLINE int ppomRefinementSteps() { return ppomFrame.steps.z; }
+PPOM_INLINE int ppomMipLevels() { return ppomFrame.steps.w; }
+PPOM_INLINE bool ppomShadowsOn() { return ppomFrame.switches.x != 0; }
+PPOM_INLINE bool ppomAmbientOcclusionOn() { return ppomFrame.switches.y != 0; }
+PPOM_INLINE int ppomAoDirections() { return ppomFrame.switches.z; }
+PPOM_INLINE float ppomStepsPerTexel() { return ppomFrame.tuning.x; }
+PPOM_INLINE float ppomFadeDistance() { return ppomFrame.tuning.y; }
+PPOM_INLINE float ppomShadowSoftness() { return ppomFrame.tuning.z; }
+PPOM_INLINE int ppomHorizonSamples() { return int(ppomFrame.tuning.w); }
+PPOM_INLINE int ppomWrapS() { return ppomFrame.wrap.x; }
+PPOM_INLINE int ppomWrapT() { return ppomFrame.wrap.y; }
+PPOM_INLINE int ppomHopCap() { return ppomFrame.walk.x; }
+PPOM_INLINE bool ppomBoundaryHullOnly() { return ppomFrame.walk.y != 0; }
+PPOM_INLINE int ppomLinearMarchOn() { return ppomFrame.walk.z; }
+
+PPOM_INLINE vec3 ppomEmissiveFactor() { return PPOM_XYZ(ppomMaterial.emissive); }
+PPOM_INLINE float ppomAlphaCutoff() { return ppomMaterial.emissive.w; }
+PPOM_INLINE float ppomMetallicFactor() { return ppomMaterial.pbr.x; }
+PPOM_INLINE float ppomRoughnessFactor() { return ppomMaterial.pbr.y; }
+PPOM_INLINE float ppomNormalScale() { return ppomMaterial.pbr.z; }
+PPOM_INLINE float ppomOcclusionStrength() { return ppomMaterial.pbr.w; }
+PPOM_INLINE int ppomAlphaMode() { return ppomMaterial.flags.x; }
+PPOM_INLINE bool ppomHasNormalMap() { return ppomMaterial.flags.z != 0; }
+PPOM_INLINE int ppomTexturedSlots() { return ppomMaterial.flags.w; }  // bit k: slot k has a texture
+PPOM_INLINE int ppomColorStream() { return ppomMaterial.streams2.y; }
+PPOM_INLINE int ppomTangentStream() { return ppomMaterial.streams2.z; }
 
 PPOM_CORE_END
 

@@ -9,6 +9,6 @@ layout(location = 2) out vec3 vBary;
 
 void main()
 {
-    vObj = ppomBaseVertex(gl_VertexID, vTriangle, vBary);
+    vObj = ppomBaseVertex(PPOM_VERTEX_INDEX, vTriangle, vBary);
     gl_Position = ppomClipOf(vObj);
 }

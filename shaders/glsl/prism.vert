@@ -8,6 +8,6 @@ layout(location = 1) flat out uint vPrism;
 
 void main()
 {
-    vObj = ppomHullVertex(gl_VertexID, vPrism);
+    vObj = ppomHullVertex(PPOM_VERTEX_INDEX, vPrism);
     gl_Position = ppomClipOf(vObj);
 }

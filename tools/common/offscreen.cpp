@@ -113,12 +113,13 @@ std::vector<float> OffscreenTarget::readDepth() const
     return depth;
 }
 
-std::vector<float> viewDepth(const std::vector<float>& window, float n, float f)
+std::vector<float> viewDepth(const std::vector<float>& window, float n, float f, bool zeroToOne)
 {
     std::vector<float> out(window.size());
     for (size_t i = 0; i < window.size(); ++i) {
-        float ndc = 2.0f * window[i] - 1.0f;
-        out[i] = window[i] >= 1.0f ? 0.0f : 2.0f * n * f / ((f + n) - ndc * (f - n));
+        float d = window[i];
+        float ndc = 2.0f * d - 1.0f;
+        out[i] = d >= 1.0f ? 0.0f : zeroToOne ? n * f / (f - d * (f - n)) : 2.0f * n * f / ((f + n) - ndc * (f - n));
     }
     return out;
 }

@@ -41,7 +41,8 @@ private:
 };
 
 // Window-space depth (0..1, 1 = empty) to view-space depth along the camera axis (0 = empty).
-std::vector<float> viewDepth(const std::vector<float>& window, float nearPlane, float farPlane);
+// zeroToOne: the projection maps clip z/w to 0..1 (Vulkan, Direct3D), else -1..1 (OpenGL).
+std::vector<float> viewDepth(const std::vector<float>& window, float nearPlane, float farPlane, bool zeroToOne = false);
 
 // PNG writers (OpenImageIO): RGBA8 colour, 8-bit coverage (alpha > 0), and depth as a float EXR.
 bool writeColorPng(const std::string& path, const std::vector<uint8_t>& rgba, int width, int height);

@@ -13,6 +13,9 @@
 #include <CLI/CLI.hpp>
 
 #include <ppom/gl_renderer.h>
+#ifdef PPOM_HAVE_VULKAN
+#include <ppom/vk_renderer.h>
+#endif
 
 #include "micromesh.h"
 #include "offscreen.h"
@@ -37,7 +40,8 @@ struct StageFailure {
 // Everything the command line sets.
 struct Options {
     bool reference = false;  // ppom-reference: render the displaced micro-mesh instead of the shell
-    std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light;
+    std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light, api = "gl";
+    bool validation = false;  // --validation: the Vulkan validation layer, every message an error
     float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f, nearPlane = 0.0f, farPlane = 0.0f;
     int frames = 1;
     bool hlsl = false;
@@ -103,7 +107,13 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
                  "first hit by the linear march (the step options above) instead of the exact hit (max-mip traversal, "
                  "ray/bilinear patch per texel)");
     app.add_flag("--no-counters", [&s](int64_t) { s.counters = false; }, "shaders without the statistics counters (for timings)");
-    app.add_flag("--hlsl", o.hlsl, "use the HLSL shaders (cross-compiled to GLSL) instead of the GLSL ones");
+    app.add_flag("--hlsl", o.hlsl,
+                 "use the HLSL shaders instead of the GLSL ones (OpenGL: cross-compiled to GLSL; Vulkan: HLSL compiled to SPIR-V)");
+    app.add_option("--api", o.api, "graphics API: gl (OpenGL 4.5 through EGL, default) or vulkan (Vulkan 1.2, headless)")
+        ->check(CLI::IsMember({"gl", "vulkan"}));
+    app.add_flag("--validation", o.validation,
+                 "Vulkan: the Khronos validation layer (synchronization validation too) on; any warning or error it reports "
+                 "fails the render");
     app.add_option("--frames", o.frames,
                    "timed frames (the median is printed; default 1), after one untimed warm-up frame that pays for "
                    "shader compilation");
@@ -139,7 +149,8 @@ void checkOptions(Options& o)
     if (o.reference && !(o.texelsPerEdge > 0.0)) fail(Exit::Usage, "--texels-per-edge must be positive");
     ppom::RenderSettings& s = o.settings;
     if (!o.reference) s.method = o.method == "pom" ? ppom::Method::Pom : o.method == "base" ? ppom::Method::Base : ppom::Method::Ppom;
-    s.shaders = o.hlsl ? ppom::ShaderSource::Hlsl : ppom::ShaderSource::Glsl;
+    s.shaders = o.hlsl ? ppom::ShaderLanguage::Hlsl : ppom::ShaderLanguage::Glsl;
+    if (o.validation && o.api != "vulkan") fail(Exit::Usage, "--validation goes with --api vulkan");
 }
 
 // ---- scene, camera, light ----------------------------------------------------------------------
@@ -223,7 +234,8 @@ struct Frames {
 // One untimed warm-up frame, then max(1, --frames) timed ones into the bound framebuffer. The
 // first frame pays for shader compilation and driver set-up (seconds on llvmpipe, far more than a
 // frame), which is not what --frames measures. Every frame draws the same image.
-Frames renderFrames(ppom::GlRenderer& renderer, const Options& o, const ppom::Camera& camera, const ppom::DirectionalLight& sun)
+template <typename Renderer>  // ppom::GlRenderer or ppom::VkRenderer
+Frames renderFrames(Renderer& renderer, const Options& o, const ppom::Camera& camera, const ppom::DirectionalLight& sun)
 {
     Frames frames;
     std::string error;
@@ -238,14 +250,62 @@ Frames renderFrames(ppom::GlRenderer& renderer, const Options& o, const ppom::Ca
     return frames;
 }
 
-void writeImages(const Options& o, const ppom::tools::OffscreenTarget& target, const std::vector<uint8_t>& color,
-                 const ppom::Camera& camera)
+// What the frames left, whichever API drew them: the last frame's colour and window depth (rows
+// top to bottom), the depth convention, the counters and times, the device's name.
+struct Rendered {
+    std::vector<uint8_t> color;
+    std::vector<float> depth;
+    bool zeroToOneDepth = false;
+    Frames frames;
+    std::string renderer;
+};
+
+Rendered renderWithGl(const Options& o, const Scene& scene, const ppom::Camera& camera, const ppom::DirectionalLight& sun)
+{
+    std::string error;
+    auto context = ppom::tools::HeadlessContext::create(error);
+    if (!context) fail(Exit::Unsupported, error);
+    auto renderer = ppom::GlRenderer::create(scene.scene, error);
+    if (!renderer) fail(Exit::Unsupported, error);
+    ppom::tools::OffscreenTarget target(o.width, o.height);
+    target.bind();
+    Rendered out;
+    out.frames = renderFrames(*renderer, o, camera, sun);
+    out.color = target.readColor();
+    out.depth = target.readDepth();
+    out.renderer = context->renderer() + " (OpenGL)";
+    return out;
+}
+
+Rendered renderWithVulkan(const Options& o, const Scene& scene, const ppom::Camera& camera, const ppom::DirectionalLight& sun)
+{
+#ifdef PPOM_HAVE_VULKAN
+    std::string error;
+    ppom::VkRendererOptions options;
+    options.validation = o.validation;
+    auto renderer = ppom::VkRenderer::create(scene.scene, options, error);
+    if (!renderer) fail(Exit::Unsupported, error);
+    Rendered out;
+    out.frames = renderFrames(*renderer, o, camera, sun);
+    out.color = renderer->readColor();
+    out.depth = renderer->readDepth();
+    out.zeroToOneDepth = true;
+    out.renderer = renderer->deviceName() + " (Vulkan" + (o.validation ? ", validation layer on: 0 messages)" : ")");
+    return out;
+#else
+    (void)o, (void)scene, (void)camera, (void)sun;
+    fail(Exit::Unsupported, "this build of ppom-render has no Vulkan backend (it was built without the Vulkan headers, libvulkan-dev)");
+#endif
+}
+
+void writeImages(const Options& o, const Rendered& r, const ppom::Camera& camera)
 {
     namespace tools = ppom::tools;
-    if ((!o.colorPath.empty() && !tools::writeColorPng(o.colorPath, color, o.width, o.height)) ||
-        (!o.coveragePath.empty() && !tools::writeCoveragePng(o.coveragePath, color, o.width, o.height)) ||
+    if ((!o.colorPath.empty() && !tools::writeColorPng(o.colorPath, r.color, o.width, o.height)) ||
+        (!o.coveragePath.empty() && !tools::writeCoveragePng(o.coveragePath, r.color, o.width, o.height)) ||
         (!o.depthPath.empty() &&
-         !tools::writeDepthExr(o.depthPath, tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane), o.width, o.height)))
+         !tools::writeDepthExr(o.depthPath, tools::viewDepth(r.depth, camera.nearPlane, camera.farPlane, r.zeroToOneDepth), o.width,
+                               o.height)))
         fail(Exit::Write, "cannot write the output images");
 }
 
@@ -265,7 +325,7 @@ void printCounters(const Options& o, const std::string& renderer, const Scene& s
     std::printf("neighbour hops: %llu\n", (unsigned long long)stats.neighborHops);
     std::printf("march steps: %llu (%.2f per shaded fragment)\n", (unsigned long long)stats.marchSteps,
                 stats.shadedFragments ? double(stats.marchSteps) / double(stats.shadedFragments) : 0.0);
-    std::printf("frame time: %.2f ms (wall time to glFinish, median of %zu frames after 1 warm-up frame)\n", frames.median(),
+    std::printf("frame time: %.2f ms (wall time to the frame's finish, median of %zu frames after 1 warm-up frame)\n", frames.median(),
                 frames.times.size());
     std::printf("frame CPU time: %.2f ms (this process, every thread: software GL's work; median)\n", frames.cpuMedian());
 }
@@ -285,17 +345,9 @@ void render(Options& o)
     ppom::Camera camera = makeCamera(o, scene.scene);
     ppom::DirectionalLight sun = makeLight(o);
 
-    std::string error;
-    auto context = ppom::tools::HeadlessContext::create(error);
-    if (!context) fail(Exit::Unsupported, error);
-    auto renderer = ppom::GlRenderer::create(scene.scene, error);
-    if (!renderer) fail(Exit::Unsupported, error);
-    ppom::tools::OffscreenTarget target(o.width, o.height);
-    target.bind();
-    Frames frames = renderFrames(*renderer, o, camera, sun);
-    std::vector<uint8_t> color = target.readColor();
-    writeImages(o, target, color, camera);
-    printCounters(o, context->renderer(), scene, frames, coveredPixels(color));
+    Rendered r = o.api == "vulkan" ? renderWithVulkan(o, scene, camera, sun) : renderWithGl(o, scene, camera, sun);
+    writeImages(o, r, camera);
+    printCounters(o, r.renderer, scene, r.frames, coveredPixels(r.color));
 }
 
 }  // namespace

@@ -1,13 +1,16 @@
-// frame_block.h - the shaders' frame block (shaders/frame/ppom_resources.h) filled for one
-// primitive: the GL renderer uploads it, the CPU tracer of the tests binds it, so both run the
-// frame layer on the same values.
+// ppom/frame_block.h - the shaders' blocks and buffers that the CPU fills (layouts in
+// shaders/frame/ppom_resources.h and ppom_frame.h): the frame block of one draw, the max-mip
+// buffer of a height map, a primitive's material streams and material block. API-free: every
+// backend uploads these bytes as they are, and the CPU tracer of the tests binds them, so all run
+// the frame layer on the same values.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
-#include <ppom/gl_renderer.h>
+#include <ppom/render.h>
+#include <ppom/runtime.h>
 #include <ppom_bindings.h>
 #include <ppom_resources.h>
 

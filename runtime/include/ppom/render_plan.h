@@ -1,0 +1,147 @@
+// ppom/render_plan.h - the draw plan: every decision a backend would otherwise make for itself,
+// made once and with no graphics API. A backend uploads SceneResources once, asks planFrame for
+// each frame's FramePlan and replays it: per draw, the frame block and the resources of set 0,
+// the primitive's set 1; per pass, the variant, the fixed-function state and a vertex count. The
+// OpenGL and Vulkan backends and the CPU tracer of the tests all consume it
+// (docs/engine-integration.md walks through it).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <ppom/frame_block.h>
+#include <ppom/render.h>
+#include <ppom/runtime.h>
+
+namespace ppom {
+
+// A program of shaders/ppom_variants.txt: "prism" or "base", its switches joined by "+" ("" for
+// none), and whether the statistics counters are compiled in.
+struct ShaderVariant {
+    std::string program;
+    std::string feature;
+    bool counters = true;
+};
+bool operator==(const ShaderVariant& a, const ShaderVariant& b);
+bool operator<(const ShaderVariant& a, const ShaderVariant& b);
+// The build's name of a variant's stage ("vert" or "frag"):
+// "<program>.<stage>[.<feature>][.PPOM_USE_COUNTERS]", as cmake/PpomShaderVariants.cmake names it.
+std::string variantFileName(const ShaderVariant& variant, const char* stage);
+
+// ---- resources, uploaded once ------------------------------------------------------------------
+
+enum class Filter { Nearest, Linear };
+enum class MipFilter { None, Nearest, Linear };
+// A texture's sampler in neutral terms (glTF's sampler, or the height map's own rule).
+struct SamplerState {
+    Filter magFilter = Filter::Linear;
+    Filter minFilter = Filter::Linear;
+    MipFilter mipFilter = MipFilter::Linear;
+    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+};
+// glTF's sampler of `texture` (its filter codes; absent filters: trilinear).
+SamplerState samplerOf(const Texture& texture);
+// The height map's: level 0 bilinear (sampled and gathered), levels >= 1 nearest (max-mip texels
+// are bounds, never blended), its own wrap modes.
+SamplerState heightMapSampler(const HeightMap& map);
+
+// The arrays of set 1 (ppom_bindings.h) and the two triangle lists of set 0, as bytes.
+enum class PrimitiveBuffer { Positions, Extrusion, Uvs, Indices, Prisms, Bounds, Diagonals, Neighbors, MaterialStreams,
+                             AllTriangles, FlatTriangles, Count };
+constexpr int kPrimitiveBufferCount = int(PrimitiveBuffer::Count);
+
+// Bytes to upload. Empty (size 0) still binds: a backend binds a 16-byte zero buffer, as an API
+// allows no zero-sized buffer.
+struct BufferBytes {
+    const void* data = nullptr;
+    size_t size = 0;
+};
+
+// A material image as a texture: RGBA8 with a full mip chain (each level the 2x2 box average of the
+// one above), sRGB-decoded for the colour slots (base colour, emissive) so filtering sees linear
+// values; one per (glTF texture, colour space).
+struct MaterialTexture {
+    int image = -1;  // into CookedScene::images
+    SamplerState sampler;
+    bool srgb = false;
+};
+
+struct PrimitiveResources {
+    BufferBytes buffers[kPrimitiveBufferCount];
+    core::PpomMaterial materialBlock{};  // uniform block MATERIAL
+    int maps[PPOM_MATERIAL_SLOTS] = {-1, -1, -1, -1, -1};  // into SceneResources::textures; -1: bind 1x1 white
+    int heightMap = -1;                   // into CookedScene::heightMaps; -1: flat (a 1x1 zero map)
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    bool doubleSided = false;
+    uint32_t prismCount = 0, triangleCount = 0, flatCount = 0;
+    // Object-space boxes: the shell (every prism at its full heights, and the base; empty, min >
+    // max, without prisms), which decides the inside pass; the base vertices', BLEND's sort key.
+    glm::vec3 shellMin{0.0f}, shellMax{-1.0f}, boxMin{0.0f}, boxMax{0.0f};
+    // Owned storage the buffers above point into.
+    DrawLists lists;
+    MaterialStreams streams;
+};
+
+struct SceneResources {
+    std::vector<PrimitiveResources> primitives;  // as CookedScene::primitives
+    std::vector<MaterialTexture> textures;
+    std::vector<std::vector<uint32_t>> maxMip;   // per height map: the MAX_MIP buffer (packMaxMip)
+    std::vector<SamplerState> heightMapSamplers;  // per height map
+    std::vector<uint32_t> flatMaxMip;            // MAX_MIP for primitives without a height map
+};
+
+// Everything a backend uploads for `scene`, which must outlive the result (the buffers point into
+// it and into the result itself: do not copy a PrimitiveResources).
+SceneResources prepareScene(const CookedScene& scene);
+
+// ---- the plan of one frame ---------------------------------------------------------------------
+
+enum class CullMode { Back, Front, None };  // front faces wind counter-clockwise, as glTF's
+// Opaque: blending off. Over: colour src * alpha + dst * (1 - alpha); alpha src + dst * (1 - alpha).
+enum class BlendMode { Opaque, Over };
+enum class TriangleList { None, All, Flat };  // what a pass binds at TRIANGLE_LIST
+
+// One draw call: a variant, its state (depth test LESS, depth writes on, always) and a
+// non-indexed triangle-list draw of vertexCount vertices with no vertex attributes.
+struct Pass {
+    ShaderVariant variant;
+    CullMode cull = CullMode::Back;
+    BlendMode blend = BlendMode::Opaque;
+    uint32_t vertexCount = 0;
+    TriangleList triangles = TriangleList::None;
+};
+
+// An instance of a primitive: its set 0 (the frame block, the height map, its MAX_MIP buffer, the
+// counters; TRIANGLE_LIST per pass) and set 1 (the primitive's), then its passes in order.
+struct Draw {
+    uint32_t instance = 0, primitive = 0;
+    int heightMap = -1;  // as PrimitiveResources::heightMap
+    core::PpomFrame frame{};
+    std::vector<Pass> passes;
+};
+
+// A frame: clear colour to (0, 0, 0, 0) and depth to 1, then the draws in order (opaque and
+// masked first in scene order, then BLEND back to front).
+struct FramePlan {
+    glm::mat4 view{1.0f}, projection{1.0f};
+    std::vector<Draw> draws;
+    std::vector<ShaderVariant> variants;  // every variant the passes use, once each
+    FrameStats counts;                    // prismsDrawn, trianglesDrawn, insidePasses
+};
+
+FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, const Camera& camera,
+                    const DirectionalLight& light, const RenderSettings& settings, int width, int height, ClipDepth depth);
+
+// The camera's view, and its projection in the API's clip-depth convention (y up in clip space in
+// both; a Vulkan backend flips its viewport).
+glm::mat4 viewMatrix(const Camera& camera);
+glm::mat4 projectionMatrix(const Camera& camera, float aspect, ClipDepth depth);
+
+// The counter buffer's slots into `stats`.
+void readShaderCounters(const uint32_t counters[PPOM_COUNTER_SLOTS], FrameStats& stats);
+
+}  // namespace ppom

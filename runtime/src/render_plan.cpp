@@ -1,0 +1,270 @@
+// render_plan.cpp - see ppom/render_plan.h. The policy that used to sit inside the OpenGL backend:
+// which textures a primitive binds and in which colour space, the draw order, the camera-in-shell
+// test, the variant of each pass, the passes and their state, the counts.
+#include <ppom/render_plan.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace ppom {
+
+bool operator==(const ShaderVariant& a, const ShaderVariant& b)
+{
+    return a.program == b.program && a.feature == b.feature && a.counters == b.counters;
+}
+
+bool operator<(const ShaderVariant& a, const ShaderVariant& b)
+{
+    return std::tie(a.program, a.feature, a.counters) < std::tie(b.program, b.feature, b.counters);
+}
+
+std::string variantFileName(const ShaderVariant& v, const char* stage)
+{
+    return v.program + "." + stage + (v.feature.empty() ? "" : "." + v.feature) + (v.counters ? ".PPOM_USE_COUNTERS" : "");
+}
+
+// ---- resources ---------------------------------------------------------------------------------
+
+namespace {
+
+// glTF sampler codes (the OpenGL enums, which glTF 2.0 section 5.26 reuses).
+constexpr int kNearest = 9728, kLinear = 9729, kNearestMipmapNearest = 9984, kLinearMipmapNearest = 9985,
+              kNearestMipmapLinear = 9986;
+
+template <typename T>
+BufferBytes bytesOf(const std::vector<T>& v)
+{
+    return {v.data(), v.size() * sizeof(T)};
+}
+
+void boxOfVertices(const Primitive& p, glm::vec3& lo, glm::vec3& hi)
+{
+    lo = glm::vec3(INFINITY);
+    hi = glm::vec3(-INFINITY);
+    for (size_t v = 0; v < p.vertexCount(); ++v) {
+        lo = glm::min(lo, glm::make_vec3(&p.positions[v * 3]));
+        hi = glm::max(hi, glm::make_vec3(&p.positions[v * 3]));
+    }
+}
+
+// The material's slots as textures, each (glTF texture, colour space) pair made once for the scene.
+void addMaterialMaps(const CookedScene& scene, const Material* m, PrimitiveResources& r, SceneResources& out,
+                     std::map<std::pair<int, bool>, int>& made)
+{
+    for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
+        int t = m ? materialSlot(*m, k)->texture : -1;
+        if (t < 0 || scene.textures[size_t(t)].image < 0) continue;
+        const Texture& texture = scene.textures[size_t(t)];
+        if (scene.images[size_t(texture.image)].width == 0) continue;  // not decoded: white
+        bool srgb = k == 0 || k == 4;  // base colour and emissive are sRGB-encoded (glTF 2.0 section 3.9.2)
+        auto [at, added] = made.emplace(std::make_pair(t, srgb), int(out.textures.size()));
+        if (added) out.textures.push_back({texture.image, samplerOf(texture), srgb});
+        r.maps[k] = at->second;
+    }
+}
+
+void preparePrimitive(const CookedScene& scene, const Primitive& p, PrimitiveResources& r, SceneResources& out,
+                      std::map<std::pair<int, bool>, int>& made)
+{
+    const Material* m = p.material >= 0 ? &scene.materials[size_t(p.material)] : nullptr;
+    r.lists = drawLists(scene, p);
+    r.streams = packMaterialStreams(p, m);
+    r.materialBlock = makeMaterialBlock(m, r.streams);
+    using B = PrimitiveBuffer;
+    r.buffers[int(B::Positions)] = bytesOf(p.positions);
+    // Primitives without a shell extrude along their normals (classic POM's frame).
+    r.buffers[int(B::Extrusion)] = bytesOf(p.extrusion.empty() ? p.normals : p.extrusion);
+    r.buffers[int(B::Uvs)] = bytesOf(p.uvs);
+    r.buffers[int(B::Indices)] = bytesOf(p.indices);
+    r.buffers[int(B::Prisms)] = bytesOf(p.prismTriangles);
+    r.buffers[int(B::Bounds)] = bytesOf(p.bounds);
+    r.buffers[int(B::Diagonals)] = bytesOf(p.diagonals);
+    r.buffers[int(B::Neighbors)] = bytesOf(p.neighbors);
+    r.buffers[int(B::MaterialStreams)] = bytesOf(r.streams.values);
+    r.buffers[int(B::AllTriangles)] = bytesOf(r.lists.allTriangles);
+    r.buffers[int(B::FlatTriangles)] = bytesOf(r.lists.flatTriangles);
+    r.heightMap = m ? m->heightMap : -1;
+    r.alphaMode = m ? m->alphaMode : AlphaMode::Opaque;
+    r.doubleSided = m && m->doubleSided;
+    r.prismCount = uint32_t(p.prismCount());
+    r.triangleCount = uint32_t(r.lists.allTriangles.size());
+    r.flatCount = uint32_t(r.lists.flatTriangles.size());
+    r.shellMin = glm::make_vec3(r.lists.shellMin);
+    r.shellMax = glm::make_vec3(r.lists.shellMax);
+    boxOfVertices(p, r.boxMin, r.boxMax);
+    addMaterialMaps(scene, m, r, out, made);
+}
+
+}  // namespace
+
+SamplerState samplerOf(const Texture& texture)
+{
+    SamplerState s;
+    s.magFilter = texture.magFilter == kNearest ? Filter::Nearest : Filter::Linear;
+    int min = texture.minFilter;
+    s.minFilter = (min == kNearest || min == kNearestMipmapNearest || min == kNearestMipmapLinear) ? Filter::Nearest : Filter::Linear;
+    s.mipFilter = (min == kNearest || min == kLinear)                            ? MipFilter::None
+                  : (min == kNearestMipmapNearest || min == kLinearMipmapNearest) ? MipFilter::Nearest
+                                                                                  : MipFilter::Linear;
+    s.wrapS = texture.wrapS;
+    s.wrapT = texture.wrapT;
+    return s;
+}
+
+SamplerState heightMapSampler(const HeightMap& map)
+{
+    return {Filter::Linear, Filter::Linear, MipFilter::Nearest, map.wrapS, map.wrapT};
+}
+
+SceneResources prepareScene(const CookedScene& scene)
+{
+    SceneResources out;
+    out.primitives = std::vector<PrimitiveResources>(scene.primitives.size());
+    std::map<std::pair<int, bool>, int> made;
+    for (size_t i = 0; i < scene.primitives.size(); ++i) preparePrimitive(scene, scene.primitives[i], out.primitives[i], out, made);
+    for (const HeightMap& map : scene.heightMaps) {
+        out.maxMip.push_back(packMaxMip(map));
+        out.heightMapSamplers.push_back(heightMapSampler(map));
+    }
+    HeightMap flat;
+    flat.levels.push_back({1, 1, {0}});
+    out.flatMaxMip = packMaxMip(flat);
+    return out;
+}
+
+// ---- the plan ----------------------------------------------------------------------------------
+
+glm::mat4 viewMatrix(const Camera& c)
+{
+    return glm::lookAt(glm::make_vec3(c.eye), glm::make_vec3(c.target), glm::make_vec3(c.up));
+}
+
+glm::mat4 projectionMatrix(const Camera& c, float aspect, ClipDepth depth)
+{
+    float fov = glm::radians(c.fovYDegrees);
+    return depth == ClipDepth::ZeroToOne ? glm::perspectiveRH_ZO(fov, aspect, c.nearPlane, c.farPlane)
+                                         : glm::perspectiveRH_NO(fov, aspect, c.nearPlane, c.farPlane);
+}
+
+void readShaderCounters(const uint32_t counters[PPOM_COUNTER_SLOTS], FrameStats& stats)
+{
+    stats.fragmentInvocations = counters[PPOM_COUNTER_FRAGMENT_INVOCATIONS];
+    stats.marchSteps = counters[PPOM_COUNTER_MARCH_STEPS];
+    stats.shadedFragments = counters[PPOM_COUNTER_SHADED_FRAGMENTS];
+    stats.neighborHops = counters[PPOM_COUNTER_HOPS];
+}
+
+namespace {
+
+// Opaque and masked instances first, in scene order; then the BLEND ones back to front by the
+// view depth of their base box centre (glTF 2.0 section 3.9.4 leaves the order to the renderer).
+// Per instance only: the triangles of one blended primitive are not sorted, and its prism hulls
+// blend each visible hit once (the depth test keeps the nearest).
+std::vector<uint32_t> drawOrder(const CookedScene& scene, const SceneResources& resources, const glm::mat4& viewProj)
+{
+    std::vector<uint32_t> order, blended;
+    std::vector<float> depth(scene.instances.size(), 0.0f);
+    for (uint32_t i = 0; i < scene.instances.size(); ++i) {
+        const PrimitiveResources& p = resources.primitives[scene.instances[i].primitive];
+        if (p.alphaMode != AlphaMode::Blend) {
+            order.push_back(i);
+            continue;
+        }
+        glm::vec4 clip = viewProj * glm::make_mat4(scene.instances[i].model) * glm::vec4(0.5f * (p.boxMin + p.boxMax), 1.0f);
+        depth[i] = clip.w;
+        blended.push_back(i);
+    }
+    std::stable_sort(blended.begin(), blended.end(), [&](uint32_t a, uint32_t b) { return depth[a] > depth[b]; });
+    order.insert(order.end(), blended.begin(), blended.end());
+    return order;
+}
+
+// A camera in the shell's box may be inside a prism, whose front faces then lie behind it: the
+// prism hulls are drawn a second time by their back faces (the inside pass).
+bool cameraInShellBox(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera)
+{
+    glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(glm::make_vec3(camera.eye), 1.0f));
+    glm::vec3 pad = 1e-3f * (p.shellMax - p.shellMin);
+    return glm::all(glm::greaterThanEqual(eye, p.shellMin - pad)) && glm::all(glm::lessThanEqual(eye, p.shellMax + pad));
+}
+
+std::string prismFeature(const RenderSettings& s, bool inside)
+{
+    if (s.showHull) return "PPOM_USE_HULL_VIEW";
+    std::string feature = inside ? "PPOM_USE_INSIDE_PASS" : "";
+    if (s.linearMarch) feature += std::string(feature.empty() ? "" : "+") + "PPOM_USE_LINEAR_MARCH";
+    return feature;
+}
+
+// The prism hulls (24 vertices a prism: 8 triangles, some collapsed) and, for a camera in the
+// shell, their back faces; then the base triangles: every triangle for the baselines, those
+// without a prism for prism POM. BLEND: "over", depth writes kept (prism POM may shade one pixel
+// from two hull fragments that find the same hit, about 6 % of pixels, and only the depth test
+// keeps the second from blending it twice; the cost: within one blended primitive, a nearer layer
+// drawn first hides the layers behind it). doubleSided: base triangles from both sides (the shader
+// flips the normal behind).
+void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, const RenderSettings& s,
+                Draw& draw, FrameStats& counts)
+{
+    BlendMode blend = p.alphaMode == AlphaMode::Blend ? BlendMode::Over : BlendMode::Opaque;
+    bool prismPass = s.method == Method::Ppom && p.prismCount > 0;
+    if (prismPass) {
+        draw.passes.push_back({{"prism", prismFeature(s, false), s.counters}, CullMode::Back, blend, p.prismCount * 24, TriangleList::None});
+        counts.prismsDrawn += p.prismCount;
+        counts.trianglesDrawn += uint64_t(p.prismCount) * 8;
+    }
+    if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
+        draw.passes.push_back({{"prism", prismFeature(s, true), s.counters}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
+        counts.insidePasses += 1;
+    }
+    uint32_t count = prismPass ? p.flatCount : p.triangleCount;
+    if (count > 0) {
+        std::string feature = s.method == Method::Pom ? "PPOM_USE_CLASSIC_POM" : "";
+        draw.passes.push_back({{"base", feature, s.counters}, p.doubleSided ? CullMode::None : CullMode::Back, blend, count * 3,
+                               prismPass ? TriangleList::Flat : TriangleList::All});
+        counts.trianglesDrawn += count;
+    }
+}
+
+}  // namespace
+
+FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, const Camera& camera,
+                    const DirectionalLight& light, const RenderSettings& settings, int width, int height, ClipDepth depth)
+{
+    FramePlan plan;
+    plan.view = viewMatrix(camera);
+    plan.projection = projectionMatrix(camera, float(width) / float(height), depth);
+    glm::mat4 viewProj = plan.projection * plan.view;
+    for (uint32_t i : drawOrder(scene, resources, viewProj)) {
+        const Instance& instance = scene.instances[i];
+        const PrimitiveResources& p = resources.primitives[instance.primitive];
+        const Primitive& primitive = scene.primitives[instance.primitive];
+        Draw draw;
+        draw.instance = i;
+        draw.primitive = instance.primitive;
+        draw.heightMap = p.heightMap;
+        HeightMapShape shape = p.heightMap >= 0 ? shapeOf(scene.heightMaps[size_t(p.heightMap)]) : HeightMapShape{};
+        FrameInputs in;
+        in.model = glm::make_mat4(instance.model);
+        in.viewProj = viewProj;
+        in.eye = glm::make_vec3(camera.eye);
+        in.towardLight = glm::make_vec3(light.towardLight);
+        in.material = primitive.material >= 0 ? &scene.materials[size_t(primitive.material)] : nullptr;
+        in.map = p.heightMap >= 0 ? &shape : nullptr;
+        in.settings = &settings;
+        draw.frame = makeFrameBlock(in);
+        planPasses(p, in.model, camera, settings, draw, plan.counts);
+        for (const Pass& pass : draw.passes)
+            if (std::find(plan.variants.begin(), plan.variants.end(), pass.variant) == plan.variants.end())
+                plan.variants.push_back(pass.variant);
+        plan.draws.push_back(std::move(draw));
+    }
+    return plan;
+}
+
+}  // namespace ppom
