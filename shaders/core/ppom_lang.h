@@ -5,6 +5,8 @@
 // Shared code uses GLSL names (vec3, mix, fract, inversesqrt); HLSL maps them here. Out parameters
 // are written PPOM_OUT(type) name; vector constructors from one scalar are PPOM_VEC3(x), PPOM_VEC4(x).
 //
+// GLSL ES 3.00 (WebGL 2) is one more spelling of the GLSL branch, taken under PPOM_GLSL_ES (below).
+//
 // The target API (the entry points' build picks one; GLSL compiled for Vulkan by glslang -V
 // defines VULKAN, which selects PPOM_API_VULKAN):
 //   PPOM_API_GL      OpenGL 4.5 (the default for GLSL, and for HLSL cross-compiled to GLSL)
@@ -157,6 +159,99 @@ using uint = unsigned int;
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) tex.SampleGrad(tex##Sampler, (uv), (dx), (dy))
 #define PPOM_DDX(v) ddx(v)
 #define PPOM_DDY(v) ddy(v)
+#elif defined(PPOM_GLSL_ES)
+// GLSL ES 3.00 (WebGL 2), taken only where the build defines PPOM_GLSL_ES (scripts/flatten-gles.mjs
+// flattens the GLSL entry points into one ES source per variant and stage). ES 3.00 has no storage
+// buffers, atomics, textureGather, binding= layouts or ## pasting, so:
+// - uniform blocks are plain struct uniforms (`uniform PpomFrame ppomFrame;`), set by name;
+// - each read-only buffer is a data texture of 32-bit texels, element i at texel
+//   (i % 2048, i / 2048) of level 0, read by texelFetch: R32F for float arrays, R32UI for uint
+//   arrays (rows of PPOM_GLES_DATA_WIDTH texels; WebGL 2 guarantees 2048 as the least maximum
+//   texture size). The element type picks the sampler type by the block's name (no pasting to
+//   derive it from T), listed below for the blocks of ppom_resources.h;
+// - the counters compile out (PPOM_COUNT needs PPOM_USE_COUNTERS, refused here);
+// - the height map is R32F, its texels t / 65535 exactly as the R16 unorm texture reads them,
+//   fetched texel by texel (no float filtering needed): PPOM_SAMPLE_LOD filters bilinearly in
+//   the shader with the map's wrap modes (ppomWrap), PPOM_GATHER_RED is four fetches. With
+//   PPOM_GLES_FILTERED_HEIGHTS (where OES_texture_float_linear exists) PPOM_SAMPLE_LOD is the
+//   hardware's textureLod instead;
+// - window depth follows GL's -1..1 clip z.
+#if defined(PPOM_USE_COUNTERS)
+#error "GLSL ES 3.00 has no atomics: build the ES variants without PPOM_USE_COUNTERS"
+#endif
+#define PPOM_API_GL 1
+#define PPOM_CORE_BEGIN
+#define PPOM_CORE_END
+#define PPOM_INLINE
+#define PPOM_OUT(T) out T
+#define PPOM_INOUT(T) inout T
+#define PPOM_VEC2(x) vec2(x)
+#define PPOM_VEC3(x) vec3(x)
+#define PPOM_VEC4(x) vec4(x)
+#define PPOM_VERTEX_INDEX gl_VertexID
+#define PPOM_WINDOW_DEPTH(clip) (0.5f * (clip).z / (clip).w + 0.5f)
+#define PpomPositions sampler2D
+#define PpomExtrusion sampler2D
+#define PpomUvs sampler2D
+#define PpomMaterialStreams sampler2D
+#define PpomIndices usampler2D
+#define PpomPrisms usampler2D
+#define PpomBounds usampler2D
+#define PpomDiagonals usampler2D
+#define PpomTriangleList usampler2D
+#define PpomNeighbors usampler2D
+#define PpomMaxMip usampler2D
+#define PPOM_UNIFORM_BLOCK(Type, R, instance) uniform Type instance;
+#define PPOM_BUFFER(Block, R, T, name) uniform highp Block name;
+#define PPOM_COUNTER_BUFFER(Block, R, name)
+#define PPOM_TEXTURE2D(name, R) uniform highp sampler2D name;
+#define PPOM_GLES_DATA_WIDTH 2048u
+PPOM_INLINE ivec2 ppomDataTexel(uint i) { return ivec2(int(i % PPOM_GLES_DATA_WIDTH), int(i / PPOM_GLES_DATA_WIDTH)); }
+PPOM_INLINE float ppomLoad(highp sampler2D data, uint i) { return texelFetch(data, ppomDataTexel(i), 0).r; }
+PPOM_INLINE uint ppomLoad(highp usampler2D data, uint i) { return texelFetch(data, ppomDataTexel(i), 0).r; }
+#define PPOM_LOAD(buffer, i) ppomLoad((buffer), uint(i))
+// Defined by the frame layer (ppom_frame.h, ppom_resources.h), used by the height reads below.
+int ppomWrap(int i, int n, int mode);
+int ppomWrapS();
+int ppomWrapT();
+// Texel (x, y) of level `level`, wrapped as the height map wraps.
+PPOM_INLINE float ppomHeightTexel(highp sampler2D map, int x, int y, int level, ivec2 size)
+{
+    return texelFetch(map, ivec2(ppomWrap(x, size.x, ppomWrapS()), ppomWrap(y, size.y, ppomWrapT())), level).r;
+}
+// The bilinear sample of level `lod` at uv (the GL texture's LINEAR / LINEAR_MIPMAP_NEAREST).
+PPOM_INLINE vec4 ppomHeightLod(highp sampler2D map, vec2 uv, float lod)
+{
+    int level = int(lod + 0.5f);
+    ivec2 size = textureSize(map, level);
+    vec2 p = uv * vec2(size) - PPOM_VEC2(0.5f);
+    vec2 f = fract(p);
+    ivec2 i = ivec2(floor(p));
+    float h00 = ppomHeightTexel(map, i.x, i.y, level, size), h10 = ppomHeightTexel(map, i.x + 1, i.y, level, size);
+    float h01 = ppomHeightTexel(map, i.x, i.y + 1, level, size), h11 = ppomHeightTexel(map, i.x + 1, i.y + 1, level, size);
+    return vec4(mix(mix(h00, h10, f.x), mix(h01, h11, f.x), f.y), 0.0f, 0.0f, 1.0f);
+}
+// The 2x2 level-0 texels of a bilinear sample at uv in textureGather's order (0,1) (1,1) (1,0) (0,0).
+PPOM_INLINE vec4 ppomHeightGather(highp sampler2D map, vec2 uv)
+{
+    ivec2 size = textureSize(map, 0);
+    ivec2 i = ivec2(floor(uv * vec2(size) - PPOM_VEC2(0.5f)));
+    return vec4(ppomHeightTexel(map, i.x, i.y + 1, 0, size), ppomHeightTexel(map, i.x + 1, i.y + 1, 0, size),
+                ppomHeightTexel(map, i.x + 1, i.y, 0, size), ppomHeightTexel(map, i.x, i.y, 0, size));
+}
+#define PPOM_XY(v) (v).xy
+#define PPOM_XYZ(v) (v).xyz
+#define PPOM_MUL(M, v) ((M) * (v))
+#define PPOM_ATOMIC_ADD(counters, i, n)
+#if defined(PPOM_GLES_FILTERED_HEIGHTS)
+#define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
+#else
+#define PPOM_SAMPLE_LOD(tex, uv, lod) ppomHeightLod(tex, (uv), (lod))
+#endif
+#define PPOM_GATHER_RED(tex, uv) ppomHeightGather(tex, (uv))
+#define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
+#define PPOM_DDX(v) dFdx(v)
+#define PPOM_DDY(v) dFdy(v)
 #else  // GLSL
 #define PPOM_CORE_BEGIN
 #define PPOM_CORE_END
