@@ -34,6 +34,17 @@ target_include_directories(ppom_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(ppom_render_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen PkgConfig::EPOXY GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
 
+# The Vulkan backend on lavapipe against the GL backend (validation layer on in every test).
+if(PPOM_HAVE_VULKAN)
+  add_executable(ppom_vulkan_tests test_vulkan.cpp)
+  target_include_directories(ppom_vulkan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(ppom_vulkan_tests PRIVATE ppom::gl ppom::vk ppom::cooker ppom_offscreen GTest::gtest_main ppom_warnings)
+  target_compile_definitions(ppom_vulkan_tests PRIVATE PPOM_HAVE_VULKAN=1)
+  gtest_discover_tests(ppom_vulkan_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vulkan)
+  target_link_libraries(ppom_render_tests PRIVATE ppom::vk)
+  target_compile_definitions(ppom_render_tests PRIVATE PPOM_HAVE_VULKAN=1)
+endif()
+
 # The viewer under Xvfb: a few frames, a screenshot, a missing file (skipped without xvfb-run).
 if(TARGET ppom-viewer)
   add_test(NAME viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:ppom-viewer>
@@ -75,6 +86,10 @@ add_executable(ppom_accuracy_tests test_accuracy.cpp)
 target_include_directories(ppom_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/src)
 target_link_libraries(ppom_accuracy_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen ppom_micromesh ppom_compare
   GTest::gtest_main ppom_warnings)
+if(PPOM_HAVE_VULKAN)  # the accuracy scenes on Vulkan too (render_util.h: test::Api)
+  target_link_libraries(ppom_accuracy_tests PRIVATE ppom::vk)
+  target_compile_definitions(ppom_accuracy_tests PRIVATE PPOM_HAVE_VULKAN=1)
+endif()
 gtest_discover_tests(ppom_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS accuracy)
 
 # Hostile input (tests/malformed/): regression tests for the bugs fuzzing and the sanitizer build

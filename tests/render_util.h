@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <ppom/gl_renderer.h>
+#ifdef PPOM_HAVE_VULKAN
+#include <ppom/vk_renderer.h>
+#endif
 
 #include "cook.h"
 #include "offscreen.h"
@@ -12,10 +15,16 @@
 
 namespace ppom::test {
 
+// The backend a test renders with. Vulkan runs on lavapipe with the validation layer on: any
+// warning or error it reports fails the test.
+enum class Api { Gl, Vulkan };
+inline const char* apiName(Api api) { return api == Api::Gl ? "gl" : "vulkan"; }
+
 struct Image {
     int width = 0, height = 0;
-    std::vector<uint8_t> rgba;
-    std::vector<float> depth;
+    std::vector<uint8_t> rgba;   // rows top to bottom
+    std::vector<float> depth;    // window depth, rows top to bottom
+    bool zeroToOneDepth = false;  // the API's clip-depth convention (Vulkan: 0..1)
     FrameStats stats;
     bool covered(int x, int y) const { return rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + 3] > 0; }
     size_t coverage() const
@@ -73,8 +82,38 @@ inline Camera sampleCamera(const CookedScene& scene, float yawDegrees, float pit
     return c;
 }
 
-inline Image render(const CookedScene& scene, const Camera& camera, const RenderSettings& settings, int size = 256)
+inline Image renderVulkan(const CookedScene& scene, const Camera& camera, const RenderSettings& settings, int size)
 {
+    Image image;
+#ifdef PPOM_HAVE_VULKAN
+    std::string error;
+    VkRendererOptions options;
+    options.validation = true;
+    auto renderer = VkRenderer::create(scene, options, error);
+    EXPECT_TRUE(renderer) << error;
+    if (!renderer) return image;
+    EXPECT_TRUE(renderer->render(camera, DirectionalLight{}, settings, size, size, &image.stats, error)) << error;
+    EXPECT_TRUE(renderer->validationMessages().empty()) << renderer->validationMessages().front();
+    image.width = image.height = size;
+    image.rgba = renderer->readColor();
+    image.depth = renderer->readDepth();
+    image.zeroToOneDepth = true;
+#else
+    (void)scene, (void)camera, (void)settings, (void)size;
+    ADD_FAILURE() << "this build has no Vulkan backend (no Vulkan headers)";
+#endif
+    return image;
+}
+
+// View-space depth along the camera axis (0 = empty) of a render, whichever API made it.
+inline std::vector<float> viewDepthOf(const Image& image, const Camera& camera)
+{
+    return tools::viewDepth(image.depth, camera.nearPlane, camera.farPlane, image.zeroToOneDepth);
+}
+
+inline Image render(const CookedScene& scene, const Camera& camera, const RenderSettings& settings, int size = 256, Api api = Api::Gl)
+{
+    if (api == Api::Vulkan) return renderVulkan(scene, camera, settings, size);
     context();
     std::string error;
     auto renderer = GlRenderer::create(scene, error);

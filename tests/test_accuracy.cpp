@@ -14,7 +14,7 @@ namespace {
 
 compare::Render toRender(const test::Image& image, const Camera& camera)
 {
-    return {image.width, image.height, image.rgba, tools::viewDepth(image.depth, camera.nearPlane, camera.farPlane)};
+    return {image.width, image.height, image.rgba, test::viewDepthOf(image, camera)};
 }
 
 struct Bounds {
@@ -39,8 +39,12 @@ Bounds boundsFor(const std::string& scene)
 // target is reached on every curved scene but cylinder-thin at 45 degrees (docs/accuracy.md).
 constexpr size_t kPomMismatchFactor = 5;
 
-TEST(Accuracy, PrismPomAgainstTheDisplacedSurface)
+// On both backends, with the same bounds: the reference drawn by the API under test too.
+class AccuracyOnApi : public ::testing::TestWithParam<test::Api> {};
+
+TEST_P(AccuracyOnApi, PrismPomAgainstTheDisplacedSurface)
 {
+    const test::Api api = GetParam();
     test::TempDir dir;
     for (const test::Scene& scene : test::accuracyScenes()) {
         LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
@@ -52,12 +56,14 @@ TEST(Accuracy, PrismPomAgainstTheDisplacedSurface)
             RenderSettings base, prism, pom;
             base.method = Method::Base;
             pom.method = Method::Pom;
-            compare::Render ref = toRender(test::render(micro, camera, base), camera);
-            compare::Metrics p = compare::compareRenders(ref, toRender(test::render(loaded.scene, camera, prism), camera), scene.scale);
-            compare::Metrics c = compare::compareRenders(ref, toRender(test::render(loaded.scene, camera, pom), camera), scene.scale);
-            std::printf("%-20s %-8s ppom: mismatch %5zu (%.3f/silhouette px) depth mean %.4f p95 %.4f PSNR %5.2f | "
+            compare::Render ref = toRender(test::render(micro, camera, base, 256, api), camera);
+            compare::Metrics p =
+                compare::compareRenders(ref, toRender(test::render(loaded.scene, camera, prism, 256, api), camera), scene.scale);
+            compare::Metrics c =
+                compare::compareRenders(ref, toRender(test::render(loaded.scene, camera, pom, 256, api), camera), scene.scale);
+            std::printf("%-6s %-20s %-8s ppom: mismatch %5zu (%.3f/silhouette px) depth mean %.4f p95 %.4f PSNR %5.2f | "
                         "pom: mismatch %5zu (%.3f) depth p95 %.4f PSNR %5.2f\n",
-                        scene.name, view.name, p.coverageMismatch, p.mismatchPerSilhouette, p.depthMean, p.depthP95, p.psnr,
+                        test::apiName(api), scene.name, view.name, p.coverageMismatch, p.mismatchPerSilhouette, p.depthMean, p.depthP95, p.psnr,
                         c.coverageMismatch, c.mismatchPerSilhouette, c.depthP95, c.psnr);
             SCOPED_TRACE(std::string(scene.name) + " " + view.name);
             EXPECT_GT(ref.rgba.size(), 0u);
@@ -70,6 +76,14 @@ TEST(Accuracy, PrismPomAgainstTheDisplacedSurface)
         }
     }
 }
+
+#ifdef PPOM_HAVE_VULKAN
+INSTANTIATE_TEST_SUITE_P(Accuracy, AccuracyOnApi, ::testing::Values(test::Api::Gl, test::Api::Vulkan),
+                         [](const ::testing::TestParamInfo<test::Api>& api) { return std::string(test::apiName(api.param)); });
+#else
+INSTANTIATE_TEST_SUITE_P(Accuracy, AccuracyOnApi, ::testing::Values(test::Api::Gl),
+                         [](const ::testing::TestParamInfo<test::Api>& api) { return std::string(test::apiName(api.param)); });
+#endif
 
 TEST(Accuracy, ReferenceConvergesFarBelowTheBounds)
 {

@@ -29,7 +29,7 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
         f.uvScale = {1.0f, 1.0f, 0.0f, 0.0f};
     }
     f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
-    f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, 0};
+    f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, in.targetHeight};
     f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
     f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, s.linearMarch ? 1 : 0, 0};
     return f;

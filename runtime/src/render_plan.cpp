@@ -257,6 +257,7 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
         in.material = primitive.material >= 0 ? &scene.materials[size_t(primitive.material)] : nullptr;
         in.map = p.heightMap >= 0 ? &shape : nullptr;
         in.settings = &settings;
+        in.targetHeight = height;
         draw.frame = makeFrameBlock(in);
         planPasses(p, in.model, camera, settings, draw, plan.counts);
         for (const Pass& pass : draw.passes)

@@ -147,10 +147,17 @@ PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
     return m;
 }
 
-// Per-pixel rotation for the AO directions: a hash of the pixel position.
+// Per-pixel rotation for the AO directions: a hash of the pixel position, with y counted from the
+// bottom row as OpenGL's gl_FragCoord counts it (Vulkan's and Direct3D's count from the top), so
+// every API rotates a pixel's directions alike.
 PPOM_INLINE float ppomPixelRotation(vec2 fragCoord)
 {
-    return 6.2831853f * fract(52.9829189f * fract(dot(fragCoord, vec2(0.06711056f, 0.00583715f))));
+#if defined(PPOM_API_VULKAN) || defined(PPOM_API_D3D12)
+    vec2 pixel = vec2(fragCoord.x, ppomTargetHeight() - fragCoord.y);
+#else
+    vec2 pixel = fragCoord;
+#endif
+    return 6.2831853f * fract(52.9829189f * fract(dot(pixel, vec2(0.06711056f, 0.00583715f))));
 }
 
 // clip = viewProj * model * point.

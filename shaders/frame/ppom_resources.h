@@ -22,7 +22,7 @@ struct PpomFrame {
     vec4 uvOffsetRot;   // KHR_texture_transform offset.xy, rotation; unused
     vec4 uvScale;       // KHR_texture_transform scale.xy; unused x2
     ivec4 steps;        // min steps, max steps, refinement steps, mip levels
-    ivec4 switches;     // shadows, AO, AO directions; unused
+    ivec4 switches;     // shadows, AO, AO directions; the render target's height in pixels
     vec4 tuning;        // steps per texel, fade distance, shadow softness (radians), horizon samples
     ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror), as the height map's sampler wraps; unused x2
     ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; 1: linear march (the C++ tracer; shaders: PPOM_USE_LINEAR_MARCH); unused
@@ -81,6 +81,7 @@ PPOM_INLINE int ppomMipLevels() { return ppomFrame.steps.w; }
 PPOM_INLINE bool ppomShadowsOn() { return ppomFrame.switches.x != 0; }
 PPOM_INLINE bool ppomAmbientOcclusionOn() { return ppomFrame.switches.y != 0; }
 PPOM_INLINE int ppomAoDirections() { return ppomFrame.switches.z; }
+PPOM_INLINE float ppomTargetHeight() { return float(ppomFrame.switches.w); }
 PPOM_INLINE float ppomStepsPerTexel() { return ppomFrame.tuning.x; }
 PPOM_INLINE float ppomFadeDistance() { return ppomFrame.tuning.y; }
 PPOM_INLINE float ppomShadowSoftness() { return ppomFrame.tuning.z; }

@@ -36,6 +36,7 @@ struct FrameInputs {
     const Material* material = nullptr;
     const HeightMapShape* map = nullptr;
     const RenderSettings* settings = nullptr;  // required
+    int targetHeight = 0;                      // pixels: the per-pixel AO rotation counts rows from the bottom
 };
 
 core::PpomFrame makeFrameBlock(const FrameInputs& in);
