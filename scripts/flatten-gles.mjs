@@ -8,6 +8,11 @@
 //   layout(location = N) on varyings             -> dropped (ES 3.00 matches varyings by name)
 //   layout(depth_greater) out float gl_FragDepth -> dropped (an optimisation hint; gl_FragDepth stays)
 //   #include <...> (C++ branch only)             -> commented out (never active in GLSL)
+// and one rewrite of the pack's own code, for WebGL rather than ES 3.00: WebGL (ANGLE's validator)
+// refuses ?: on structures, which glslang's ES front end accepts. A statement
+// `[if (c)] x = cond ? a : b;` with plain names or members as both branches becomes
+// `[if (c)] { if (cond) x = a; else x = b; }` (the same for side-effect-free operands). Four lines
+// of ppom_core.h take it; written as if/else there, the rewrite finds none.
 //
 // Usage: node scripts/flatten-gles.mjs [--module OUT.js] [--out-dir DIR] [--check]
 //   --module   a JS module with the flattened bodies and a function that assembles a variant
@@ -73,16 +78,29 @@ function rewriteEntry(text, stage, file) {
   return text;
 }
 
+const STRUCT_TERNARY = /^(\s*)((?:if \([^;]*\) )?)(\w+) = ([^;?]+) \? ([A-Za-z_][\w.]*) : ([A-Za-z_][\w.]*);$/gm;
+export let ternariesRewritten = 0;
+function rewriteTernaries(text) {
+  return text.replace(STRUCT_TERNARY, (_, indent, guard, x, cond, a, b) => {
+    ternariesRewritten += 1;
+    return `${indent}${guard}{ if (${cond}) ${x} = ${a}; else ${x} = ${b}; }`;
+  });
+}
+
 /** The flattened bodies (no #version, no switches): each entry point, and the fragment layer alone. */
 export function flattenBodies() {
   const bodies = {};
   for (const program of ['prism', 'base'])
     for (const stage of ['vert', 'frag']) {
       const file = join(shaders, 'glsl', `${program}.${stage}`);
-      bodies[`${program}.${stage}`] = rewriteEntry(inline(file, new Set()), stage, file);
+      bodies[`${program}.${stage}`] = rewriteTernaries(rewriteEntry(inline(file, new Set()), stage, file));
     }
-  // For consumers that write their own fragment main (ppom-three: the scene's lights, tone mapping).
-  bodies['fragment-layer'] = inline(join(shaders, 'frame', 'ppom_fragment.h'), new Set());
+  // For consumers that write their own fragment main (ppom-three: the scene's lights, tone mapping):
+  // the material layer (everything up to ppomShade), then what ppom_fragment.h adds on top, so a
+  // consumer can define its own shading between the two.
+  const seen = new Set();
+  bodies['material-layer'] = rewriteTernaries(inline(join(shaders, 'frame', 'ppom_material.h'), seen));
+  bodies['fragment-layer'] = rewriteTernaries(inline(join(shaders, 'frame', 'ppom_fragment.h'), seen));
   return bodies;
 }
 
@@ -117,8 +135,10 @@ function check(bodies, variants) {
   const dir = mkdtempSync(join(tmpdir(), 'ppom-gles-'));
   const failed = [];
   try {
-    for (const { program, features } of variants)
+    // Each variant as it is and with PPOM_GLES_FILTERED_HEIGHTS (what ppom-three compiles).
+    for (const { program, features: base } of variants.flatMap((v) => [v, { ...v, features: [...v.features, 'PPOM_GLES_FILTERED_HEIGHTS'] }]))
       for (const stage of ['vert', 'frag']) {
+        const features = base;
         const file = join(dir, `${variantName(program, stage, features)}.${stage}`);
         writeFileSync(file, header(features) + bodies[`${program}.${stage}`]);
         try {
@@ -131,7 +151,7 @@ function check(bodies, variants) {
     rmSync(dir, { recursive: true, force: true });
   }
   if (failed.length) throw new Error(`glslang ES 3.00 refused ${failed.length} source(s):\n${failed.join('\n')}`);
-  return variants.length * 2;
+  return variants.length * 4;
 }
 
 function main(argv) {
@@ -151,7 +171,7 @@ function main(argv) {
       for (const stage of ['vert', 'frag'])
         writeFileSync(join(opt.outDir, `${variantName(program, stage, features)}.glsl`), header(features) + bodies[`${program}.${stage}`]);
   }
-  if (opt.check) console.log(`flatten-gles: glslang ES 3.00 accepts ${check(bodies, variants)} sources (${variants.length} variants x 2 stages)`);
+  if (opt.check) console.log(`flatten-gles: glslang ES 3.00 accepts ${check(bodies, variants)} sources (${variants.length} variants x 2 stages, with and without PPOM_GLES_FILTERED_HEIGHTS)`);
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

@@ -170,11 +170,12 @@ using uint = unsigned int;
 //   texture size). The element type picks the sampler type by the block's name (no pasting to
 //   derive it from T), listed below for the blocks of ppom_resources.h;
 // - the counters compile out (PPOM_COUNT needs PPOM_USE_COUNTERS, refused here);
-// - the height map is R32F, its texels t / 65535 exactly as the R16 unorm texture reads them,
-//   fetched texel by texel (no float filtering needed): PPOM_SAMPLE_LOD filters bilinearly in
-//   the shader with the map's wrap modes (ppomWrap), PPOM_GATHER_RED is four fetches. With
-//   PPOM_GLES_FILTERED_HEIGHTS (where OES_texture_float_linear exists) PPOM_SAMPLE_LOD is the
-//   hardware's textureLod instead;
+// - the height map is R32F, its texels t / 65535 exactly as the R16 unorm texture reads them.
+//   With PPOM_GLES_FILTERED_HEIGHTS (OES_texture_float_linear; what ppom-three uses) the sampler
+//   filters and wraps: PPOM_SAMPLE_LOD is textureLod, PPOM_GATHER_RED four level-0 samples at the
+//   texel centres (weights exactly 1, so exact values). Without it, texels are fetched and
+//   filtered in the shader with the map's wrap modes (ppomWrap): no float filtering needed, but
+//   Chromium's SwiftShader did not finish a frame of it in 120 s (web/ppom-three/README.md);
 // - window depth follows GL's -1..1 clip z.
 #if defined(PPOM_USE_COUNTERS)
 #error "GLSL ES 3.00 has no atomics: build the ES variants without PPOM_USE_COUNTERS"
@@ -244,11 +245,21 @@ PPOM_INLINE vec4 ppomHeightGather(highp sampler2D map, vec2 uv)
 #define PPOM_MUL(M, v) ((M) * (v))
 #define PPOM_ATOMIC_ADD(counters, i, n)
 #if defined(PPOM_GLES_FILTERED_HEIGHTS)
+// The four texels as level-0 samples at their centres, where the bilinear weights are exactly
+// (1, 0, 0, 0): exact values, wrapped by the sampler as a gather is.
+PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
+{
+    vec2 size = vec2(textureSize(map, 0));
+    vec2 c = (floor(uv * size - PPOM_VEC2(0.5f)) + PPOM_VEC2(0.5f)) / size, t = PPOM_VEC2(1.0f) / size;
+    return vec4(textureLod(map, c + vec2(0.0f, t.y), 0.0f).r, textureLod(map, c + t, 0.0f).r,
+                textureLod(map, c + vec2(t.x, 0.0f), 0.0f).r, textureLod(map, c, 0.0f).r);
+}
 #define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
+#define PPOM_GATHER_RED(tex, uv) ppomHeightCentres(tex, (uv))
 #else
 #define PPOM_SAMPLE_LOD(tex, uv, lod) ppomHeightLod(tex, (uv), (lod))
-#endif
 #define PPOM_GATHER_RED(tex, uv) ppomHeightGather(tex, (uv))
+#endif
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
 #define PPOM_DDX(v) dFdx(v)
 #define PPOM_DDY(v) dFdy(v)

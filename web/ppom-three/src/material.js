@@ -1,0 +1,142 @@
+// The three.js material of one pass: the shader pack's GLSL ES spelling (generated into
+// ../gen/ppom-gles.js by scripts/flatten-gles.mjs) as a ShaderMaterial. The vertex stages are the
+// pack's entry points as they are. The fragment stages are the pack's frame layer with one piece
+// of their own, the shading, so that it takes three's lights: ppomThreeShade is ppomShade
+// (shaders/frame/ppom_material.h) with the one white light and ambient of the desktop renderer
+// replaced by the scene's directional lights (each with the pack's horizon shadow), ambient and
+// hemisphere lights; and a main that ends in three's tone mapping and output colour space.
+// Units: the pack lights with radiance 0.75 pi and ambient 0.25 (ppom_material.h); three's
+// DirectionalLight of intensity I gives I, its AmbientLight pi times the pack's ambient radiance,
+// so DirectionalLight(white, 0.75 pi) + AmbientLight(white, 0.25 pi) reproduce ppom-render.
+import { BackSide, CustomBlending, DoubleSide, FrontSide, GLSL3, LessDepth, OneFactor, OneMinusSrcAlphaFactor, ShaderMaterial, SrcAlphaFactor, UniformsLib, UniformsUtils } from 'three';
+import { BODIES } from '../gen/ppom-gles.js';
+
+const THREE_SHADING = /* glsl */ `
+#include <common>
+#include <lights_pars_begin>
+// Three's view-space light directions in the pack's object space (world by the inverse view
+// rotation, object by the model's transpose, as frame_block.cpp turns the light).
+vec3 ppomThreeObject(vec3 viewDirection)
+{
+    return normalize(transpose(mat3(ppomFrame.model)) * inverseTransformDirection(viewDirection, viewMatrix));
+}
+
+// ppomShade (ppom_material.h) with three's lights; every other line as there.
+vec4 ppomThreeShade(PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchParams m, float pixelRotation, vec3 pointObj,
+                    vec3 dPdx, vec3 dPdy, bool onBase, out bool keep)
+{
+    vec4 base = ppomMaterial.baseColor * ppomMaterialTexel(p, 0, bary, dPdx, dPdy) *
+                ppomInterpolate4(ppomColorStream(), p.tri, bary, vec4(1.0f));
+    keep = !(ppomAlphaMode() == 1 && base.w < ppomAlphaCutoff());
+    vec4 mr = ppomMaterialTexel(p, 1, bary, dPdx, dPdy);
+    PpomSurface surface;
+    surface.baseColor = base.xyz;
+    surface.metallic = clamp(ppomMetallicFactor() * mr.z, 0.0f, 1.0f);
+    surface.roughness = clamp(ppomRoughnessFactor() * mr.y, 0.0f, 1.0f);
+    vec3 gu, gv;
+    ppomUvGradients(p, gu, gv);
+    vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
+    vec3 v = normalize(ppomCameraObj() - pointObj);
+    bool back = onBase && dot(cross(p.v[1] - p.v[0], p.v[2] - p.v[0]), v) < 0.0f;
+    if (back) n = -n;
+    vec3 shading = ppomHasNormalMap() ? ppomMappedNormal(p, n, bary, dPdx, dPdy) : ppomDisplacedNormal(n, gu, gv, uv, m);
+    int samples = ppomHorizonSamples();
+    vec3 direct = vec3(0.0f);
+#if NUM_DIR_LIGHTS > 0
+    for (int i = 0; i < NUM_DIR_LIGHTS; ++i) {
+        vec3 l = ppomThreeObject(directionalLights[i].direction);
+        vec3 lit = ppomBrdfDirect(surface, shading, l, v) * directionalLights[i].color;
+        if (ppomShadowsOn() && !back && dot(shading, l) > 0.0f)
+            lit *= ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomShadowSoftness(), m);
+        direct += lit;
+    }
+#endif
+    vec3 irradiance = ambientLightColor;
+#if NUM_HEMI_LIGHTS > 0
+    for (int i = 0; i < NUM_HEMI_LIGHTS; ++i)
+        irradiance += mix(hemisphereLights[i].groundColor, hemisphereLights[i].skyColor,
+                          0.5f * dot(shading, ppomThreeObject(hemisphereLights[i].direction)) + 0.5f);
+#endif
+    float ao = 1.0f;
+    if (ppomAmbientOcclusionOn() && !back)
+        ao = ppomHorizonOcclusion(uv, h, n, gu, gv, ppomAoDirections(), pixelRotation, samples, m);
+    float occlusion = 1.0f + ppomOcclusionStrength() * (ppomMaterialTexel(p, 3, bary, dPdx, dPdy).x - 1.0f);
+    vec3 ambient = ppomBrdfAmbient(surface) * (irradiance * RECIPROCAL_PI * ao * occlusion);
+    vec3 emissive = ppomEmissiveFactor() * ppomMaterialTexel(p, 4, bary, dPdx, dPdy).xyz;
+    return vec4(direct + ambient + emissive, ppomAlphaMode() == 2 ? base.w : 1.0f);
+}
+#define ppomShade ppomThreeShade
+`;
+
+const OUTPUT = /* glsl */ `
+layout(location = 0) out vec4 oColor;
+vec4 ppomThreeOutput(vec4 c)
+{
+#ifdef TONE_MAPPING
+    c.rgb = toneMapping(c.rgb);
+#endif
+    return linearToOutputTexel(c);
+}
+`;
+
+// The entry points' mains (shaders/glsl/prism.frag, base.frag), ending in three's output.
+const MAIN = {
+  prism: /* glsl */ `
+in vec3 vObj;
+flat in uint vPrism;
+void main()
+{
+    PpomFragment f = ppomPrismFragment(vObj, vPrism, gl_FragCoord);
+    if (!f.covered) discard;
+    oColor = ppomThreeOutput(f.color);
+    gl_FragDepth = f.depth;
+}`,
+  base: /* glsl */ `
+in vec3 vObj;
+flat in uint vTriangle;
+in vec3 vBary;
+void main()
+{
+    PpomFragment f = ppomBaseFragment(vObj, vTriangle, vBary, gl_FragCoord);
+    if (!f.covered) discard;  // alphaMode MASK
+    oColor = ppomThreeOutput(f.color);
+}`,
+};
+
+/** The fragment source of `program` for three (after three's own prefix). */
+export function fragmentSource(program) {
+  return BODIES['material-layer'] + THREE_SHADING + BODIES['fragment-layer'] + OUTPUT + MAIN[program];
+}
+
+/**
+ * A ShaderMaterial for `pass` (plan.js) over `uniforms` (the pack's blocks, data textures and
+ * maps, shared by the passes of a draw). filteredHeights: PPOM_GLES_FILTERED_HEIGHTS.
+ */
+export function passMaterial(pass, uniforms, filteredHeights) {
+  const defines = { PPOM_GLSL_ES: 1 };
+  for (const f of pass.features) defines[f] = 1;
+  if (filteredHeights) defines.PPOM_GLES_FILTERED_HEIGHTS = 1;
+  const material = new ShaderMaterial({
+    name: `ppom ${pass.program}${pass.features.length ? ' ' + pass.features.join('+') : ''}`,
+    glslVersion: GLSL3,
+    defines,
+    // Three's light uniforms (filled by the renderer), then the pack's: shared objects, not
+    // clones, so one update per draw serves every pass.
+    uniforms: Object.assign(UniformsUtils.merge([UniformsLib.lights]), uniforms),
+    lights: true,
+    vertexShader: BODIES[`${pass.program}.vert`],
+    fragmentShader: fragmentSource(pass.program),
+    side: { back: FrontSide, front: BackSide, none: DoubleSide }[pass.cull],
+    depthTest: true,
+    depthWrite: true,
+    depthFunc: LessDepth,
+  });
+  if (pass.blend) {
+    // BLEND: "over", depth writes kept (render_plan.cpp planPasses says why).
+    Object.assign(material, {
+      transparent: true, blending: CustomBlending, blendSrc: SrcAlphaFactor, blendDst: OneMinusSrcAlphaFactor,
+      blendSrcAlpha: OneFactor, blendDstAlpha: OneMinusSrcAlphaFactor,
+    });
+  }
+  return material;
+}

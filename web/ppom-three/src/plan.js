@@ -1,0 +1,77 @@
+// The draw plan's rules (runtime/src/render_plan.cpp), kept in the same shape so the two stay
+// comparable: which passes a primitive draws with which variant, cull mode and blending; the
+// camera-in-shell test for the inside pass; the frame block (frame_block.cpp makeFrameBlock).
+// Draw order is three's: opaque objects first, BLEND objects back to front by their bounding
+// sphere's centre (the plan sorts by the base box centre, which the plugin makes that centre).
+import { Matrix4, Vector3, Vector4 } from 'three';
+
+/** RenderSettings' defaults (runtime/include/ppom/render.h), for the fields the frame block reads. */
+export const DEFAULT_SETTINGS = Object.freeze({
+  minSteps: 8, maxSteps: 64, refinementSteps: 5, stepsPerTexel: 1, fadeDistance: 0,
+  shadows: false, ambientOcclusion: false, aoDirections: 4, horizonSamples: 6, shadowSoftness: 0.1,
+  neighborTraversal: 64, linearMarch: false,
+});
+
+/**
+ * planPasses (render_plan.cpp), without the camera: the prism pass, the inside pass (drawn only
+ * while cameraInShellBox holds, decided per frame) and the base pass. `r`: prismCount,
+ * triangleCount, flatCount, alphaMode, doubleSided.
+ */
+export function planPasses(r, method, settings) {
+  const blend = r.alphaMode === 2;
+  const prismPass = method === 'ppom' && r.prismCount > 0;
+  const linear = settings.linearMarch ? ['PPOM_USE_LINEAR_MARCH'] : [];
+  const passes = [];
+  if (prismPass) {
+    passes.push({ program: 'prism', features: linear, cull: 'back', blend, vertexCount: r.prismCount * 24 });
+    passes.push({ program: 'prism', features: ['PPOM_USE_INSIDE_PASS', ...linear], cull: 'front', blend, vertexCount: r.prismCount * 24, inside: true });
+  }
+  const count = prismPass ? r.flatCount : r.triangleCount;
+  if (count > 0)
+    passes.push({
+      program: 'base', features: method === 'pom' ? ['PPOM_USE_CLASSIC_POM'] : [], cull: r.doubleSided ? 'none' : 'back', blend,
+      vertexCount: count * 3, triangles: prismPass ? 'flat' : 'all',
+    });
+  return passes;
+}
+
+const _inverse = new Matrix4(), _eye = new Vector3();
+
+/** cameraInShellBox (render_plan.cpp): the eye, in object space, within the shell box padded by 1e-3 of its size. */
+export function cameraInShellBox(shellMin, shellMax, model, eyeWorld) {
+  if (!(shellMin[0] <= shellMax[0])) return false;
+  _eye.copy(eyeWorld).applyMatrix4(_inverse.copy(model).invert());
+  const e = _eye.toArray();
+  return e.every((x, i) => {
+    const pad = 1e-3 * (shellMax[i] - shellMin[i]);
+    return x >= shellMin[i] - pad && x <= shellMax[i] + pad;
+  });
+}
+
+/** A PpomFrame uniform value with its per-primitive fields filled (makeFrameBlock); per draw: updateFrame. */
+export function frameBlock(shellMaterial, map, settings) {
+  const s = settings;
+  return {
+    model: new Matrix4(), viewProj: new Matrix4(), cameraObj: new Vector4(), lightObj: new Vector4(0, 1, 0, 0),
+    baseColor: new Vector4(1, 1, 1, 1), // read by nothing in the shaders (the material block has the factor)
+    height: new Vector4(shellMaterial.heightScale, shellMaterial.heightOffset, map.width, map.height),
+    uvOffsetRot: new Vector4(shellMaterial.uvTransform.offset[0], shellMaterial.uvTransform.offset[1], shellMaterial.uvTransform.rotation, 0),
+    uvScale: new Vector4(shellMaterial.uvTransform.scale[0], shellMaterial.uvTransform.scale[1], 0, 0),
+    steps: new Vector4(s.minSteps, s.maxSteps, s.refinementSteps, map.levels.length),
+    switches: new Vector4(s.shadows ? 1 : 0, s.ambientOcclusion ? 1 : 0, s.aoDirections, 0),
+    tuning: new Vector4(s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, s.horizonSamples),
+    wrap: new Vector4(map.wrapS, map.wrapT, 0, 0),
+    walk: new Vector4(s.neighborTraversal, 1, s.linearMarch ? 1 : 0, 0),
+  };
+}
+
+/**
+ * The per-draw fields: model, viewProj, the camera in object space. (lightObj stays: only the
+ * pack's ppomShade reads it, which the three.js shading replaces by three's lights.)
+ */
+export function updateFrame(frame, object, camera) {
+  frame.model.copy(object.matrixWorld);
+  frame.viewProj.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+  _eye.setFromMatrixPosition(camera.matrixWorld);
+  frame.cameraObj.set(_eye.x, _eye.y, _eye.z, 1).applyMatrix4(_inverse.copy(object.matrixWorld).invert());
+}

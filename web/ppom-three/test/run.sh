@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# run.sh BIN_DIR - the ppom-three tests (CTest label "web"): the GLSL ES spelling through glslang's
+# ES front end; the cooked sphere, cylinder and textured wall rendered through the plugin in
+# headless Debian Chromium (WebGL 2 on SwiftShader) at ppom-render's orbit camera, against
+# ppom-render on GL (coverage, colour PSNR with tone mapping off), against ppom-reference
+# (coverage, within GL's own mismatch plus a margin), three's own base mesh against ppom-render's;
+# damaged files (truncated, corrupt extension data, version 2): the base mesh, one warning, no
+# exception; the tarball of scripts/pack-web.sh installed into a scratch project next to three.
+# Exits 77 (a CTest skip) without chromium, node, glslangValidator or the npm packages.
+# PPOM_WEB_OUT=DIR keeps the images.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+src=$(cd "$here/../../.." && pwd)
+bin=$(cd "${1:?usage: run.sh BIN_DIR}" && pwd)
+chromium=${CHROMIUM:-/usr/bin/chromium}
+# Bounds, from measurements (web/ppom-three/README.md "Tests"): mismatched pixels per silhouette pixel.
+PPOM_BOUND=0.05       # plugin (ppom) vs ppom-render on GL
+BASE_BOUND=0.05       # three's base mesh vs ppom-render --method base
+REFERENCE_MARGIN=0.05 # plugin vs ppom-reference, above ppom-render's own mismatch to it
+PSNR_MIN=30           # dB, plugin vs ppom-render, colour, both covered
+SIZE=256
+
+[ -x "$chromium" ] || { echo "SKIP: no chromium at $chromium"; exit 77; }
+command -v node >/dev/null || { echo "SKIP: node not installed"; exit 77; }
+command -v glslangValidator >/dev/null || { echo "SKIP: glslangValidator not installed"; exit 77; }
+for pkg in playwright-core fast-png three; do
+  (cd "$src" && node -e "require.resolve('$pkg')" 2>/dev/null) || { echo "SKIP: npm package $pkg missing (npm install in $src)"; exit 77; }
+done
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+out=${PPOM_WEB_OUT:-$work/out}
+mkdir -p "$out" "$work/data"
+passed=0 failed=0
+ok() { echo "PASS $*"; passed=$((passed + 1)); }
+ko() { echo "FAIL $*"; failed=$((failed + 1)); }
+counted() { if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi; }
+finish() { echo "$passed passed, $failed failed"; [ "$failed" -eq 0 ]; exit $?; }
+
+# 1. The ES spelling: every variant and stage through glslang's ES 3.00 front end, into the package.
+if node "$src/scripts/flatten-gles.mjs" --check --module "$src/web/ppom-three/gen/ppom-gles.js"; then ok "glslang ES 3.00"; else ko "glslang ES 3.00"; finish; fi
+
+# 2. The desktop images: ppom-render on GL (ppom, base) and ppom-reference, default orbit camera.
+"$bin/ppom-cook" -o "$work/data" || { ko "ppom-cook"; finish; }
+names="sphere cylinder textured"
+for n in $names; do
+  "$bin/ppom-render" -i "$work/data/$n.glb" -o "$out/$n-gl.png" --size ${SIZE}x$SIZE >/dev/null &&
+  "$bin/ppom-render" -i "$work/data/$n.glb" -o "$out/$n-gl-base.png" --method base --size ${SIZE}x$SIZE >/dev/null &&
+  "$bin/ppom-reference" -i "$work/data/$n.glb" -o "$out/$n-reference.png" --size ${SIZE}x$SIZE >/dev/null || { ko "desktop renders of $n"; finish; }
+done
+node "$here/damage.mjs" "$work/data/sphere.glb" "$work/data" >/dev/null || { ko "damaged files"; finish; }
+damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle-range level-size version-2"
+
+# 3. The browser: the plugin and three's base mesh for each file, then the damaged files.
+{
+  echo "["
+  for n in $names; do
+    echo "{\"name\":\"$n ppom\",\"file\":\"$n.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"$n-web.png\"},"
+    echo "{\"name\":\"$n three\",\"file\":\"$n.glb\",\"method\":\"three\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"$n-three.png\"},"
+  done
+  for d in $damaged; do echo "{\"name\":\"$d\",\"file\":\"$d.glb\",\"method\":\"ppom\",\"width\":64,\"height\":64,\"png\":\"$d.png\"},"; done
+  echo "{\"name\":\"sphere three 64\",\"file\":\"sphere.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-three-64.png\"}]"
+} >"$work/jobs.json"
+(cd "$src" && node "$here/browser.mjs" --root "$src" --data "$work/data" --jobs "$work/jobs.json" --out "$out" --timeout 200) ||
+  { ko "browser run"; finish; }
+
+compare() { (cd "$src" && node "$src/tests/external/compare.mjs" "$@"); }
+for n in $names; do
+  counted compare coverage "$n: plugin vs ppom-render (GL)" "$out/$n-web.png" "$out/$n-gl.png" $PPOM_BOUND
+  counted compare coverage "$n: three's base mesh vs ppom-render --method base" "$out/$n-three.png" "$out/$n-gl-base.png" $BASE_BOUND
+  gl=$(compare coverage "gl" "$out/$n-gl.png" "$out/$n-reference.png" 1000 | sed -n "s/.*XOR\/silhouette \([0-9.]*\).*/\1/p")
+  counted compare coverage "$n: plugin vs ppom-reference (GL's own: $gl + $REFERENCE_MARGIN)" "$out/$n-web.png" "$out/$n-reference.png" \
+    "$(node -e "console.log($gl + $REFERENCE_MARGIN)")"
+  (cd "$src" && counted node "$here/compare.mjs" psnr "$n: colour, plugin vs ppom-render (GL)" "$out/$n-web.png" "$out/$n-gl.png" $PSNR_MIN)
+done
+
+# 4. Damaged files: no load error, no page exception, exactly one warning naming PPOM_prism_shell,
+# no ppom pass, and the base mesh exactly as three draws the file without the plugin.
+for d in $damaged; do
+  if node -e "
+    const r = require('$out/results.json').find((x) => x.name === '$d');
+    const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length !== 1 || !r.warnings[0].startsWith('PPOM_prism_shell') || r.passes !== 0;
+    console.log((bad ? 'FAIL' : 'PASS') + ' $d: ' + (r.loadError ? 'load error ' + r.loadError : r.warnings.join(' | ')));
+    process.exit(bad ? 1 : 0);"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+  counted compare identical "$d: the base mesh as three draws it" "$out/$d.png" "$out/sphere-three-64.png" 0
+done
+
+# 5. The tarball (scripts/pack-web.sh) in a scratch project next to three, as a user installs it.
+if "$src/scripts/pack-web.sh" "$work/pack" >/dev/null && mkdir -p "$work/scratch" &&
+   (cd "$work/scratch" && echo '{"name":"scratch","private":true,"type":"module"}' >package.json &&
+    npm install --no-audit --no-fund --prefer-offline --silent "$work/pack"/ppom-three-*.tgz three@0.187.0 >/dev/null); then
+  mkdir -p "$work/scratch/page"
+  sed 's#"/web/ppom-three/src/index.js"#"/node_modules/ppom-three/src/index.js"#' "$here/page.html" >"$work/scratch/page/page.html"
+  cp "$here/page.js" "$work/scratch/page/"
+  echo "[{\"name\":\"tarball sphere\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-tarball.png\"}]" >"$work/jobs2.json"
+  if (cd "$src" && node "$here/browser.mjs" --root "$work/scratch" --page /page/page.html --data "$work/data" --jobs "$work/jobs2.json" --out "$work/tar" --timeout 120) &&
+     [ -f "$work/scratch/node_modules/ppom-three/gen/ppom-gles.js" ]; then
+    counted compare identical "tarball: the installed package draws as the repository's" "$work/tar/sphere-tarball.png" "$out/sphere-web.png" 0
+  else ko "tarball: render from the installed package"; fi
+else ko "tarball: pack and install"; fi
+finish
