@@ -5,6 +5,10 @@ add_executable(maxmip_bench maxmip_bench.cpp)
 target_link_libraries(maxmip_bench PRIVATE ppom_cooker ppom_warnings)
 add_executable(speed_error speed_error.cpp)
 target_link_libraries(speed_error PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_micromesh ppom_compare ppom_warnings)
+if(PPOM_HAVE_VULKAN)  # the OpenGL / Vulkan side-by-side table
+  target_link_libraries(speed_error PRIVATE ppom::vk)
+  target_compile_definitions(speed_error PRIVATE PPOM_HAVE_VULKAN=1)
+endif()
 
 # Numerical hard cases of the shared core, with and without FMA contraction (tests/numerics/).
 include(${PROJECT_SOURCE_DIR}/tests/numerics/numerics.cmake)

@@ -16,6 +16,9 @@
 #include <fstream>
 
 #include <ppom/gl_renderer.h>
+#ifdef PPOM_HAVE_VULKAN
+#include <ppom/vk_renderer.h>
+#endif
 
 #include "compare.h"
 #include "micromesh.h"
@@ -47,16 +50,18 @@ struct Frame {
     size_t covered = 0;
 };
 
-Frame renderFrames(const CookedScene& scene, const Camera& camera, const RenderSettings& s, int size, int frames)
+[[noreturn]] void failWith(const std::string& error)
+{
+    std::fprintf(stderr, "Error: %s\n", error.c_str());
+    std::exit(3);
+}
+
+// `frames` timed frames with the counters compiled out after an untimed warm-up, then one counted
+// frame, with either backend (GlRenderer or VkRenderer: the same render() call).
+template <typename Renderer>
+Frame timeFrames(Renderer& renderer, const Camera& camera, const RenderSettings& s, int size, int frames)
 {
     std::string error;
-    auto renderer = GlRenderer::create(scene, error);
-    if (!renderer) {
-        std::fprintf(stderr, "Error: %s\n", error.c_str());
-        std::exit(3);
-    }
-    tools::OffscreenTarget target(size, size);
-    target.bind();
     Frame f;
     std::vector<double> times, cpuTimes;
     RenderSettings timed = s;
@@ -64,21 +69,40 @@ Frame renderFrames(const CookedScene& scene, const Camera& camera, const RenderS
     FrameStats stats;
     // Frame 0 compiles the shaders: a warm-up, not timed.
     for (int i = 0; i <= frames; ++i) {
-        if (!renderer->render(camera, DirectionalLight{}, timed, size, size, &stats, error)) {
-            std::fprintf(stderr, "Error: %s\n", error.c_str());
-            std::exit(3);
-        }
+        if (!renderer.render(camera, DirectionalLight{}, timed, size, size, &stats, error)) failWith(error);
         if (i > 0) times.push_back(stats.wallMilliseconds), cpuTimes.push_back(stats.cpuMilliseconds);
     }
     std::sort(times.begin(), times.end());
     std::sort(cpuTimes.begin(), cpuTimes.end());
     f.medianMs = times[times.size() / 2];
     f.medianCpuMs = cpuTimes[cpuTimes.size() / 2];
-    if (!renderer->render(camera, DirectionalLight{}, s, size, size, &f.stats, error)) {
-        std::fprintf(stderr, "Error: %s\n", error.c_str());
-        std::exit(3);
+    if (!renderer.render(camera, DirectionalLight{}, s, size, size, &f.stats, error)) failWith(error);
+    return f;
+}
+
+enum class Api { Gl, Vulkan };
+
+Frame renderFrames(const CookedScene& scene, const Camera& camera, const RenderSettings& s, int size, int frames, Api api = Api::Gl)
+{
+    std::string error;
+    Frame f;
+    if (api == Api::Gl) {
+        auto renderer = GlRenderer::create(scene, error);
+        if (!renderer) failWith(error);
+        tools::OffscreenTarget target(size, size);
+        target.bind();
+        f = timeFrames(*renderer, camera, s, size, frames);
+        f.render = {size, size, target.readColor(), tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane)};
+    } else {
+#ifdef PPOM_HAVE_VULKAN
+        auto renderer = VkRenderer::create(scene, {}, error);  // no validation layer: timings
+        if (!renderer) failWith(error);
+        f = timeFrames(*renderer, camera, s, size, frames);
+        f.render = {size, size, renderer->readColor(), tools::viewDepth(renderer->readDepth(), camera.nearPlane, camera.farPlane, true)};
+#else
+        failWith("this build has no Vulkan backend");
+#endif
     }
-    f.render = {size, size, target.readColor(), tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane)};
     for (size_t i = 0; i < size_t(size) * size_t(size); ++i) f.covered += f.render.covered(i);
     return f;
 }
@@ -202,6 +226,35 @@ bool selected(const char* variable, const std::string& name, bool exact)
     return false;
 }
 
+// The side-by-side rows: frame CPU time of the same method and view on OpenGL (llvmpipe) and on
+// Vulkan (lavapipe, no validation layer), and each API's error against the same reference (drawn
+// on OpenGL).
+std::string apiRows(const SceneSpec& spec, const CookedScene& scene, const Camera& camera, const Frame& reference, int size, int frames)
+{
+    std::string rows;
+    for (const Variant& v : variants()) {
+        bool wanted = v.label == "ppom exact hit" || v.label == "pom 1.00 steps/texel" || v.label == "ppom AO 4 dirs" ||
+                      v.label == "tessellation 2 texels/edge";
+        if (!wanted || !selected("PPOM_BENCH_METHODS", v.label, false)) continue;
+        bool tessellated = v.tessellationTexels > 0;
+        CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}) : CookedScene{};
+        const CookedScene& s = tessellated ? drawn : scene;
+        Frame gl = renderFrames(s, camera, v.settings, size, frames, Api::Gl);
+        Frame vk = renderFrames(s, camera, v.settings, size, frames, Api::Vulkan);
+        compare::Metrics mg = compare::compareRenders(reference.render, gl.render, spec.scale);
+        compare::Metrics mv = compare::compareRenders(reference.render, vk.render, spec.scale);
+        compare::Metrics between = compare::compareRenders(gl.render, vk.render, spec.scale);
+        char row[512];
+        std::snprintf(row, sizeof row, "| %s | %s | %.1f | %.1f | %.2f | %zu | %.3f | %.3f | %.2f | %.2f |\n", spec.name, v.label.c_str(),
+                      gl.medianCpuMs, vk.medianCpuMs, vk.medianCpuMs / std::max(gl.medianCpuMs, 1e-3), between.coverageMismatch,
+                      mg.mismatchPerSilhouette, mv.mismatchPerSilhouette, mg.psnr, mv.psnr);
+        std::fputs(row, stdout);
+        std::fflush(stdout);
+        rows += row;
+    }
+    return rows;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -235,6 +288,13 @@ int main(int argc, char** argv)
     md << "| scene | method | cost (x base) | frame ms | invocations / covered px | height reads / covered px | triangles | bytes | mismatch / silhouette px | depth p95 (height scales) | PSNR dB |\n";
     md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     dat << "# scene method cost mismatchPerSilhouette depthP95 psnr\n";
+#ifdef PPOM_HAVE_VULKAN
+    const char* vulkanSwitch = std::getenv("PPOM_BENCH_VULKAN");
+    bool sideBySide = !(vulkanSwitch && std::string(vulkanSwitch) == "0");
+#else
+    bool sideBySide = false;
+#endif
+    std::string sideBySideRows;
     for (const SceneSpec& spec : specs) {
         if (!selected("PPOM_BENCH_SCENES", spec.name, true)) continue;
         CookedScene scene = cookScene(spec, folder);
@@ -264,7 +324,18 @@ int main(int argc, char** argv)
             std::fflush(stdout);
         }
         md << "| " << spec.name << " | base mesh | 1.00 | " << base.medianMs << " | | | | | | | |\n";
+        if (sideBySide) sideBySideRows += apiRows(spec, scene, camera, reference, size, frames);
         std::fflush(stdout);
+    }
+    if (sideBySide) {
+        md << "\n## OpenGL and Vulkan, side by side\n\nThe same views and settings, one run: OpenGL 4.5 on llvmpipe and Vulkan 1.2 on "
+              "lavapipe (the same Mesa and LLVM; Vulkan without the validation layer), median frame CPU time of "
+           << frames
+           << " frames each with the counters compiled out. Error of each against the same reference (drawn on OpenGL); "
+              "\"px differing\": coverage mismatch between the two APIs' images.\n\n";
+        md << "| scene | method | GL frame CPU ms | Vulkan frame CPU ms | Vulkan / GL | px differing | GL mismatch / silhouette px | "
+              "Vulkan mismatch / silhouette px | GL PSNR dB | Vulkan PSNR dB |\n";
+        md << "|---|---|---|---|---|---|---|---|---|---|\n" << sideBySideRows;
     }
     std::string cleanup = std::string("rm -rf ") + folder;
     return std::system(cleanup.c_str()) == 0 ? 0 : 4;

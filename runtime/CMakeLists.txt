@@ -139,7 +139,7 @@ if(TARGET Vulkan::Headers)
     VERBATIM)
   add_library(ppom_vk STATIC src/vk_renderer.cpp src/vk_context.cpp src/vk_loader.cpp ${spirv_embed})
   add_library(ppom::vk ALIAS ppom_vk)
-  target_link_libraries(ppom_vk PUBLIC ppom_render ${CMAKE_DL_LIBS} PRIVATE Vulkan::Headers $<BUILD_INTERFACE:ppom_warnings>)
+  target_link_libraries(ppom_vk PUBLIC ppom_render ${CMAKE_DL_LIBS} PRIVATE $<BUILD_INTERFACE:Vulkan::Headers> $<BUILD_INTERFACE:ppom_warnings>)
   set_source_files_properties(${spirv_embed} PROPERTIES COMPILE_OPTIONS "-O0")  # large constant arrays only
   set_target_properties(ppom_vk PROPERTIES EXPORT_NAME vk)
   install(TARGETS ppom_vk EXPORT ppomVkTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -8,8 +8,8 @@ and written as JSON.
 With --check, every resource of every module (spirv-cross --reflect) must sit at its table entry's
 set and binding, with the table's descriptor type, and no two resources of a module may share a
 set and binding: the build fails (exit 1) on a colliding or missing binding, naming the module and
-the resource. The JSON lists every resource: its name, set, binding, type, the stages that read it
-(from the modules checked), the OpenGL binding point, the Direct3D 12 register and what fills it.
+the resource. The JSON lists every resource: its name, set, binding, type, the stages whose modules declare it
+(what a binding layout's visibility must cover), the OpenGL binding point, the Direct3D 12 register and what fills it.
 """
 import argparse
 import json
@@ -125,6 +125,8 @@ def main():
         for p in problems:
             print(f"binding-table: {module}: {p}", file=sys.stderr)
         failed |= bool(problems)
+        # The stages whose modules declare the resource (unoptimised, glslang keeps every declared
+        # one): a descriptor set layout's visibility must cover them.
         stage = "vertex" if ".vert" in os.path.basename(module) else "fragment"
         for e in used:
             if stage not in e["stages"]:

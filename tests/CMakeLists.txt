@@ -45,6 +45,20 @@ if(PPOM_HAVE_VULKAN)
   target_compile_definitions(ppom_render_tests PRIVATE PPOM_HAVE_VULKAN=1)
 endif()
 
+if(PPOM_HAVE_VULKAN)
+  add_test(NAME vulkan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/vulkan_cli_test.sh $<TARGET_FILE_DIR:ppom-render>)
+  set_tests_properties(vulkan_cli PROPERTIES LABELS vulkan)
+endif()
+# Every SPIR-V module against the binding table, and the check failing on a colliding binding.
+add_test(NAME shaders_binding_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shaders/binding_check_test.sh ${PROJECT_SOURCE_DIR}
+         ${PPOM_SPIRV_DIR})
+set_tests_properties(shaders_binding_table PROPERTIES LABELS shaders)
+
+# ppom-gltf-transform (web/): glTF-Transform round trips of the cooked sample, the passes matrix, npm pack.
+add_test(NAME gltf_transform_extension COMMAND bash ${PROJECT_SOURCE_DIR}/web/ppom-gltf-transform/test/run.sh
+         $<TARGET_FILE_DIR:ppom-cook>)
+set_tests_properties(gltf_transform_extension PROPERTIES LABELS cooker TIMEOUT 300)
+
 # The viewer under Xvfb: a few frames, a screenshot, a missing file (skipped without xvfb-run).
 if(TARGET ppom-viewer)
   add_test(NAME viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:ppom-viewer>

@@ -20,16 +20,13 @@ inline glm::mat4 firstInstanceModel(const CookedScene& scene, const Primitive& p
     return glm::mat4(1.0f);
 }
 
-// The draw plan's resources of `scene` (ppom/render_plan.h), made once per scene: the CPU tracer
-// binds the same streams, material block and textures as the GPU backends.
-inline const SceneResources& resourcesOf(const CookedScene& scene)
+// The draw plan's resources of `scene` (ppom/render_plan.h), made anew on every bind (no cache
+// keyed by the scene's address: a later scene may reuse it): the CPU tracer binds the same
+// streams, material block and textures as the GPU backends. Valid until the next bind.
+inline const SceneResources& prepareForBinding(const CookedScene& scene)
 {
-    static thread_local const CookedScene* prepared = nullptr;
     static thread_local SceneResources resources;
-    if (prepared != &scene || resources.primitives.size() != scene.primitives.size()) {
-        resources = prepareScene(scene);
-        prepared = &scene;
-    }
+    resources = prepareScene(scene);
     return resources;
 }
 
@@ -39,10 +36,9 @@ inline core::CpuBuffer<float> cpuFloats(const BufferBytes& b) { return {static_c
 // Binds the material of primitive `p` as the plan's resources give it: the packed streams, the
 // material block and the slots' RGBA8 images in their colour space (level 0 only: the C++ side
 // samples without derivatives).
-inline void bindMaterial(const CookedScene& scene, const Primitive& p)
+inline void bindMaterial(const CookedScene& scene, const Primitive& p, const SceneResources& resources)
 {
     using namespace core;
-    const SceneResources& resources = resourcesOf(scene);
     const PrimitiveResources& r = resources.primitives[size_t(&p - scene.primitives.data())];
     bMaterialStreams = cpuFloats(r.buffers[int(PrimitiveBuffer::MaterialStreams)]);
     ppomMaterial = r.materialBlock;
@@ -68,7 +64,7 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
                           glm::vec3 eyeObj = glm::vec3(0.0f))
 {
     using namespace core;
-    const SceneResources& resources = resourcesOf(scene);
+    const SceneResources& resources = prepareForBinding(scene);
     const PrimitiveResources& r = resources.primitives[size_t(&p - scene.primitives.data())];
     using B = PrimitiveBuffer;
     bPositions = cpuFloats(r.buffers[int(B::Positions)]);
@@ -95,7 +91,7 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     in.map = &shape;
     in.settings = &settings;
     ppomFrame = makeFrameBlock(in);
-    bindMaterial(scene, p);
+    bindMaterial(scene, p, resources);
 }
 
 struct CpuHit {

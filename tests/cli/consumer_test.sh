@@ -5,6 +5,7 @@
 #    ppom_cook() cooks an asset as a build step by running the exported ppom::cook;
 #  - without epoxy (pkg-config finds nothing): the runtime, core and cook still work, while asking
 #    for the gl component fails and says why;
+#  - ppom::vk: links without Vulkan libraries, draws with lavapipe, names a missing driver;
 #  - a 0.x version is compatible only with the same minor: asking for the previous minor fails.
 # Usage: consumer_test.sh BUILD_DIR SOURCE_DIR PPOM_COOK PROJECT_VERSION
 set -u
@@ -46,6 +47,18 @@ check "builds without epoxy" builds "$work/no-gl"
 check "runs without epoxy" loads_cooked_sphere "$work/no-gl"
 check "the gl component without epoxy fails" without_epoxy fails_to_configure "$work/gl-no-epoxy" -DPPOM_VERSION="$version"
 check "and says it needs epoxy" grep -q "needs epoxy" "$work/gl-no-epoxy.log"
+
+# Vulkan: ppom::vk links nothing of Vulkan (the loader is opened at run time), draws the cooked
+# sphere on lavapipe, and names what is missing where no driver is installed.
+check "configures with ppom::vk" configure "$work/vk" -DPPOM_VERSION="$version" -DPPOM_CONSUMER_VK=ON
+check "builds with ppom::vk" builds "$work/vk"
+draws_with_vulkan() { "$work/vk/consumer" "$work/vk/cooked/sphere.glb" >"$work/vk.out" && grep -q "^vulkan: [1-9]" "$work/vk.out"; }
+check "draws the sphere through the installed ppom::vk" draws_with_vulkan
+no_driver_is_named() {
+  ! VK_ICD_FILENAMES="$work/no-such-icd.json" VK_DRIVER_FILES="$work/no-such-icd.json" \
+    "$work/vk/consumer" "$work/vk/cooked/sphere.glb" >/dev/null 2>"$work/vk.err" && grep -q "Vulkan" "$work/vk.err"
+}
+check "no Vulkan driver: a clear error, no crash" no_driver_is_named
 
 IFS=. read -r major minor _ <<<"$version"
 if [ "$minor" -gt 0 ]; then

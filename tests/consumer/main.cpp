@@ -3,8 +3,12 @@
 #include <cstdio>
 
 #include <ppom/runtime.h>
+#include <ppom/render_plan.h>
 #ifdef PPOM_CONSUMER_GL
 #include <ppom/gl_renderer.h>
+#endif
+#ifdef PPOM_CONSUMER_VK
+#include <ppom/vk_renderer.h>
 #endif
 
 #include <ppom_core.h>
@@ -23,8 +27,29 @@ int main(int argc, char** argv)
     // The slab over edge (0,0,0) -> (1,0,0) with directions leaning apart: the cooker's diagonal rule.
     bool split = ppom::core::slabSplitsBottomStartToTopEnd({0, 0, 0}, {1, 0, 0}, {-0.3f, 0, 1}, {0.3f, 0, 1});
     std::printf("core: slab split %d\n", int(split));
+    // The draw plan an engine replays, from the installed neutral layer.
+    ppom::SceneResources resources = ppom::prepareScene(r.scene);
+    ppom::FramePlan plan = ppom::planFrame(r.scene, resources, ppom::Camera{}, ppom::DirectionalLight{}, ppom::RenderSettings{},
+                                           64, 64, ppom::ClipDepth::ZeroToOne);
+    std::printf("plan: %zu draws, %zu variants\n", plan.draws.size(), plan.variants.size());
 #ifdef PPOM_CONSUMER_GL
     (void)&ppom::GlRenderer::create;  // the GL backend links too
+#endif
+#ifdef PPOM_CONSUMER_VK
+    std::string error;
+    auto vk = ppom::VkRenderer::create(r.scene, {}, error);
+    if (!vk) {
+        std::fprintf(stderr, "Error: %s\n", error.c_str());
+        return 3;
+    }
+    if (!vk->render(ppom::Camera{}, ppom::DirectionalLight{}, ppom::RenderSettings{}, 64, 64, nullptr, error)) {
+        std::fprintf(stderr, "Error: %s\n", error.c_str());
+        return 3;
+    }
+    size_t covered = 0;
+    std::vector<uint8_t> rgba = vk->readColor();
+    for (size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0;
+    std::printf("vulkan: %zu covered pixels\n", covered);
 #endif
     return prisms > 0 ? 0 : 1;
 }
