@@ -116,9 +116,9 @@ endforeach()
 set(binding_table ${CMAKE_CURRENT_BINARY_DIR}/ppom_bindings.json)
 add_custom_command(
   OUTPUT ${binding_table}
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/binding-table.py ${PPOM_SHADER_DIR} --check ${PPOM_SPIRV_MODULES}
-          --out ${binding_table}
-  DEPENDS ${PPOM_SPIRV_MODULES} ${PROJECT_SOURCE_DIR}/scripts/binding-table.py
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/binding-table.py ${PPOM_SHADER_DIR}
+          --backend-table ${CMAKE_CURRENT_SOURCE_DIR}/include/ppom/bindings.h --check ${PPOM_SPIRV_MODULES} --out ${binding_table}
+  DEPENDS ${PPOM_SPIRV_MODULES} ${PROJECT_SOURCE_DIR}/scripts/binding-table.py ${CMAKE_CURRENT_SOURCE_DIR}/include/ppom/bindings.h
   COMMENT "Checking every SPIR-V module against the binding table"
   VERBATIM)
 add_custom_target(ppom_spirv ALL DEPENDS ${binding_table})

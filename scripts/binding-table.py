@@ -3,7 +3,11 @@
 each resource binds) and ppom_resources.h (what each resource is), checked against SPIR-V modules
 and written as JSON.
 
-  binding-table.py SHADER_DIR [--check MODULE.spv ...] [--out TABLE.json]
+  binding-table.py SHADER_DIR [--backend-table BINDINGS.h] [--check MODULE.spv ...] [--out TABLE.json]
+
+--backend-table: the C++ table the backends build their layouts from
+(runtime/include/ppom/bindings.h): every resource must be there under the same entry and kind,
+and its "filledBy" text goes into the JSON.
 
 With --check, every resource of every module (spirv-cross --reflect) must sit at its table entry's
 set and binding, with the table's descriptor type, and no two resources of a module may share a
@@ -77,6 +81,27 @@ def parse_resources(path, bindings):
     return table
 
 
+CPP_KINDS = {"UniformBlock": "uniform-buffer", "ReadOnlyBuffer": "storage-buffer-read-only",
+             "ReadWriteBuffer": "storage-buffer", "Texture": "combined-image-sampler"}
+
+
+def add_backend_table(path, table):
+    """Problems between the C++ table and the shader declarations; fills each entry's filledBy."""
+    rows = {name: (slot, kind, fills) for name, slot, kind, fills in
+            re.findall(r'PPOM_RESOURCE\("(\w+)", (\w+), (\w+), "([^"]*)"\)', open(path, encoding="utf-8").read())}
+    problems = []
+    for e in table:
+        row = rows.pop(e["name"], None)
+        if row is None:
+            problems.append(f"{e['name']} is declared by the shaders but missing from {path}")
+        elif row[0] != e["entry"] or CPP_KINDS.get(row[1]) != e["type"]:
+            problems.append(f"{e['name']}: {path} has {row[0]} {row[1]}, the shaders {e['entry']} {e['type']}")
+        else:
+            e["filledBy"] = row[2]
+    problems += [f"{name} is in {path} but no shader declares it" for name in rows]
+    return problems
+
+
 def reflect(module):
     out = subprocess.run(["spirv-cross", module, "--reflect"], capture_output=True, text=True)
     if out.returncode != 0:
@@ -114,12 +139,17 @@ def check_module(module, table):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("shader_dir")
+    parser.add_argument("--backend-table")
     parser.add_argument("--check", nargs="*", default=[])
     parser.add_argument("--out")
     args = parser.parse_args()
     frame = os.path.join(args.shader_dir, "frame")
     table = parse_resources(os.path.join(frame, "ppom_resources.h"), parse_bindings(os.path.join(frame, "ppom_bindings.h")))
     failed = False
+    if args.backend_table:
+        for p in add_backend_table(args.backend_table, table):
+            print(f"binding-table: {p}", file=sys.stderr)
+            failed = True
     for module in args.check:
         problems, used = check_module(module, table)
         for p in problems:

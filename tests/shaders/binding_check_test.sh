@@ -17,8 +17,12 @@ table() { python3 "$src/scripts/binding-table.py" "$src/shaders" "$@"; }
 modules=("$spirv"/glsl/*.spv "$spirv"/hlsl/*.spv)
 check "the build has SPIR-V of every variant from both languages" \
   test "${#modules[@]}" = "$(($(grep -c '^[a-z]' "$src/shaders/ppom_variants.txt") * 2 * 2 * 2))"
-check "every module of the build passes" table --check "${modules[@]}" --out "$work/table.json"
-check "the table lists the stages that read each resource" grep -q '"fragment"' "$work/table.json"
+check "every module of the build passes" table --backend-table "$src/runtime/include/ppom/bindings.h" --check "${modules[@]}" \
+  --out "$work/table.json"
+check "the table lists the stages and what fills each resource" grep -q '"filledBy": "PrimitiveBuffer::Positions"' "$work/table.json"
+sed 's/PPOM_RESOURCE("bUvs", UVS/PPOM_RESOURCE("bUvs", INDICES/' "$src/runtime/include/ppom/bindings.h" >"$work/bindings.h"
+check "a backend table that places a resource elsewhere fails" bash -c "! python3 '$src/scripts/binding-table.py' '$src/shaders' --backend-table '$work/bindings.h' 2>'$work/backend.log'"
+check "and names it" grep -q "bUvs: .* has INDICES ReadOnlyBuffer, the shaders UVS" "$work/backend.log"
 
 glslangValidator -D -e main -S frag -V --target-env vulkan1.1 -Od -DPPOM_API_VULKAN -I"$src/shaders" \
   "$src/shaders/hlsl/prism.frag.hlsl" -o "$work/colliding.spv" >/dev/null
