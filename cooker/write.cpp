@@ -382,18 +382,37 @@ Json primitiveJson(OutputBuilder& out, const Shell& shell, CookStats& stats)
     return ext;
 }
 
+// An 8-bit source keeps 8 bits a texel in the file: its 16-bit texels are v * 257, and so are the
+// max-mip levels (each a maximum of such texels), which R8_UNORM stores exactly as v.
+bool storesAsR8(const CookedHeightMap& map)
+{
+    if (map.image.sourceBits != 8) return false;
+    for (const MipLevel& level : map.levels)
+        for (uint16_t t : level.texels)
+            if (t % format::kR8ToR16 != 0) return false;  // never, for what heightmap.cpp decodes
+    return true;
+}
+
 Json heightMapJson(OutputBuilder& out, const CookedHeightMap& map, const Settings& settings, CookStats& stats)
 {
+    bool r8 = storesAsR8(map);
     Json entry = Json::object();
     entry[format::key::kWidth] = map.image.width;
     entry[format::key::kHeight] = map.image.height;
-    entry[format::key::kFormat] = format::kHeightFormatR16;
+    entry[format::key::kFormat] = r8 ? format::kHeightFormatR8 : format::kHeightFormatR16;
     entry[format::key::kWrapS] = wrapGltfEnum(settings.wrapS);
     entry[format::key::kWrapT] = wrapGltfEnum(settings.wrapT);
     Json levels = Json::array();
+    std::vector<uint8_t> narrow;
     for (const MipLevel& level : map.levels) {
-        size_t bytes = level.texels.size() * sizeof(uint16_t);
-        levels.push_back({{format::key::kBufferView, out.addBufferView(level.texels.data(), bytes, 0)}});
+        size_t bytes = level.texels.size() * (r8 ? 1 : sizeof(uint16_t));
+        const void* data = level.texels.data();
+        if (r8) {
+            narrow.resize(level.texels.size());
+            for (size_t i = 0; i < narrow.size(); ++i) narrow[i] = uint8_t(level.texels[i] / format::kR8ToR16);
+            data = narrow.data();
+        }
+        levels.push_back({{format::key::kBufferView, out.addBufferView(data, bytes, 0)}});
         stats.bytesHeightLevels += bytes;
     }
     entry[format::key::kLevels] = levels;
@@ -456,7 +475,10 @@ public:
         Json& doc = out_.doc();
         for (auto& [material, ext] : materialExts_) doc["materials"][material]["extensions"][format::kExtensionName] = ext;
         if (heightMaps_.empty()) return;  // nothing cooked: the output is the input
-        doc["extensions"][format::kExtensionName] = {{format::key::kVersion, format::kFormatVersion},
+        // Version 1 where nothing of version 2 is used: version-1 readers then keep the relief.
+        bool r8 = false;
+        for (const Json& map : heightMaps_) r8 |= map[format::key::kFormat] == format::kHeightFormatR8;
+        doc["extensions"][format::kExtensionName] = {{format::key::kVersion, r8 ? format::kFormatVersion : format::kFormatVersionR16Only},
                                                      {format::key::kHeightMaps, heightMaps_}};
         out_.declareExtension(format::kExtensionName);
     }

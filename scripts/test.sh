@@ -6,6 +6,9 @@
 # fuzz target (default 30).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# install-deps.sh installs lavapipe and the validation layer: here the Vulkan tests fail rather
+# than skip when Vulkan cannot run.
+export PPOM_REQUIRE_VULKAN=1
 scripts/install-deps.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure --parallel 2 --timeout 900

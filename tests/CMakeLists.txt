@@ -47,7 +47,7 @@ endif()
 
 if(PPOM_HAVE_VULKAN)
   add_test(NAME vulkan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/vulkan_cli_test.sh $<TARGET_FILE_DIR:ppom-render>)
-  set_tests_properties(vulkan_cli PROPERTIES LABELS vulkan)
+  set_tests_properties(vulkan_cli PROPERTIES LABELS vulkan SKIP_RETURN_CODE 77)
 endif()
 # Every SPIR-V module against the binding table, and the check failing on a colliding binding.
 add_test(NAME shaders_binding_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shaders/binding_check_test.sh ${PROJECT_SOURCE_DIR}
@@ -58,6 +58,11 @@ set_tests_properties(shaders_binding_table PROPERTIES LABELS shaders)
 add_test(NAME gltf_transform_extension COMMAND bash ${PROJECT_SOURCE_DIR}/web/ppom-gltf-transform/test/run.sh
          $<TARGET_FILE_DIR:ppom-cook>)
 set_tests_properties(gltf_transform_extension PROPERTIES LABELS cooker TIMEOUT 300)
+
+# ppom-three (web/): the three.js plugin in headless Chromium (SwiftShader WebGL2) against ppom-render
+# and ppom-reference, the packed tarball, damaged files; the ES shaders checked by glslang.
+add_test(NAME web.ppom_three COMMAND ${PROJECT_SOURCE_DIR}/web/ppom-three/test/run.sh $<TARGET_FILE_DIR:ppom-render>)
+set_tests_properties(web.ppom_three PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 400)
 
 # The viewer under Xvfb: a few frames, a screenshot, a missing file (skipped without xvfb-run).
 if(TARGET ppom-viewer)
@@ -86,7 +91,7 @@ if(TARGET ppom-render AND TARGET ppom-reference AND TARGET ppom-compare)
 endif()
 
 add_executable(ppom_runtime_tests test_runtime.cpp)
-target_link_libraries(ppom_runtime_tests PRIVATE ppom::runtime ppom::cooker GTest::gtest_main ppom_warnings)
+target_link_libraries(ppom_runtime_tests PRIVATE ppom::runtime ppom::cooker OpenImageIO::OpenImageIO GTest::gtest_main ppom_warnings)
 gtest_discover_tests(ppom_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
 add_test(NAME find_package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh ${PROJECT_BINARY_DIR}
   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ppom-cook> ${PROJECT_VERSION})

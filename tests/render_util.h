@@ -2,6 +2,8 @@
 // headless GL context, and renders read back as images.
 #pragma once
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include <ppom/gl_renderer.h>
@@ -81,6 +83,36 @@ inline Camera sampleCamera(const CookedScene& scene, float yawDegrees, float pit
     c.farPlane = 10.0f;
     return c;
 }
+
+// Why Vulkan cannot run here ("" when it can): no loader, no driver or no validation layer. The
+// Vulkan tests skip with this reason, unless PPOM_REQUIRE_VULKAN=1 (scripts/test.sh, CI), where a
+// machine without Vulkan fails them instead of skipping.
+inline std::string vulkanMissing()
+{
+#ifdef PPOM_HAVE_VULKAN
+    static std::string reason = [] {
+        static const CookedScene empty;
+        std::string error;
+        VkRendererOptions options;
+        options.validation = true;
+        return VkRenderer::create(empty, options, error) ? std::string() : error;
+    }();
+    return reason;
+#else
+    return "this build has no Vulkan backend (no Vulkan headers)";
+#endif
+}
+
+inline bool vulkanRequired()
+{
+    const char* required = std::getenv("PPOM_REQUIRE_VULKAN");
+    return required && std::string(required) == "1";
+}
+
+// At the top of a test that needs Vulkan.
+#define PPOM_SKIP_WITHOUT_VULKAN()                                                                   \
+    if (!::ppom::test::vulkanMissing().empty() && !::ppom::test::vulkanRequired())                  \
+    GTEST_SKIP() << ::ppom::test::vulkanMissing()
 
 inline Image renderVulkan(const CookedScene& scene, const Camera& camera, const RenderSettings& settings, int size)
 {

@@ -45,6 +45,9 @@ class AccuracyOnApi : public ::testing::TestWithParam<test::Api> {};
 TEST_P(AccuracyOnApi, PrismPomAgainstTheDisplacedSurface)
 {
     const test::Api api = GetParam();
+    if (api == test::Api::Vulkan) {
+        PPOM_SKIP_WITHOUT_VULKAN();
+    }
     test::TempDir dir;
     for (const test::Scene& scene : test::accuracyScenes()) {
         LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <fstream>
 
+#include <OpenImageIO/imageio.h>
+
 #include <ppom/format.h>
 #include <ppom/runtime.h>
 
@@ -438,6 +440,98 @@ TEST(Runtime, SceneProblemsCheckTheMaterialStreams)
     EXPECT_TRUE(mentions("TEXCOORD_1 has 2 values"));
     EXPECT_TRUE(mentions("TANGENT has 4 values"));
     EXPECT_TRUE(mentions("texture 0: image out of range"));
+}
+
+}  // namespace
+
+namespace {
+
+// The sample sphere's bricks quantized to 8 bits, saved as an 8-bit PNG and as the same values in a
+// 16-bit PNG (v * 257), each cooked to .gltf + .bin.
+struct EightBitPair {
+    test::TempDir dir;
+    std::string eight, sixteen;
+    EightBitPair()
+    {
+        cook::Settings s;
+        s.output = dir.file("sample");
+        EXPECT_EQ(cook::cookBuiltinSample(s).status, cook::Status::Ok);
+        cook::HeightImage wide;
+        wide = cook::loadHeightImage(dir.file("sample/bricks.png"), 0, s);
+        std::vector<uint8_t> narrow(wide.texels.size());
+        for (size_t i = 0; i < narrow.size(); ++i) {
+            narrow[i] = uint8_t((wide.texels[i] + 128) / 257);
+            wide.texels[i] = uint16_t(narrow[i] * 257);
+        }
+        auto out = OIIO::ImageOutput::create(dir.file("h8.png"));
+        EXPECT_TRUE(out && out->open(dir.file("h8.png"), OIIO::ImageSpec(wide.width, wide.height, 1, OIIO::TypeDesc::UINT8)));
+        EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, narrow.data()) && out->close());
+        cook::saveHeightImagePng(wide, dir.file("h16.png"));
+        eight = cookWith(dir.file("h8.png"), "eight.gltf");
+        sixteen = cookWith(dir.file("h16.png"), "sixteen.gltf");
+    }
+    std::string cookWith(const std::string& height, const std::string& name)
+    {
+        cook::Settings c;
+        c.input = dir.file("sample/sphere.source.glb");
+        c.output = dir.file(name);
+        c.heights = {{"", height}};
+        c.heightScale = 0.08;
+        c.heightOffset = -0.04;
+        EXPECT_EQ(cook::cook(c).status, cook::Status::Ok);
+        return c.output;
+    }
+};
+
+const Json& heightMapOf(const Json& doc) { return doc["extensions"][format::kExtensionName]["heightMaps"][0]; }
+
+TEST(Format, EightBitSourcesStoreEightBitLevelsThatLoadAsTheSixteenBitOnes)
+{
+    EightBitPair pair;
+    Json eight = Json::parse(std::ifstream(pair.eight)), sixteen = Json::parse(std::ifstream(pair.sixteen));
+    EXPECT_EQ(eight["extensions"][format::kExtensionName]["version"], 2);
+    EXPECT_EQ(sixteen["extensions"][format::kExtensionName]["version"], 1);  // nothing of version 2 used
+    EXPECT_EQ(heightMapOf(eight)["format"], "R8_UNORM");
+    EXPECT_EQ(heightMapOf(sixteen)["format"], "R16_UNORM");
+    size_t w = heightMapOf(eight)["width"], h = heightMapOf(eight)["height"], levelBytes8 = 0, levelBytes16 = 0;
+    for (size_t k = 0; k < heightMapOf(eight)["levels"].size(); ++k) {
+        const Json& v8 = eight["bufferViews"][heightMapOf(eight)["levels"][k]["bufferView"].get<size_t>()];
+        const Json& v16 = sixteen["bufferViews"][heightMapOf(sixteen)["levels"][k]["bufferView"].get<size_t>()];
+        EXPECT_EQ(v8["byteLength"], w * h) << "level " << k;
+        EXPECT_EQ(v16["byteLength"], 2 * w * h) << "level " << k;
+        levelBytes8 += v8["byteLength"].get<size_t>();
+        levelBytes16 += v16["byteLength"].get<size_t>();
+        w = std::max<size_t>(1, w / 2), h = std::max<size_t>(1, h / 2);
+    }
+    EXPECT_EQ(2 * levelBytes8, levelBytes16);
+    // Loaded, the two are the same scene: levels, bounds, every stream.
+    LoadResult a = loadCookedScene(pair.eight), b = loadCookedScene(pair.sixteen);
+    ASSERT_TRUE(a.ok) << a.error;
+    ASSERT_TRUE(b.ok) << b.error;
+    ASSERT_EQ(a.scene.heightMaps.size(), 1u);
+    ASSERT_EQ(a.scene.heightMaps[0].levels.size(), b.scene.heightMaps[0].levels.size());
+    for (size_t k = 0; k < a.scene.heightMaps[0].levels.size(); ++k)
+        EXPECT_EQ(a.scene.heightMaps[0].levels[k].texels, b.scene.heightMaps[0].levels[k].texels) << "level " << k;
+    EXPECT_EQ(a.scene.primitives[0].bounds, b.scene.primitives[0].bounds);
+    EXPECT_EQ(a.scene.primitives[0].prismTriangles, b.scene.primitives[0].prismTriangles);
+    EXPECT_EQ(a.scene.primitives[0].neighbors, b.scene.primitives[0].neighbors);
+}
+
+TEST(Format, EightBitLevelsAreCheckedLikeSixteenBitOnes)
+{
+    EightBitPair pair;
+    Json doc = Json::parse(std::ifstream(pair.eight));
+    doc["extensions"][format::kExtensionName]["version"] = 1;
+    std::ofstream(pair.eight) << doc.dump();
+    expectRejected(pair.eight, "R8_UNORM levels need PPOM_prism_shell version 2");
+    doc["extensions"][format::kExtensionName]["version"] = 2;
+    size_t view = heightMapOf(doc)["levels"][0]["bufferView"];
+    doc["bufferViews"][view]["byteLength"] = doc["bufferViews"][view]["byteLength"].get<size_t>() / 2;
+    std::ofstream(pair.eight) << doc.dump();
+    expectRejected(pair.eight, "expected");
+    doc["extensions"][format::kExtensionName]["version"] = 3;
+    std::ofstream(pair.eight) << doc.dump();
+    expectRejected(pair.eight, "unsupported PPOM_prism_shell version");
 }
 
 }  // namespace

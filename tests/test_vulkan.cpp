@@ -79,6 +79,7 @@ class VulkanAgainstGl : public ::testing::TestWithParam<ShaderLanguage> {};
 
 TEST_P(VulkanAgainstGl, SameViewsSameImages)
 {
+    PPOM_SKIP_WITHOUT_VULKAN();
     const View views[] = {
         {"sphere ppom", "sphere.glb", orbit, method(Method::Ppom, false)},
         {"sphere ppom shadows+ao", "sphere.glb", grazing, method(Method::Ppom, true)},
@@ -126,6 +127,7 @@ INSTANTIATE_TEST_SUITE_P(Vulkan, VulkanAgainstGl, ::testing::Values(ShaderLangua
 // rewritten), and a new target size is taken.
 TEST(Vulkan, SecondFrameDrawsTheSameImage)
 {
+    PPOM_SKIP_WITHOUT_VULKAN();
     CookedScene scene = test::loadSample("textured.glb");
     Camera camera = orbit(scene);
     VkRendererOptions options;

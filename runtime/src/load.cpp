@@ -64,10 +64,13 @@ size_t arraySize(const Json& doc, const char* name)
     return v.is_array() ? v.size() : 0;
 }
 
-HeightMap readHeightMap(const gltf::Asset& asset, const Json& entry, const std::string& where)
+HeightMap readHeightMap(const gltf::Asset& asset, const Json& entry, int version, const std::string& where)
 {
     HeightMap map;
-    if (member(entry, key::kFormat) != format::kHeightFormatR16) bad(where + ": format is not R16_UNORM");
+    const Json& texelFormat = member(entry, key::kFormat);
+    bool r8 = texelFormat == format::kHeightFormatR8;
+    if (!r8 && texelFormat != format::kHeightFormatR16) bad(where + ": format is neither R16_UNORM nor R8_UNORM");
+    if (r8 && version < 2) bad(where + ": R8_UNORM levels need PPOM_prism_shell version 2 (the file says 1)");
     map.wrapS = wrapOf(entry, key::kWrapS, where);
     map.wrapT = wrapOf(entry, key::kWrapT, where);
     int64_t width = index(entry, key::kWidth, 1 << 16, where), height = index(entry, key::kHeight, 1 << 16, where);
@@ -79,10 +82,16 @@ HeightMap readHeightMap(const gltf::Asset& asset, const Json& entry, const std::
         std::string at = where + " level " + std::to_string(k);
         HeightLevel level{uint32_t(width), uint32_t(height), {}};
         gltf::BufferViewBytes bytes = gltf::bufferViewBytes(asset, index(levels[k], key::kBufferView, int64_t(viewCount), at));
-        size_t texels = size_t(width) * size_t(height);
-        if (bytes.length != texels * 2) bad(at + ": bufferView holds " + std::to_string(bytes.length) + " bytes, expected " + std::to_string(texels * 2));
+        size_t texels = size_t(width) * size_t(height), texelBytes = r8 ? 1 : 2;
+        if (bytes.length != texels * texelBytes)
+            bad(at + ": bufferView holds " + std::to_string(bytes.length) + " bytes, expected " + std::to_string(texels * texelBytes));
         level.texels.resize(texels);
-        std::memcpy(level.texels.data(), bytes.data, bytes.length);
+        if (r8) {
+            // Widened to 16-bit units on load: bounds, shaders and GPU textures see one format.
+            for (size_t i = 0; i < texels; ++i) level.texels[i] = uint16_t(bytes.data[i] * format::kR8ToR16);
+        } else {
+            std::memcpy(level.texels.data(), bytes.data, bytes.length);
+        }
         map.levels.push_back(std::move(level));
         if (width == 1 && height == 1 && k + 1 != levels.size()) bad(at + ": chain continues past 1x1");
         width = std::max<int64_t>(1, width / 2);
@@ -484,9 +493,12 @@ CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std
     const uint64_t arrayBytes = checkBudget(doc, instances, budget);
     const Json& root = member(member(doc, "extensions"), format::kExtensionName);
     if (!root.is_null()) {
-        if (member(root, key::kVersion) != format::kFormatVersion) bad("unsupported PPOM_prism_shell version");
+        const Json& version = member(root, key::kVersion);
+        if (!version.is_number_integer() || version.get<int64_t>() < format::kFormatVersionR16Only ||
+            version.get<int64_t>() > format::kFormatVersion)
+            bad("unsupported PPOM_prism_shell version (this reader takes 1 and 2)");
         const Json& maps = member(root, key::kHeightMaps);
-        for (size_t i = 0; i < maps.size(); ++i) scene.heightMaps.push_back(readHeightMap(asset, maps[i], "heightMaps[" + std::to_string(i) + "]"));
+        for (size_t i = 0; i < maps.size(); ++i) scene.heightMaps.push_back(readHeightMap(asset, maps[i], int(version.get<int64_t>()), "heightMaps[" + std::to_string(i) + "]"));
     }
     for (size_t m = 0; m < arraySize(doc, "materials"); ++m)
         scene.materials.push_back(readMaterial(doc["materials"][m], arraySize(doc, "textures"), scene.heightMaps.size(),

@@ -14,6 +14,12 @@ check() {  # check NAME CONDITION...
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
 }
 "$bin/ppom-cook" -o "$work/sample" >/dev/null || { echo "FAIL: ppom-cook"; exit 1; }
+# No Vulkan here: skipped (77), unless PPOM_REQUIRE_VULKAN=1 (scripts/test.sh), where it fails.
+if ! "$bin/ppom-render" -i "$work/sample/sphere.glb" -o "$work/probe.png" --size 8x8 --api vulkan --validation >"$work/probe.log" 2>&1 &&
+  [ "${PPOM_REQUIRE_VULKAN:-0}" != 1 ]; then
+  echo "skipped: $(cat "$work/probe.log")"
+  exit 77
+fi
 render() {  # render NAME ARGS...
   local name=$1; shift
   "$bin/ppom-render" -i "$work/sample/sphere.glb" --size 160x120 -o "$work/$name.png" --depth "$work/$name.exr" \

@@ -13,12 +13,19 @@ namespace ppom::format {
 
 // Vendor prefix "PPOM": the extension is one project's, not multi-vendor (EXT_) nor ratified (KHR_).
 inline constexpr const char* kExtensionName = "PPOM_prism_shell";
-inline constexpr int kFormatVersion = 1;
+// Version 2 adds 8-bit levels (kHeightFormatR8). The cooker writes version 1 when every height map
+// is 16-bit, so that version-1 readers keep the relief; readers take both.
+inline constexpr int kFormatVersion = 2;
+inline constexpr int kFormatVersionR16Only = 1;
 
-// Height maps are stored as 16-bit unsigned normalized texels, row-major, first row = v 0
-// (glTF's image orientation), one bufferView per max-mip level.
+// Height maps are stored as unsigned normalized texels, row-major, first row = v 0 (glTF's image
+// orientation), one bufferView per max-mip level: 16-bit little-endian (R16_UNORM), or, for 8-bit
+// sources, one byte a texel (R8_UNORM, version 2). Everything else, the prisms' height bounds
+// included, counts in 16-bit texel units: an 8-bit texel v is 257 * v there (v / 255 == 257 v / 65535).
 inline constexpr const char* kHeightFormatR16 = "R16_UNORM";
+inline constexpr const char* kHeightFormatR8 = "R8_UNORM";
 inline constexpr uint32_t kHeightTexelMax = 65535;
+inline constexpr uint32_t kR8ToR16 = 257;
 
 // A height texel in object units: the material's heightScale and heightOffset applied to the
 // unorm value. The one definition for C++ (float on the GPU path, double in the cooker); the
