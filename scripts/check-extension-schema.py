@@ -6,7 +6,8 @@ Usage: python3 scripts/check-extension-schema.py [--data] [--schemas DIR] FILE.g
 For every file: validates the root extension object, each material's and each mesh primitive's
 PPOM_prism_shell object against schemas/PPOM_prism_shell/schema/*.schema.json (JSON Schema draft
 2020-12), then checks what a schema cannot see: indices in range, accessor types and counts, the
-height map level chain and its bufferView sizes, the extension's place in extensionsUsed.
+height map level chain and its bufferView sizes (2 bytes a texel for R16_UNORM, 1 for R8_UNORM),
+the extension's place in extensionsUsed.
 --data also reads the binary streams and checks their contents (sorted prism triangles, reciprocal
 neighbour links, diagonal bits, height bounds order, unit extrusion directions, max-mip property;
 pure Python, so it takes seconds per megatexel of height map).
@@ -39,7 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import ppom_glb  # noqa: E402
 
 EXT = "PPOM_prism_shell"
-FORMAT_VERSION = 1
+FORMAT_VERSIONS = (1, 2)  # version 2 adds R8_UNORM levels (the root schema checks which a file may use)
 DEFAULT_SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas" / EXT / "schema"
 ROOT_SCHEMA = "glTF.PPOM_prism_shell.schema.json"
 MATERIAL_SCHEMA = "material.PPOM_prism_shell.schema.json"
@@ -66,6 +67,10 @@ NEIGHBOR_FLAT = 0xFFFFFFFD
 NEIGHBOR_LINK_LIMIT = 0xFFFFFFFC  # links are below this; 0xFFFFFFFC itself is never written
 
 WRAP_REPEAT, WRAP_CLAMP, WRAP_MIRROR = 10497, 33071, 33648
+
+# Level texel formats: (bytes per texel, array type code). Texel values are compared within one
+# map only, so the max-mip check reads them as stored (R8_UNORM v stands for 257 * v elsewhere).
+LEVEL_FORMATS = {"R16_UNORM": (2, "H"), "R8_UNORM": (1, "B")}
 
 
 # ---- schemas ------------------------------------------------------------------------------------
@@ -206,6 +211,7 @@ class Checker:
                 cw, ch = chain[-1]
                 chain.append((max(1, cw // 2), max(1, ch // 2)))
             levels = heightmap["levels"]
+            texel_bytes, texel_code = LEVEL_FORMATS[heightmap["format"]]
             if len(levels) != len(chain):
                 self.error(hw + "/levels", f"{len(levels)} levels, expected {len(chain)} for {w} x {h} down to 1 x 1")
             level_data = []
@@ -217,20 +223,20 @@ class Checker:
                     level_data = None
                     continue
                 view = views[v]
-                if view.get("byteLength") != lw * lh * 2:
-                    self.error(lwhere, f"bufferView {v} byteLength {view.get('byteLength')}, expected {lw * lh * 2} "
-                                       f"for level {k} of {lw} x {lh} uint16 texels")
+                if view.get("byteLength") != lw * lh * texel_bytes:
+                    self.error(lwhere, f"bufferView {v} byteLength {view.get('byteLength')}, expected {lw * lh * texel_bytes} "
+                                       f"for level {k} of {lw} x {lh} {heightmap['format']} texels")
                     level_data = None
                 if "byteStride" in view:
                     self.error(lwhere, f"bufferView {v} has a byteStride; level texels are tightly packed")
-                if view.get("byteOffset", 0) % 2:
+                if view.get("byteOffset", 0) % texel_bytes:
                     self.error(lwhere, f"bufferView {v} byteOffset is odd; uint16 texels need 2-byte alignment")
                 if self.check_data and level_data is not None:
                     data = self.view_bytes(v, lwhere)
                     if data is None:
                         level_data = None
                         continue
-                    texels = array("H")
+                    texels = array(texel_code)
                     texels.frombytes(data)
                     if sys.byteorder != "little":
                         texels.byteswap()
