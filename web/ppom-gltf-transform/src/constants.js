@@ -1,14 +1,19 @@
-// The names and layout of PPOM_prism_shell version 1, as schemas/PPOM_prism_shell/README.md defines
-// them (runtime/include/ppom/format.h is the C++ twin; if the two disagree, format.h wins).
+// The names and layout of PPOM_prism_shell versions 1 and 2, as schemas/PPOM_prism_shell/README.md
+// defines them (runtime/include/ppom/format.h is the C++ twin).
 import { Accessor } from '@gltf-transform/core';
 
 export const PPOM_PRISM_SHELL = 'PPOM_prism_shell';
 
-/** The only format version this package reads and writes. */
-export const FORMAT_VERSION = 1;
+/**
+ * The newest format version this package reads and writes. Version 2 adds R8_UNORM levels; a file
+ * is written as version 1 when none of its height maps uses them, as the cooker does.
+ */
+export const FORMAT_VERSION = 2;
+export const FORMAT_VERSION_R16_ONLY = 1;
 
-/** The only texel format of version 1: little-endian uint16, t / 65535. */
+/** Level texel formats: little-endian uint16, t / 65535; and (version 2) one byte, v / 255. */
 export const HEIGHT_FORMAT_R16_UNORM = 'R16_UNORM';
+export const HEIGHT_FORMAT_R8_UNORM = 'R8_UNORM';
 
 /** glTF sampler wrap modes, the values `wrapS`/`wrapT` may take. */
 export const WrapMode = Object.freeze({ CLAMP_TO_EDGE: 33071, MIRRORED_REPEAT: 33648, REPEAT: 10497 });

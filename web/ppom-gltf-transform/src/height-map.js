@@ -1,4 +1,5 @@
-// A height map of the root extension object: level 0 and its max-mip chain as raw R16_UNORM texels.
+// A height map of the root extension object: level 0 and its max-mip chain as raw texels
+// (R16_UNORM, or R8_UNORM from format version 2).
 import { ExtensionProperty } from '@gltf-transform/core';
 import { HEIGHT_FORMAT_R16_UNORM, PPOM_PRISM_SHELL, PropertyTypeName, WrapMode } from './constants.js';
 
@@ -44,7 +45,7 @@ export class HeightMap extends ExtensionProperty {
   getWrapT() { return this.get('wrapT'); }
   setWrapT(wrap) { return this.set('wrapT', wrap); }
 
-  /** The texels of every level, level 0 first; each exactly 2 * w * h bytes. */
+  /** The texels of every level, level 0 first; each exactly 2 * w * h bytes (R16_UNORM) or w * h (R8_UNORM). */
   listLevels() { return this.get('levels'); }
   setLevels(levels) { return this.set('levels', levels); }
 

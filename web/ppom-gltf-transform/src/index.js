@@ -5,4 +5,6 @@ export { PrismShellMaterial } from './prism-shell-material.js';
 export { HeightMap } from './height-map.js';
 export { applyStaleShellRule, dropStalePrismShells, shellProblem } from './stale-shells.js';
 export { baseGeometryFingerprint } from './fingerprint.js';
-export { PPOM_PRISM_SHELL, FORMAT_VERSION, HEIGHT_FORMAT_R16_UNORM, WrapMode, STREAMS, levelSizes } from './constants.js';
+export {
+  PPOM_PRISM_SHELL, FORMAT_VERSION, FORMAT_VERSION_R16_ONLY, HEIGHT_FORMAT_R16_UNORM, HEIGHT_FORMAT_R8_UNORM, WrapMode, STREAMS, levelSizes,
+} from './constants.js';

@@ -1,6 +1,6 @@
 // Reading: the root, material and primitive extension objects into properties. Index references
 // become property references (accessors, height maps); the height levels' buffer views become bytes.
-import { PPOM_PRISM_SHELL, FORMAT_VERSION, STREAMS } from './constants.js';
+import { PPOM_PRISM_SHELL, FORMAT_VERSION, FORMAT_VERSION_R16_ONLY, STREAMS } from './constants.js';
 import { baseGeometryFingerprint } from './fingerprint.js';
 import { describeMeshPrimitive } from './describe.js';
 
@@ -71,15 +71,15 @@ function readPrimitive(extension, context, def, primitive, texCoord, origin, log
 }
 
 /**
- * Reads the whole extension from `context` into `extension`'s document. A version other than 1
+ * Reads the whole extension from `context` into `extension`'s document. A version other than 1 or 2
  * means the whole extension is ignored (the spec's MUST), with a warning.
  */
 export function readPrismShell(extension, context, logger) {
   const json = context.jsonDoc.json;
   const rootDef = json.extensions?.[PPOM_PRISM_SHELL];
   if (!rootDef) return;
-  if (rootDef.version !== FORMAT_VERSION) {
-    logger.warn(`${PPOM_PRISM_SHELL}: format version ${rootDef.version} is not ${FORMAT_VERSION}; the prism shell is ignored.`);
+  if (!(Number.isInteger(rootDef.version) && rootDef.version >= FORMAT_VERSION_R16_ONLY && rootDef.version <= FORMAT_VERSION)) {
+    logger.warn(`${PPOM_PRISM_SHELL}: format version ${rootDef.version} is not ${FORMAT_VERSION_R16_ONLY} to ${FORMAT_VERSION}; the prism shell is ignored.`);
     return;
   }
   extension.setRootExtras(rootDef.extras ?? null);

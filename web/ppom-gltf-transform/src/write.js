@@ -1,7 +1,9 @@
 // Writing: the kept shells (stale-shells.js) and what they use, as extension objects whose indices
 // are those of the output. Runs in three of glTF-Transform's writer steps (see ppom-prism-shell.js).
 import { BufferUtils } from '@gltf-transform/core';
-import { PPOM_PRISM_SHELL, FORMAT_VERSION, PRISM_SHELL_USAGE, PropertyTypeName, STREAMS } from './constants.js';
+import {
+  PPOM_PRISM_SHELL, FORMAT_VERSION, FORMAT_VERSION_R16_ONLY, HEIGHT_FORMAT_R8_UNORM, PRISM_SHELL_USAGE, PropertyTypeName, STREAMS,
+} from './constants.js';
 
 function withExtras(def, extras) {
   if (extras && Object.keys(extras).length) def.extras = extras;
@@ -112,7 +114,8 @@ export function writePrismShell(document, extension, context, kept, queuedLevels
 
   json.extensions ||= {};
   json.extensions[PPOM_PRISM_SHELL] = withExtras({
-    version: FORMAT_VERSION,
+    // Version 1 where nothing of version 2 (R8_UNORM levels) is written, so version-1 readers keep it.
+    version: heightMaps.some((h) => h.getFormat() === HEIGHT_FORMAT_R8_UNORM) ? FORMAT_VERSION : FORMAT_VERSION_R16_ONLY,
     heightMaps: heightMaps.map((heightMap) => heightMapDef(context, heightMap, queuedLevels.get(heightMap))),
   }, rootExtras);
 

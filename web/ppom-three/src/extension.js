@@ -5,7 +5,8 @@
 // A failed check throws ShellProblem; the plugin then leaves the primitive as three loaded it.
 
 export const EXTENSION = 'PPOM_prism_shell';
-export const FORMAT_VERSION = 1;
+export const FORMAT_VERSION = 2; // the newest this reader takes; version 1 too (runtime/include/ppom/format.h)
+export const OLDEST_FORMAT_VERSION = 1;
 
 // runtime/include/ppom/format.h
 const NEIGHBOR_SENTINELS = 0xfffffffc; // links are below it; 0xFFFFFFFD flat, ...FE non-manifold, ...FF boundary
@@ -36,12 +37,19 @@ function levelSizes(width, height) {
   return sizes;
 }
 
-/** Height map `index` of the root object: { width, height, wrapS, wrapT, levels: [Uint16Array] }. */
+/**
+ * Height map `index` of the root object: { width, height, wrapS, wrapT, levels: [Uint16Array] }.
+ * R8_UNORM levels (version 2, 8-bit sources) are widened to 16-bit units, v * 257, as the C++
+ * loader does: everything after this reads one format.
+ */
 export async function loadHeightMap(parser, root, index) {
   const def = root.heightMaps?.[index];
   const where = `heightMaps[${index}]`;
   if (!def) fail(`${where} does not exist`);
-  if (def.format !== 'R16_UNORM') fail(`${where}: format ${def.format} is not R16_UNORM`);
+  const r8 = def.format === 'R8_UNORM';
+  if (!r8 && def.format !== 'R16_UNORM') fail(`${where}: format ${def.format} is neither R16_UNORM nor R8_UNORM`);
+  if (r8 && root.version < 2) fail(`${where}: R8_UNORM levels need format version 2`);
+  const texelBytes = r8 ? 1 : 2;
   if (!(def.width >= 1 && def.height >= 1 && Number.isInteger(def.width) && Number.isInteger(def.height)))
     fail(`${where}: bad size ${def.width} x ${def.height}`);
   if (!(def.wrapS in WRAP) || !(def.wrapT in WRAP)) fail(`${where}: wrap modes ${def.wrapS}, ${def.wrapT} are not glTF's`);
@@ -52,11 +60,13 @@ export async function loadHeightMap(parser, root, index) {
   for (let k = 0; k < sizes.length; ++k) {
     const [w, h] = sizes[k];
     const view = parser.json.bufferViews?.[def.levels[k].bufferView];
-    if (!view || view.byteLength !== 2 * w * h || view.byteStride) fail(`${where}: level ${k} is not a tight ${w} x ${h} R16 buffer view`);
+    if (!view || view.byteLength !== texelBytes * w * h || view.byteStride)
+      fail(`${where}: level ${k} is not a tight ${w} x ${h} ${def.format} buffer view`);
     const bytes = await parser.getDependency('bufferView', def.levels[k].bufferView);
     // GLTFLoader slices what the buffer has: a truncated file gives a shorter view, not an error.
-    if (bytes.byteLength !== 2 * w * h) fail(`${where}: level ${k} has ${bytes.byteLength} of ${2 * w * h} bytes (truncated file?)`);
-    levels.push(new Uint16Array(bytes.slice(0)));
+    if (bytes.byteLength !== texelBytes * w * h)
+      fail(`${where}: level ${k} has ${bytes.byteLength} of ${texelBytes * w * h} bytes (truncated file?)`);
+    levels.push(r8 ? Uint16Array.from(new Uint8Array(bytes), (v) => v * 257) : new Uint16Array(bytes.slice(0)));
   }
   return { width: def.width, height: def.height, wrapS: WRAP[def.wrapS], wrapT: WRAP[def.wrapT], levels };
 }

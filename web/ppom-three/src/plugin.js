@@ -10,7 +10,7 @@
 // are left exactly as loaded; a shell that fails a check (extension.js) leaves its primitive as
 // three loaded it, with one console warning per file naming the first problem. It never throws.
 import { BufferGeometry, Mesh, Sphere, Box3, Vector3 } from 'three';
-import { EXTENSION, FORMAT_VERSION, ShellProblem, loadHeightMap, loadShell, readShellMaterial } from './extension.js';
+import { EXTENSION, FORMAT_VERSION, OLDEST_FORMAT_VERSION, ShellProblem, loadHeightMap, loadShell, readShellMaterial } from './extension.js';
 import { SLOTS, dataTexture, drawLists, heightTexture, materialBlock, packMaterialStreams, packMaxMip, whiteTexture } from './resources.js';
 import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, planPasses, updateFrame } from './plan.js';
 import { passMaterial } from './material.js';
@@ -37,7 +37,8 @@ export class PPOMPrismShellPlugin {
     if (!root) return;
     const problems = [];
     try {
-      if (root.version !== FORMAT_VERSION) throw new ShellProblem(`format version ${root.version} is not ${FORMAT_VERSION}; the extension is ignored`);
+      if (!(Number.isInteger(root.version) && root.version >= OLDEST_FORMAT_VERSION && root.version <= FORMAT_VERSION))
+        throw new ShellProblem(`format version ${root.version} is not ${OLDEST_FORMAT_VERSION} to ${FORMAT_VERSION}; the extension is ignored`);
       const meshes = [];
       for (const scene of result.scenes) scene.traverse((o) => o.isMesh && meshes.push(o));
       const prepared = new Map(); // "mesh/primitive" -> Promise of the primitive's resources or null

@@ -1,7 +1,7 @@
 // damage.mjs IN.glb OUTDIR - damaged copies of a cooked file for the failure tests: the file cut
 // inside the extension's bytes (each truncation point after the base mesh's last byte), the
 // neighbour links scrambled (not symmetric), a prism triangle out of range, a wrong height-level
-// size, format version 2. Prints one line per file written.
+// size, format version 3 (newer than the reader). Prints one line per file written.
 import fs from 'node:fs';
 import path from 'node:path';
 const [input, out] = process.argv.slice(2);
@@ -47,5 +47,5 @@ const badLevel = clone();
 badLevel.extensions.PPOM_prism_shell.heightMaps[0].width += 1;
 write('level-size.glb', badLevel, bin);
 const v2 = clone();
-v2.extensions.PPOM_prism_shell.version = 2;
-write('version-2.glb', v2, bin);
+v2.extensions.PPOM_prism_shell.version = 3; // newer than this reader
+write("version-3.glb", v2, bin);

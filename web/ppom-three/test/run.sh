@@ -4,7 +4,8 @@
 # headless Debian Chromium (WebGL 2 on SwiftShader) at ppom-render's orbit camera, against
 # ppom-render on GL (coverage, colour PSNR with tone mapping off), against ppom-reference
 # (coverage, within GL's own mismatch plus a margin), three's own base mesh against ppom-render's;
-# damaged files (truncated, corrupt extension data, version 2): the base mesh, one warning, no
+# 8-bit levels drawn as their 16-bit widening; damaged files (truncated, corrupt extension data, a
+# newer format version): the base mesh, one warning, no
 # exception; the tarball of scripts/pack-web.sh installed into a scratch project next to three.
 # Exits 77 (a CTest skip) without chromium, node, glslangValidator or the npm packages.
 # PPOM_WEB_OUT=DIR keeps the images.
@@ -48,7 +49,14 @@ for n in $names; do
   "$bin/ppom-reference" -i "$work/data/$n.glb" -o "$out/$n-reference.png" --size ${SIZE}x$SIZE >/dev/null || { ko "desktop renders of $n"; finish; }
 done
 node "$here/damage.mjs" "$work/data/sphere.glb" "$work/data" >/dev/null || { ko "damaged files"; finish; }
-damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle-range level-size version-2"
+# 8-bit levels (format version 2): the sphere's bricks as an 8-bit PNG, and the same values widened
+# to 16 bits (v * 257), cooked into R8_UNORM and R16_UNORM files that must draw the same pixels.
+oiiotool "$work/data/bricks.png" -d uint8 -o "$work/bricks8.png" && oiiotool "$work/bricks8.png" -d uint16 -o "$work/bricks8w.png" &&
+  for v in 8 8w; do
+    "$bin/ppom-cook" -i "$work/data/sphere.source.glb" --height "$work/bricks$v.png" --height-scale 0.08 --height-offset -0.04 \
+      -o "$work/data/sphere-r$v.glb" >/dev/null || exit 1
+  done || { ko "8-bit cooks"; finish; }
+damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle-range level-size version-3"
 
 # 3. The browser: the plugin and three's base mesh for each file, then the damaged files.
 {
@@ -57,6 +65,7 @@ damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle
     echo "{\"name\":\"$n ppom\",\"file\":\"$n.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"$n-web.png\"},"
     echo "{\"name\":\"$n three\",\"file\":\"$n.glb\",\"method\":\"three\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"$n-three.png\"},"
   done
+  for v in 8 8w; do echo "{\"name\":\"sphere r$v\",\"file\":\"sphere-r$v.glb\",\"method\":\"ppom\",\"width\":128,\"height\":128,\"png\":\"sphere-r$v.png\"},"; done
   for d in $damaged; do echo "{\"name\":\"$d\",\"file\":\"$d.glb\",\"method\":\"ppom\",\"width\":64,\"height\":64,\"png\":\"$d.png\"},"; done
   echo "{\"name\":\"sphere three 64\",\"file\":\"sphere.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-three-64.png\"}]"
 } >"$work/jobs.json"
@@ -72,6 +81,9 @@ for n in $names; do
     "$(node -e "console.log($gl + $REFERENCE_MARGIN)")"
   (cd "$src" && counted node "$here/compare.mjs" psnr "$n: colour, plugin vs ppom-render (GL)" "$out/$n-web.png" "$out/$n-gl.png" $PSNR_MIN)
 done
+
+counted compare identical "8-bit levels (R8_UNORM, version 2) draw as their 16-bit widening" "$out/sphere-r8.png" "$out/sphere-r8w.png" 0
+grep -q '"R8_UNORM"' "$work/data/sphere-r8.glb" && ok "the 8-bit cook stores R8_UNORM" || ko "the 8-bit cook stores R8_UNORM"
 
 # 4. Damaged files: no load error, no page exception, exactly one warning naming PPOM_prism_shell,
 # no ppom pass, and the base mesh exactly as three draws the file without the plugin.

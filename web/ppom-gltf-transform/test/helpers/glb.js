@@ -70,16 +70,20 @@ export function mentionsExtension({ json }) {
 
 /**
  * The layout the format asks for and ppom-cook writes: each stream alone in a buffer view without
- * byteStride and of exact byteLength; each level view exactly 2 * w * h bytes; all 4-byte aligned.
+ * byteStride and of exact byteLength; each level view exactly 2 * w * h bytes (R16_UNORM) or w * h
+ * (R8_UNORM); all 4-byte aligned.
  */
 export function assertShellLayout(glb) {
   const { json } = glb;
   const root = json.extensions[PPOM_PRISM_SHELL];
   for (const map of root.heightMaps) {
     let [w, h] = [map.width, map.height];
+    const texelBytes = map.format === 'R8_UNORM' ? 1 : 2;
+    if (texelBytes === 1) assert.equal(root.version, 2, 'R8_UNORM levels in a version-2 file');
+    else if (root.heightMaps.every((m) => m.format === 'R16_UNORM')) assert.equal(root.version, 1, 'version 1 where nothing of 2 is used');
     for (const { bufferView } of map.levels) {
       const view = json.bufferViews[bufferView];
-      assert.equal(view.byteLength, 2 * w * h, `level ${w}x${h} byteLength`);
+      assert.equal(view.byteLength, texelBytes * w * h, `level ${w}x${h} byteLength`);
       assert.equal((view.byteOffset ?? 0) % 4, 0, `level ${w}x${h} alignment`);
       assert.equal(view.byteStride, undefined);
       [w, h] = [Math.max(1, w >> 1), Math.max(1, h >> 1)];

@@ -27,14 +27,23 @@ export function makeTempDir() {
 
 let sampleDir = null;
 
-/** Cooks the built-in sample once per test file; returns the folder (sphere.glb, cylinder.glb, textured.glb). */
+/**
+ * Cooks the built-in sample once per test file; returns the folder (sphere.glb, cylinder.glb,
+ * textured.glb, and sphere-r8.glb: the sphere with its bricks as an 8-bit PNG, so R8_UNORM levels
+ * in a format-version-2 file).
+ */
 export function cookedSample() {
   if (sampleDir) return sampleDir;
   const dir = makeTempDir();
   const cook = runTool('ppom-cook', ['-o', dir]);
   if (cook.status !== 0) throw new Error(`ppom-cook -o ${dir} failed (${cook.status}):\n${cook.output}`);
+  const eightBit = spawnSync('oiiotool', [path.join(dir, 'bricks.png'), '-d', 'uint8', '-o', path.join(dir, 'bricks8.png')], { encoding: 'utf8' });
+  if (eightBit.status !== 0) throw new Error(`oiiotool (openimageio-tools) cannot write an 8-bit PNG:\n${eightBit.stderr}`);
+  const cook8 = runTool('ppom-cook', ['-i', path.join(dir, 'sphere.source.glb'), '--height', path.join(dir, 'bricks8.png'),
+    '--height-scale', '0.08', '--height-offset', '-0.04', '-o', path.join(dir, 'sphere-r8.glb')]);
+  if (cook8.status !== 0) throw new Error(`ppom-cook of the 8-bit sphere failed:\n${cook8.output}`);
   sampleDir = dir;
   return dir;
 }
 
-export const SAMPLES = ['sphere', 'cylinder', 'textured'];
+export const SAMPLES = ['sphere', 'cylinder', 'textured', 'sphere-r8'];
