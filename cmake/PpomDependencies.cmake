@@ -5,6 +5,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (gltf/meshopt.cpp)
 if(PPOM_BUILD_TOOLS)
   # tinygltf is header-only for us: gltf/tinygltf_impl.cpp compiles its implementation.
   find_package(CLI11 REQUIRED)

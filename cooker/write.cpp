@@ -523,6 +523,9 @@ std::vector<OutputFile> assembleOutput(Asset& asset, std::vector<CookedHeightMap
                                        const Settings& settings, CookStats& stats)
 {
     OutputBuilder out(asset, settings.output, settings.embedBuffers);
+    // Decoded EXT_meshopt_compression input: its compressed bytes are in the merged buffer but no
+    // view refers to them any more.
+    if (asset.meshoptDecoded) out.dropUnreferencedBufferViews();
     out.reserve(streamBytesEstimate(maps, cooked, draco));
     applyDraco(out, draco);
     ExtensionWriter extension(out, maps, settings, stats);

@@ -192,6 +192,16 @@ std::vector<uint8_t> readInputFile(const std::string& path, uint64_t budget)
     return bytes;
 }
 
+// The buffer a view reads its bytes from: an EXT_meshopt_compression view's compressed source,
+// not its "buffer" (the fallback, which may hold no bytes at all); -1 when not a valid index.
+int64_t sourceBuffer(const Json& view)
+{
+    const Json* meshopt = meshoptCompression(view);
+    const Json& node = meshopt ? *meshopt : view;
+    auto buffer = node.find("buffer");
+    return buffer != node.end() && buffer->is_number_unsigned() ? int64_t(buffer->get<uint64_t>()) : -1;
+}
+
 // Which buffers a bufferView uses. Only those are read: an unused buffer may be a URI-less
 // placeholder whose bytes are not in the file (the validator's valid_placeholder.glb, a
 // meshopt fallback buffer), which tinygltf would refuse in a .gltf or fill from a GLB's BIN chunk.
@@ -202,10 +212,8 @@ std::vector<bool> usedBuffers(const Json& doc)
     auto views = doc.find("bufferViews");
     if (views == doc.end() || !views->is_array()) return used;
     for (const Json& view : *views) {
-        if (!view.is_object()) continue;
-        auto buffer = view.find("buffer");
-        if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < used.size())
-            used[buffer->get<size_t>()] = true;
+        int64_t buffer = view.is_object() ? sourceBuffer(view) : -1;
+        if (buffer >= 0 && uint64_t(buffer) < used.size()) used[size_t(buffer)] = true;
     }
     return used;
 }
@@ -242,6 +250,13 @@ Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, cons
         if (copy.is_array())
             for (Json& view : copy) {
                 if (!view.is_object()) continue;
+                if (const Json* meshopt = meshoptCompression(view)) {
+                    // tinygltf sees the compressed bytes as a plain view; meshopt.cpp decodes them.
+                    Json plain = {{"buffer", meshopt->value("buffer", Json(0))},
+                                  {"byteOffset", meshopt->value("byteOffset", Json(0))},
+                                  {"byteLength", meshopt->value("byteLength", Json(0))}};
+                    view = plain;
+                }
                 auto buffer = view.find("buffer");
                 if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < remap.size())
                     *buffer = remap[buffer->get<size_t>()];
@@ -368,6 +383,7 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     for (size_t k = 0; k < loaded.size() && k < model.buffers.size(); ++k)
         asset.buffers[loaded[k]] = std::move(model.buffers[k].data);
     checkImages(asset, access);
+    asset.meshoptDecoded = decodeMeshoptViews(asset);
     if (asset.doc.contains("extensionsRequired"))
         for (const auto& ext : asset.doc["extensionsRequired"]) {
             // Texture formats need no reading: images pass through undecoded.

@@ -38,7 +38,18 @@ struct Asset {
     std::vector<std::string> dependencies;      // files read (depfiles)
     std::vector<std::string> warnings;          // valid but doubtful content (naming the file), e.g. an
                                                 // image of no known format
+    bool meshoptDecoded = false;                // EXT_meshopt_compression views were decoded (meshopt.cpp):
+                                                // the compressed bytes are referenced by no view any more
 };
+
+// ---- EXT_meshopt_compression (meshopt.cpp) ---------------------------------------------------------
+
+// The view's EXT_meshopt_compression object, or null.
+const Json* meshoptCompression(const Json& view);
+// Decodes every compressed view into a buffer of its own (appended to `asset.buffers` and the
+// document's "buffers"), re-points the view at it and drops the extension from the view and from
+// extensionsUsed/Required. Throws Error on malformed or undecodable data. True when any was.
+bool decodeMeshoptViews(Asset& asset);
 
 // Throws Error on anything malformed. Buffers no bufferView uses are not read (they may be
 // URI-less placeholders whose data is not in the file). Images are never decoded: external ones

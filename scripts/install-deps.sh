@@ -13,6 +13,7 @@ packages=(
   glslang-dev glslang-tools libglfw3-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
   libstb-dev libglm-dev libcli11-dev spirv-tools spirv-cross libembree-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev mesa-utils xvfb xauth libepoxy-dev
+  libmeshoptimizer-dev  # EXT_meshopt_compression
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers  # Vulkan: headers, lavapipe, the Khronos validation layer
   libimgui-dev chromium
   gnuplot-nox  # bench/speed_error.sh draws docs/images/speed-vs-error.png with it

@@ -54,6 +54,10 @@ add_test(NAME shaders_binding_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sha
          ${PPOM_SPIRV_DIR})
 set_tests_properties(shaders_binding_table PROPERTIES LABELS shaders)
 
+# gltfpack (plain, -c, -cc, -noq) -> ppom-cook (plain, --draco) -> glTF-Transform (copy, dedup) -> validate, render.
+add_test(NAME pipeline_matrix COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_matrix_test.sh $<TARGET_FILE_DIR:ppom-cook> ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipeline_matrix PROPERTIES LABELS cooker TIMEOUT 600)
+
 # ppom-gltf-transform (web/): glTF-Transform round trips of the cooked sample, the passes matrix, npm pack.
 add_test(NAME gltf_transform_extension COMMAND bash ${PROJECT_SOURCE_DIR}/web/ppom-gltf-transform/test/run.sh
          $<TARGET_FILE_DIR:ppom-cook>)

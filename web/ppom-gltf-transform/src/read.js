@@ -63,7 +63,12 @@ function readPrimitive(extension, context, def, primitive, texCoord, origin, log
     }
     shell.setStream(key, accessor);
   }
-  shell.setHeightMapUV(primitive.getAttribute(`TEXCOORD_${texCoord}`));
+  // The UV reference lets a shell put back the height map's UVs that prune() removed. Not in a Draco
+  // document: glTF-Transform's Draco writer refuses compressed accessors with a parent other than
+  // their primitive, and the shell is dropped there anyway (stale-shells.js).
+  if (!context.jsonDoc.json.extensionsUsed?.includes('KHR_draco_mesh_compression')) {
+    shell.setHeightMapUV(primitive.getAttribute(`TEXCOORD_${texCoord}`));
+  }
   shell.setBaseGeometry(baseGeometryFingerprint(primitive, texCoord));
   shell.setOrigin(origin);
   carryExtras(def, shell, origin, logger);

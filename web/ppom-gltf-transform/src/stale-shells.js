@@ -12,9 +12,9 @@ const INCOMPATIBLE_COMPRESSION = {
   // Draco re-encodes the primitive and its encoder reorders vertices and triangles, so the shell's
   // indices into them would point at other vertices.
   KHR_draco_mesh_compression: 'reorders vertices and triangles when it encodes',
-  // meshopt compresses every accessor's buffer view, the shell's too, and
-  // ppom's loader does not decode EXT_meshopt_compression.
-  EXT_meshopt_compression: "would compress the shell's streams, which ppom's loader does not decode",
+  // meshopt compresses every accessor's buffer view, the shell's too, with the encoder's filters;
+  // that this is lossless for the shell's streams is not checked yet.
+  EXT_meshopt_compression: "would compress the shell's streams too, which is not checked to be lossless",
 };
 
 function streamProblem(primitive, shell) {

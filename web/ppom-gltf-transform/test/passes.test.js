@@ -71,8 +71,6 @@ for (const sample of ['sphere', 'textured']) {
         assert.equal(shellWarnings.length, 1, logger.messages.warn.join('\n'));
         assert.match(shellWarnings[0], /\(meshes\[0\]\) primitive 0: .*; its prism shell is dropped/);
         assert.equal(mentionsExtension(glb), false);
-        // ppom's loader does not decode EXT_meshopt_compression.
-        if (name.includes('meshopt')) return;
       }
       const validate = runTool('ppom-validate', [file]);
       assert.equal(validate.status, 0, validate.output);
