@@ -56,12 +56,14 @@ set_tests_properties(shaders_binding_table PROPERTIES LABELS shaders)
 
 # gltfpack (plain, -c, -cc, -noq) -> ppom-cook (plain, --draco) -> glTF-Transform (copy, dedup) -> validate, render.
 add_test(NAME pipeline_matrix COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_matrix_test.sh $<TARGET_FILE_DIR:ppom-cook> ${PROJECT_SOURCE_DIR})
-set_tests_properties(pipeline_matrix PROPERTIES LABELS cooker TIMEOUT 600)
+# Label "pipeline", not "cooker": they render (ppom-render), and LeakSanitizer reports the GL stack's
+# unloaded-module allocations there (scripts/test.sh runs them in its no-leak-check group).
+set_tests_properties(pipeline_matrix PROPERTIES LABELS pipeline TIMEOUT 600)
 
 # ppom-gltf-transform (web/): glTF-Transform round trips of the cooked sample, the passes matrix, npm pack.
 add_test(NAME gltf_transform_extension COMMAND bash ${PROJECT_SOURCE_DIR}/web/ppom-gltf-transform/test/run.sh
          $<TARGET_FILE_DIR:ppom-cook>)
-set_tests_properties(gltf_transform_extension PROPERTIES LABELS cooker TIMEOUT 300)
+set_tests_properties(gltf_transform_extension PROPERTIES LABELS pipeline TIMEOUT 300)
 
 # ppom-three (web/): the three.js plugin in headless Chromium (SwiftShader WebGL2) against ppom-render
 # and ppom-reference, the packed tarball, damaged files; the ES shaders checked by glslang.

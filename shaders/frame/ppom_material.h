@@ -139,41 +139,82 @@ PPOM_INLINE vec3 ppomBaryOfUv(PpomPrism p, vec2 uv, vec3 fallback)
     return vec3(1.0f - b1 - b2, b1, b2);
 }
 
+// What every lighting of the material starts from at one point: the surface, the normals, the view.
+struct PpomShadingPoint {
+    vec4 base;            // base colour and alpha (factor, map, COLOR_0)
+    PpomSurface surface;
+    vec3 gu, gv;          // object-space UV gradients of the triangle
+    vec3 n;               // interpolated normal (flipped when seen from behind)
+    vec3 v;               // toward the camera
+    vec3 shading;         // the normal the lights see: normal map or the height field's
+    bool back;            // a double-sided base triangle seen from behind
+    bool keep;            // false where MASK cuts the point away (the caller discards)
+};
+
+// Point `pointObj` (barycentrics bary, height-map uv) of prism or base triangle p. onBase: a
+// base-mesh fragment (the only kind drawn from behind, for a double-sided material).
+PPOM_INLINE PpomShadingPoint ppomShadingPoint(PpomPrism p, vec3 bary, vec2 uv, PpomMarchParams m, vec3 pointObj, vec3 dPdx,
+                                              vec3 dPdy, bool onBase)
+{
+    PpomShadingPoint s;
+    s.base = ppomMaterial.baseColor * ppomMaterialTexel(p, 0, bary, dPdx, dPdy) *
+             ppomInterpolate4(ppomColorStream(), p.tri, bary, PPOM_VEC4(1.0f));
+    s.keep = !(ppomAlphaMode() == 1 && s.base.w < ppomAlphaCutoff());
+    vec4 mr = ppomMaterialTexel(p, 1, bary, dPdx, dPdy);
+    s.surface.baseColor = PPOM_XYZ(s.base);
+    s.surface.metallic = clamp(ppomMetallicFactor() * mr.z, 0.0f, 1.0f);
+    s.surface.roughness = clamp(ppomRoughnessFactor() * mr.y, 0.0f, 1.0f);
+    ppomUvGradients(p, s.gu, s.gv);
+    s.n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
+    s.v = normalize(ppomCameraObj() - pointObj);
+    // A double-sided material seen from behind (only base triangles: the renderer culls back faces
+    // otherwise) is shaded with the flipped normal and without the relief's shadow and AO.
+    s.back = onBase && dot(cross(p.v[1] - p.v[0], p.v[2] - p.v[0]), s.v) < 0.0f;
+    if (s.back) s.n = -s.n;
+    s.shading = ppomHasNormalMap() ? ppomMappedNormal(p, s.n, bary, dPdx, dPdy) : ppomDisplacedNormal(s.n, s.gu, s.gv, uv, m);
+    return s;
+}
+
+// The ambient light's factors at the point: x the relief's horizon AO, y the material's occlusion
+// map (kept apart: callers multiply them in this order onto their irradiance).
+PPOM_INLINE vec2 ppomAmbientFactors(PpomShadingPoint s, PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchParams m,
+                                    float pixelRotation, vec3 dPdx, vec3 dPdy)
+{
+    float ao = 1.0f;
+    if (ppomAmbientOcclusionOn() && !s.back)
+        ao = ppomHorizonOcclusion(uv, h, s.n, s.gu, s.gv, ppomAoDirections(), pixelRotation, ppomHorizonSamples(), m);
+    float occlusion = 1.0f + ppomOcclusionStrength() * (ppomMaterialTexel(p, 3, bary, dPdx, dPdy).x - 1.0f);
+    return vec2(ao, occlusion);
+}
+
+// A directional light of `radiance` toward `l` (object space) at the point, the relief's horizon
+// shadow applied.
+PPOM_INLINE vec3 ppomDirectLight(PpomShadingPoint s, vec3 l, vec3 radiance, vec2 uv, float h, PpomMarchParams m)
+{
+    vec3 direct = ppomBrdfDirect(s.surface, s.shading, l, s.v) * radiance;
+    if (ppomShadowsOn() && !s.back && dot(s.shading, l) > 0.0f)
+        direct = direct * ppomHorizonShadow(uv, h, s.n, l, s.gu, s.gv, ppomHorizonSamples(), ppomShadowSoftness(), m);
+    return direct;
+}
+
+// The material's emission at the point.
+PPOM_INLINE vec3 ppomEmission(PpomPrism p, vec3 bary, vec3 dPdx, vec3 dPdy)
+{
+    return ppomEmissiveFactor() * PPOM_XYZ(ppomMaterialTexel(p, 4, bary, dPdx, dPdy));
+}
+
 // The material shaded at point `pointObj` (barycentrics bary, height-map uv and height h) of
-// prism or base triangle p. onBase: a base-mesh fragment (the only kind drawn from behind, for a
-// double-sided material). keep: false where MASK cuts the point away (the caller discards).
+// prism or base triangle p, under the frame's one directional light and ambient. onBase: a
+// base-mesh fragment. keep: false where MASK cuts the point away (the caller discards).
 PPOM_INLINE vec4 ppomShade(PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchParams m, float pixelRotation, vec3 pointObj,
                            vec3 dPdx, vec3 dPdy, bool onBase, PPOM_OUT(bool) keep)
 {
-    vec4 base = ppomMaterial.baseColor * ppomMaterialTexel(p, 0, bary, dPdx, dPdy) *
-                ppomInterpolate4(ppomColorStream(), p.tri, bary, PPOM_VEC4(1.0f));
-    keep = !(ppomAlphaMode() == 1 && base.w < ppomAlphaCutoff());
-    vec4 mr = ppomMaterialTexel(p, 1, bary, dPdx, dPdy);
-    PpomSurface surface;
-    surface.baseColor = PPOM_XYZ(base);
-    surface.metallic = clamp(ppomMetallicFactor() * mr.z, 0.0f, 1.0f);
-    surface.roughness = clamp(ppomRoughnessFactor() * mr.y, 0.0f, 1.0f);
-    vec3 gu, gv;
-    ppomUvGradients(p, gu, gv);
-    vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
-    vec3 v = normalize(ppomCameraObj() - pointObj);
-    // A double-sided material seen from behind (only base triangles: the renderer culls back faces
-    // otherwise) is shaded with the flipped normal and without the relief's shadow and AO.
-    bool back = onBase && dot(cross(p.v[1] - p.v[0], p.v[2] - p.v[0]), v) < 0.0f;
-    if (back) n = -n;
-    vec3 shading = ppomHasNormalMap() ? ppomMappedNormal(p, n, bary, dPdx, dPdy) : ppomDisplacedNormal(n, gu, gv, uv, m);
-    vec3 l = ppomLightObj();
-    vec3 direct = ppomBrdfDirect(surface, shading, l, v) * PPOM_LIGHT_RADIANCE;
-    int samples = ppomHorizonSamples();
-    if (ppomShadowsOn() && !back && dot(shading, l) > 0.0f)
-        direct = direct * ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomShadowSoftness(), m);
-    float ao = 1.0f;
-    if (ppomAmbientOcclusionOn() && !back)
-        ao = ppomHorizonOcclusion(uv, h, n, gu, gv, ppomAoDirections(), pixelRotation, samples, m);
-    float occlusion = 1.0f + ppomOcclusionStrength() * (ppomMaterialTexel(p, 3, bary, dPdx, dPdy).x - 1.0f);
-    vec3 ambient = ppomBrdfAmbient(surface) * (PPOM_AMBIENT_RADIANCE * ao * occlusion);
-    vec3 emissive = ppomEmissiveFactor() * PPOM_XYZ(ppomMaterialTexel(p, 4, bary, dPdx, dPdy));
-    return vec4(direct + ambient + emissive, ppomAlphaMode() == 2 ? base.w : 1.0f);
+    PpomShadingPoint s = ppomShadingPoint(p, bary, uv, m, pointObj, dPdx, dPdy, onBase);
+    keep = s.keep;
+    vec3 direct = ppomDirectLight(s, ppomLightObj(), PPOM_VEC3(PPOM_LIGHT_RADIANCE), uv, h, m);
+    vec2 ambientFactors = ppomAmbientFactors(s, p, bary, uv, h, m, pixelRotation, dPdx, dPdy);
+    vec3 ambient = ppomBrdfAmbient(s.surface) * (PPOM_AMBIENT_RADIANCE * ambientFactors.x * ambientFactors.y);
+    return vec4(direct + ambient + ppomEmission(p, bary, dPdx, dPdy), ppomAlphaMode() == 2 ? s.base.w : 1.0f);
 }
 
 PPOM_CORE_END

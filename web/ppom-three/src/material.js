@@ -21,49 +21,27 @@ vec3 ppomThreeObject(vec3 viewDirection)
     return normalize(transpose(mat3(ppomFrame.model)) * inverseTransformDirection(viewDirection, viewMatrix));
 }
 
-// ppomShade (ppom_material.h) with three's lights; every other line as there.
+// ppomShade (ppom_material.h) with three's lights: the shading point, the shadowed direct light,
+// the ambient factors and the emission are the pack's own functions; only the lights are three's.
 vec4 ppomThreeShade(PpomPrism p, vec3 bary, vec2 uv, float h, PpomMarchParams m, float pixelRotation, vec3 pointObj,
                     vec3 dPdx, vec3 dPdy, bool onBase, out bool keep)
 {
-    vec4 base = ppomMaterial.baseColor * ppomMaterialTexel(p, 0, bary, dPdx, dPdy) *
-                ppomInterpolate4(ppomColorStream(), p.tri, bary, vec4(1.0f));
-    keep = !(ppomAlphaMode() == 1 && base.w < ppomAlphaCutoff());
-    vec4 mr = ppomMaterialTexel(p, 1, bary, dPdx, dPdy);
-    PpomSurface surface;
-    surface.baseColor = base.xyz;
-    surface.metallic = clamp(ppomMetallicFactor() * mr.z, 0.0f, 1.0f);
-    surface.roughness = clamp(ppomRoughnessFactor() * mr.y, 0.0f, 1.0f);
-    vec3 gu, gv;
-    ppomUvGradients(p, gu, gv);
-    vec3 n = normalize(bary.x * p.n[0] + bary.y * p.n[1] + bary.z * p.n[2]);
-    vec3 v = normalize(ppomCameraObj() - pointObj);
-    bool back = onBase && dot(cross(p.v[1] - p.v[0], p.v[2] - p.v[0]), v) < 0.0f;
-    if (back) n = -n;
-    vec3 shading = ppomHasNormalMap() ? ppomMappedNormal(p, n, bary, dPdx, dPdy) : ppomDisplacedNormal(n, gu, gv, uv, m);
-    int samples = ppomHorizonSamples();
+    PpomShadingPoint s = ppomShadingPoint(p, bary, uv, m, pointObj, dPdx, dPdy, onBase);
+    keep = s.keep;
     vec3 direct = vec3(0.0f);
 #if NUM_DIR_LIGHTS > 0
-    for (int i = 0; i < NUM_DIR_LIGHTS; ++i) {
-        vec3 l = ppomThreeObject(directionalLights[i].direction);
-        vec3 lit = ppomBrdfDirect(surface, shading, l, v) * directionalLights[i].color;
-        if (ppomShadowsOn() && !back && dot(shading, l) > 0.0f)
-            lit *= ppomHorizonShadow(uv, h, n, l, gu, gv, samples, ppomShadowSoftness(), m);
-        direct += lit;
-    }
+    for (int i = 0; i < NUM_DIR_LIGHTS; ++i)
+        direct += ppomDirectLight(s, ppomThreeObject(directionalLights[i].direction), directionalLights[i].color, uv, h, m);
 #endif
     vec3 irradiance = ambientLightColor;
 #if NUM_HEMI_LIGHTS > 0
     for (int i = 0; i < NUM_HEMI_LIGHTS; ++i)
         irradiance += mix(hemisphereLights[i].groundColor, hemisphereLights[i].skyColor,
-                          0.5f * dot(shading, ppomThreeObject(hemisphereLights[i].direction)) + 0.5f);
+                          0.5f * dot(s.shading, ppomThreeObject(hemisphereLights[i].direction)) + 0.5f);
 #endif
-    float ao = 1.0f;
-    if (ppomAmbientOcclusionOn() && !back)
-        ao = ppomHorizonOcclusion(uv, h, n, gu, gv, ppomAoDirections(), pixelRotation, samples, m);
-    float occlusion = 1.0f + ppomOcclusionStrength() * (ppomMaterialTexel(p, 3, bary, dPdx, dPdy).x - 1.0f);
-    vec3 ambient = ppomBrdfAmbient(surface) * (irradiance * RECIPROCAL_PI * ao * occlusion);
-    vec3 emissive = ppomEmissiveFactor() * ppomMaterialTexel(p, 4, bary, dPdx, dPdy).xyz;
-    return vec4(direct + ambient + emissive, ppomAlphaMode() == 2 ? base.w : 1.0f);
+    vec2 ambientFactors = ppomAmbientFactors(s, p, bary, uv, h, m, pixelRotation, dPdx, dPdy);
+    vec3 ambient = ppomBrdfAmbient(s.surface) * (irradiance * RECIPROCAL_PI * ambientFactors.x * ambientFactors.y);
+    return vec4(direct + ambient + ppomEmission(p, bary, dPdx, dPdy), ppomAlphaMode() == 2 ? s.base.w : 1.0f);
 }
 #define ppomShade ppomThreeShade
 `;
