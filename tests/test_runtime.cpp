@@ -535,3 +535,24 @@ TEST(Format, EightBitLevelsAreCheckedLikeSixteenBitOnes)
 }
 
 }  // namespace
+
+namespace {
+
+// glTF 2.0 section 3.7.2.1: a primitive without POSITION is skipped. The cooker passes such a
+// primitive through (with a warning), so the runtime draws the file's other primitives instead of
+// refusing it: the sphere with a second primitive that has only TEXCOORD_0 loads as the sphere.
+TEST(Runtime, PrimitivesWithoutPositionAreSkippedNotRefused)
+{
+    CookedSphere s;
+    Json& primitives = s.doc["meshes"][0]["primitives"];
+    Json uvOnly = {{"attributes", {{"TEXCOORD_0", primitives[0]["attributes"]["TEXCOORD_0"]}}}};
+    primitives.push_back(uvOnly);
+    s.saveJson();
+    LoadResult r = loadCookedScene(s.gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.scene.primitives.size(), 1u);
+    EXPECT_EQ(r.scene.primitives[0].prismCount(), 500u);
+    EXPECT_EQ(r.scene.instances.size(), 1u);
+}
+
+}  // namespace

@@ -393,6 +393,11 @@ Primitive readPrimitive(const gltf::Asset& asset, const CookedScene& scene, size
 
 bool isTriangles(const Json& primitive) { return !member(primitive, "mode").is_number() || primitive["mode"] == 4; }
 
+// What the runtime draws: triangle lists with positions. glTF 2.0 section 3.7.2.1: a primitive
+// without POSITION is skipped ("unless its positions are provided by other means"); the cooker
+// passes such primitives through, so loading skips them too instead of refusing the file.
+bool isDrawn(const Json& primitive) { return isTriangles(primitive) && !member(member(primitive, "attributes"), "POSITION").is_null(); }
+
 // What the budget counts for one accessor: count x components x 4 bytes (every array the scene
 // holds has 4-byte elements). A malformed accessor counts 0 here and is refused when read.
 uint64_t accessorBytes(const Json& doc, const Json& index, uint64_t components)
@@ -442,7 +447,7 @@ uint64_t checkBudget(const Json& doc, const std::vector<std::pair<size_t, glm::m
         if (counted[mesh]) continue;
         counted[mesh] = 1;
         for (const Json& primitive : primitives)
-            if (isTriangles(primitive)) bytes += 2 * primitiveBytes(doc, primitive);
+            if (isDrawn(primitive)) bytes += 2 * primitiveBytes(doc, primitive);
     }
     if (bytes > budget)
         bad("needs " + std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB of decoded arrays, over the memory budget of " +
@@ -467,7 +472,7 @@ void addInstances(const gltf::Asset& asset, const std::vector<std::pair<size_t, 
                 slot = kLeftOut;
                 std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
                 try {
-                    if (isTriangles(primitives[p])) {
+                    if (isDrawn(primitives[p])) {
                         scene.primitives.push_back(readPrimitive(asset, scene, mesh, p, where));
                         slot = uint32_t(scene.primitives.size() - 1);
                     }
