@@ -42,6 +42,14 @@ set(check_dir ${CMAKE_CURRENT_BINARY_DIR}/glsl-check)
 file(MAKE_DIRECTORY ${hlsl_dir} ${check_dir})
 set(PPOM_HLSL_GLSL "")
 set(PPOM_GLSL_CHECKS "")
+# SPIR-V for Vulkan too: every variant from the GLSL and from the HLSL (straight to SPIR-V, as
+# engines consume it), each checked by spirv-val (scripts/compile-spirv.sh); below, the whole set
+# is checked against the binding table.
+find_program(PPOM_SPIRV_VAL spirv-val REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(spirv_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${spirv_dir}/glsl ${spirv_dir}/hlsl)
+set(PPOM_SPIRV_MODULES "")
 foreach(variant IN LISTS variants)
   string(REPLACE "|" ";" fields "${variant}")
   list(GET fields 0 program)
@@ -62,6 +70,21 @@ foreach(variant IN LISTS variants)
     DEPENDS ${PPOM_HLSL_SOURCES} ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/hlsl-to-glsl.sh
     COMMENT "HLSL -> SPIR-V -> GLSL: ${program}.${stage} ${defines}"
     VERBATIM)
+  add_custom_command(
+    OUTPUT ${spirv_dir}/glsl/${name}.spv
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh glsl ${PPOM_SHADER_DIR}/glsl/${program}.${stage} ${stage}
+            ${spirv_dir}/glsl/${name}.spv ${defines}
+    DEPENDS ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh
+    COMMENT "GLSL -> SPIR-V (Vulkan): ${program}.${stage} ${defines}"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${spirv_dir}/hlsl/${name}.spv
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh hlsl ${PPOM_SHADER_DIR}/hlsl/${program}.${stage}.hlsl ${stage}
+            ${spirv_dir}/hlsl/${name}.spv ${defines}
+    DEPENDS ${PPOM_HLSL_SOURCES} ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh
+    COMMENT "HLSL -> SPIR-V (Vulkan): ${program}.${stage} ${defines}"
+    VERBATIM)
+  list(APPEND PPOM_SPIRV_MODULES ${spirv_dir}/glsl/${name}.spv ${spirv_dir}/hlsl/${name}.spv)
   list(APPEND PPOM_GLSL_CHECKS ${check_dir}/${name}.spv)
   list(APPEND PPOM_HLSL_GLSL ${hlsl_dir}/${name}.glsl)
 endforeach()
@@ -81,38 +104,9 @@ target_include_directories(ppom_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 add_dependencies(ppom_gl ppom_glsl_check)
 target_link_libraries(ppom_gl PUBLIC ppom_render PRIVATE PkgConfig::EPOXY glm::glm $<BUILD_INTERFACE:ppom_warnings>)
 
-# SPIR-V for Vulkan: every variant from the GLSL and from the HLSL (straight to SPIR-V, as engines
-# consume it), each checked by spirv-val (scripts/compile-spirv.sh), then the whole set checked
-# against the binding table (scripts/binding-table.py: a colliding or missing binding fails the
-# build) and written as ppom_bindings.json. Built whether or not ppom::vk is: they are part of the
-# installed shader pack.
-find_program(PPOM_SPIRV_VAL spirv-val REQUIRED)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(spirv_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
-file(MAKE_DIRECTORY ${spirv_dir}/glsl ${spirv_dir}/hlsl)
-set(PPOM_SPIRV_MODULES "")
-foreach(variant IN LISTS variants)
-  string(REPLACE "|" ";" fields "${variant}")
-  list(GET fields 0 program)
-  list(GET fields 1 stage)
-  list(GET fields 4 name)
-  ppom_shader_variant_defines(defines "${variant}")
-  add_custom_command(
-    OUTPUT ${spirv_dir}/glsl/${name}.spv
-    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh glsl ${PPOM_SHADER_DIR}/glsl/${program}.${stage} ${stage}
-            ${spirv_dir}/glsl/${name}.spv ${defines}
-    DEPENDS ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh
-    COMMENT "GLSL -> SPIR-V (Vulkan): ${program}.${stage} ${defines}"
-    VERBATIM)
-  add_custom_command(
-    OUTPUT ${spirv_dir}/hlsl/${name}.spv
-    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh hlsl ${PPOM_SHADER_DIR}/hlsl/${program}.${stage}.hlsl ${stage}
-            ${spirv_dir}/hlsl/${name}.spv ${defines}
-    DEPENDS ${PPOM_HLSL_SOURCES} ${PPOM_SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/compile-spirv.sh
-    COMMENT "HLSL -> SPIR-V (Vulkan): ${program}.${stage} ${defines}"
-    VERBATIM)
-  list(APPEND PPOM_SPIRV_MODULES ${spirv_dir}/glsl/${name}.spv ${spirv_dir}/hlsl/${name}.spv)
-endforeach()
+# The SPIR-V modules (made in the variant loop above) checked against the binding table
+# (scripts/binding-table.py: a colliding or missing binding fails the build) and the table written
+# as ppom_bindings.json. Built whether or not ppom::vk is: they are part of the installed shader pack.
 set(binding_table ${CMAKE_CURRENT_BINARY_DIR}/ppom_bindings.json)
 add_custom_command(
   OUTPUT ${binding_table}

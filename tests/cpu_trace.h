@@ -20,33 +20,43 @@ inline glm::mat4 firstInstanceModel(const CookedScene& scene, const Primitive& p
     return glm::mat4(1.0f);
 }
 
-// The draw plan's resources of `scene` (ppom/render_plan.h), made anew on every bind (no cache
-// keyed by the scene's address: a later scene may reuse it): the CPU tracer binds the same
-// streams, material block and textures as the GPU backends. Valid until the next bind.
-inline const SceneResources& prepareForBinding(const CookedScene& scene)
+// The draw plan's resources of the bound primitive (ppom/render_plan.h), made anew on every bind
+// (no cache keyed by the scene's address: a later scene may reuse it), only for that primitive and
+// its height map: the CPU tracer binds the same streams, material block, textures and max-mip
+// buffer as the GPU backends. Valid until the next bind on this thread.
+struct BoundResources {
+    PrimitiveResources primitive;
+    std::vector<MaterialTexture> textures;
+    std::vector<uint32_t> maxMip;
+};
+
+inline const BoundResources& prepareForBinding(const CookedScene& scene, const Primitive& p, const HeightMap& map)
 {
-    static thread_local SceneResources resources;
-    resources = prepareScene(scene);
-    return resources;
+    static thread_local BoundResources bound;
+    bound.primitive = PrimitiveResources{};
+    bound.textures.clear();
+    preparePrimitive(scene, p, bound.primitive, bound.textures);
+    bound.maxMip = packMaxMip(map);
+    return bound;
 }
 
 inline core::CpuBuffer<uint32_t> cpuWords(const BufferBytes& b) { return {static_cast<const uint32_t*>(b.data), b.size / 4}; }
 inline core::CpuBuffer<float> cpuFloats(const BufferBytes& b) { return {static_cast<const float*>(b.data), b.size / 4}; }
 
-// Binds the material of primitive `p` as the plan's resources give it: the packed streams, the
+// Binds the material of the prepared primitive as the plan's resources give it: the packed streams, the
 // material block and the slots' RGBA8 images in their colour space (level 0 only: the C++ side
 // samples without derivatives).
-inline void bindMaterial(const CookedScene& scene, const Primitive& p, const SceneResources& resources)
+inline void bindMaterial(const CookedScene& scene, const BoundResources& bound)
 {
     using namespace core;
-    const PrimitiveResources& r = resources.primitives[size_t(&p - scene.primitives.data())];
+    const PrimitiveResources& r = bound.primitive;
     bMaterialStreams = cpuFloats(r.buffers[int(PrimitiveBuffer::MaterialStreams)]);
     ppomMaterial = r.materialBlock;
     CpuTexture* maps[PPOM_MATERIAL_SLOTS] = {&uBaseColorMap, &uMetallicRoughnessMap, &uNormalMap, &uOcclusionMap, &uEmissiveMap};
     for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
         *maps[k] = CpuTexture{};  // unbound: white
         if (r.maps[k] < 0) continue;
-        const MaterialTexture& texture = resources.textures[size_t(r.maps[k])];
+        const MaterialTexture& texture = bound.textures[size_t(r.maps[k])];
         const Image& image = scene.images[size_t(texture.image)];
         maps[k]->levels = 1;
         maps[k]->level[0] = {int(image.width), int(image.height), nullptr, image.rgba.data()};
@@ -64,8 +74,10 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
                           glm::vec3 eyeObj = glm::vec3(0.0f))
 {
     using namespace core;
-    const SceneResources& resources = prepareForBinding(scene);
-    const PrimitiveResources& r = resources.primitives[size_t(&p - scene.primitives.data())];
+    const Material& m = scene.materials[size_t(p.material)];
+    const HeightMap& map = scene.heightMaps[size_t(m.heightMap)];
+    const BoundResources& bound = prepareForBinding(scene, p, map);
+    const PrimitiveResources& r = bound.primitive;
     using B = PrimitiveBuffer;
     bPositions = cpuFloats(r.buffers[int(B::Positions)]);
     bExtrusion = cpuFloats(r.buffers[int(B::Extrusion)]);
@@ -75,14 +87,12 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     bBounds = cpuWords(r.buffers[int(B::Bounds)]);
     bDiagonals = cpuWords(r.buffers[int(B::Diagonals)]);
     bNeighbors = cpuWords(r.buffers[int(B::Neighbors)]);
-    const Material& m = scene.materials[size_t(p.material)];
-    const HeightMap& map = scene.heightMaps[size_t(m.heightMap)];
     uHeightMap.levels = int(std::min<size_t>(map.levels.size(), CpuTexture::kMaxLevels));
     for (int k = 0; k < uHeightMap.levels; ++k)
         uHeightMap.level[k] = {int(map.levels[size_t(k)].width), int(map.levels[size_t(k)].height), map.levels[size_t(k)].texels.data()};
-    bMaxMip = cpuBufferOf(resources.maxMip[size_t(m.heightMap)]);
-    uHeightMap.wrapS = int(resources.heightMapSamplers[size_t(m.heightMap)].wrapS);
-    uHeightMap.wrapT = int(resources.heightMapSamplers[size_t(m.heightMap)].wrapT);
+    bMaxMip = cpuBufferOf(bound.maxMip);
+    uHeightMap.wrapS = int(map.wrapS);
+    uHeightMap.wrapT = int(map.wrapT);
     HeightMapShape shape = shapeOf(map);
     FrameInputs in;
     in.model = firstInstanceModel(scene, p);
@@ -91,7 +101,7 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     in.map = &shape;
     in.settings = &settings;
     ppomFrame = makeFrameBlock(in);
-    bindMaterial(scene, p, resources);
+    bindMaterial(scene, bound);
 }
 
 struct CpuHit {

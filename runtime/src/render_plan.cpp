@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <tuple>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -16,11 +15,6 @@ namespace ppom {
 bool operator==(const ShaderVariant& a, const ShaderVariant& b)
 {
     return a.program == b.program && a.feature == b.feature && a.counters == b.counters;
-}
-
-bool operator<(const ShaderVariant& a, const ShaderVariant& b)
-{
-    return std::tie(a.program, a.feature, a.counters) < std::tie(b.program, b.feature, b.counters);
 }
 
 std::string variantFileName(const ShaderVariant& v, const char* stage)
@@ -52,8 +46,8 @@ void boxOfVertices(const Primitive& p, glm::vec3& lo, glm::vec3& hi)
     }
 }
 
-// The material's slots as textures, each (glTF texture, colour space) pair made once for the scene.
-void addMaterialMaps(const CookedScene& scene, const Material* m, PrimitiveResources& r, SceneResources& out,
+// The material's slots as textures, each (glTF texture, colour space) pair made once.
+void addMaterialMaps(const CookedScene& scene, const Material* m, PrimitiveResources& r, std::vector<MaterialTexture>& textures,
                      std::map<std::pair<int, bool>, int>& made)
 {
     for (int k = 0; k < PPOM_MATERIAL_SLOTS; ++k) {
@@ -62,14 +56,14 @@ void addMaterialMaps(const CookedScene& scene, const Material* m, PrimitiveResou
         const Texture& texture = scene.textures[size_t(t)];
         if (scene.images[size_t(texture.image)].width == 0) continue;  // not decoded: white
         bool srgb = k == 0 || k == 4;  // base colour and emissive are sRGB-encoded (glTF 2.0 section 3.9.2)
-        auto [at, added] = made.emplace(std::make_pair(t, srgb), int(out.textures.size()));
-        if (added) out.textures.push_back({texture.image, samplerOf(texture), srgb});
+        auto [at, added] = made.emplace(std::make_pair(t, srgb), int(textures.size()));
+        if (added) textures.push_back({texture.image, samplerOf(texture), srgb});
         r.maps[k] = at->second;
     }
 }
 
-void preparePrimitive(const CookedScene& scene, const Primitive& p, PrimitiveResources& r, SceneResources& out,
-                      std::map<std::pair<int, bool>, int>& made)
+void preparePrimitiveInto(const CookedScene& scene, const Primitive& p, PrimitiveResources& r, std::vector<MaterialTexture>& textures,
+                          std::map<std::pair<int, bool>, int>& made)
 {
     const Material* m = p.material >= 0 ? &scene.materials[size_t(p.material)] : nullptr;
     r.lists = drawLists(scene, p);
@@ -97,10 +91,16 @@ void preparePrimitive(const CookedScene& scene, const Primitive& p, PrimitiveRes
     r.shellMin = glm::make_vec3(r.lists.shellMin);
     r.shellMax = glm::make_vec3(r.lists.shellMax);
     boxOfVertices(p, r.boxMin, r.boxMax);
-    addMaterialMaps(scene, m, r, out, made);
+    addMaterialMaps(scene, m, r, textures, made);
 }
 
 }  // namespace
+
+void preparePrimitive(const CookedScene& scene, const Primitive& p, PrimitiveResources& out, std::vector<MaterialTexture>& textures)
+{
+    std::map<std::pair<int, bool>, int> made;
+    preparePrimitiveInto(scene, p, out, textures, made);
+}
 
 SamplerState samplerOf(const Texture& texture)
 {
@@ -126,7 +126,8 @@ SceneResources prepareScene(const CookedScene& scene)
     SceneResources out;
     out.primitives = std::vector<PrimitiveResources>(scene.primitives.size());
     std::map<std::pair<int, bool>, int> made;
-    for (size_t i = 0; i < scene.primitives.size(); ++i) preparePrimitive(scene, scene.primitives[i], out.primitives[i], out, made);
+    for (size_t i = 0; i < scene.primitives.size(); ++i)
+        preparePrimitiveInto(scene, scene.primitives[i], out.primitives[i], out.textures, made);
     for (const HeightMap& map : scene.heightMaps) {
         out.maxMip.push_back(packMaxMip(map));
         out.heightMapSamplers.push_back(heightMapSampler(map));

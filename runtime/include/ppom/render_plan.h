@@ -27,7 +27,6 @@ struct ShaderVariant {
     bool counters = true;
 };
 bool operator==(const ShaderVariant& a, const ShaderVariant& b);
-bool operator<(const ShaderVariant& a, const ShaderVariant& b);
 // The build's name of a variant's stage ("vert" or "frag"):
 // "<program>.<stage>[.<feature>][.PPOM_USE_COUNTERS]", as cmake/PpomShaderVariants.cmake names it.
 std::string variantFileName(const ShaderVariant& variant, const char* stage);
@@ -97,6 +96,10 @@ struct SceneResources {
 // Everything a backend uploads for `scene`, which must outlive the result (the buffers point into
 // it and into the result itself: do not copy a PrimitiveResources).
 SceneResources prepareScene(const CookedScene& scene);
+
+// Primitive `p` of `scene` alone, as prepareScene makes it, into a fresh `out`: its textures are
+// appended to `textures`, which its maps index. For callers that bind one primitive at a time.
+void preparePrimitive(const CookedScene& scene, const Primitive& p, PrimitiveResources& out, std::vector<MaterialTexture>& textures);
 
 // ---- the plan of one frame ---------------------------------------------------------------------
 
