@@ -248,6 +248,7 @@ private:
         params.valueOffset = settings_.heightScale * map.image.valueOffset + settings_.heightOffset;
         params.flatTolerance = settings_.flatTolerance >= 0 ? settings_.flatTolerance
                                                             : defaultFlatTolerance(map.image, params.valueScale);
+        params.weldTolerance = settings_.weldTolerance;
         params.skipDegenerate = settings_.skipDegenerate;
         params.threads = threads_;
         return params;

@@ -47,6 +47,7 @@ struct Settings {
     Wrap wrapT = Wrap::Repeat;
     bool inheritUvTransform = true;  // take texCoord/KHR_texture_transform from baseColorTexture
     double flatTolerance = -1.0;     // glTF units; < 0: half a step of the source map's bit depth
+    double weldTolerance = 1e-6;     // kDefaultWeldTolerance: of each primitive's bounding-box diagonal; 0: exact
     bool skipDegenerate = true;      // degenerate triangles: warning and no prism (false: an error)
     bool strict = false;             // every warning is an error: nothing is written
     bool embedBuffers = false;       // .gltf output: data URIs instead of a .bin file
@@ -124,16 +125,29 @@ struct HeightBounds {
 HeightBounds triangleHeightBounds(const MipLevel& level0, Wrap wrapS, Wrap wrapT, glm::vec2 uv0, glm::vec2 uv1,
                                   glm::vec2 uv2);
 
-// Welded extrusion directions: one unit direction per distinct position, the normalised mean of
+// Welded extrusion directions: one unit direction per welded position, the normalised mean of
 // the distinct input normals there (face normals where the input has none), so split vertices
 // (UV seams, hard edges) extrude along one direction and the shell has no cracks.
+//
+// Positions weld with a tolerance (issue 21 item 4): `relativeTolerance` times the diagonal of the
+// bounding box of the geometry's finite positions. Bit-equal positions (and -0/+0) are always one;
+// then, in order of first use, each distinct position joins the nearest cluster representative
+// within the tolerance (ties: the earliest) or becomes a representative. The rule is "within the
+// tolerance of the representative", never "of some member": a chain of points each within the
+// tolerance of the next does not merge further than that, and two positions of one cluster are at
+// most twice the tolerance apart. The result depends only on the vertex order (not on hashing or
+// threads); where no two distinct positions lie within the tolerance it equals the exact weld.
+// Used for adjacency, directions and degeneracy only: the base mesh keeps its positions.
+inline constexpr double kDefaultWeldTolerance = 1e-6;
 struct Weld {
     std::vector<uint32_t> vertexToPosition;  // per vertex: welded position id
     std::vector<glm::vec3> directions;       // per vertex: welded direction
+    std::vector<glm::vec3> positions;        // per welded position: its representative (first-used) position
     uint32_t positionCount = 0;
     uint32_t zeroDirections = 0;  // positions whose normals cancelled and fell back to face normals
+    uint32_t toleranceMerges = 0; // distinct positions welded into another's cluster by the tolerance
 };
-Weld weldDirections(const Geometry& geometry);
+Weld weldDirections(const Geometry& geometry, double relativeTolerance = kDefaultWeldTolerance);
 
 // Triangle adjacency over welded positions: per triangle edge k (corner k -> k+1), the
 // neighbouring triangle and its edge packed as format::packNeighbor, or a format sentinel.
@@ -156,6 +170,7 @@ struct Shell {
     uint32_t boundaryEdges = 0;
     uint32_t nonManifoldEdges = 0;
     uint32_t zeroDirections = 0;
+    uint32_t toleranceMerges = 0;  // Weld::toleranceMerges
     // Bad prisms (schemas/PPOM_prism_shell/README.md, "Bad prisms"), each reported as a warning:
     uint32_t foldedPrisms = 0;    // height range crossed a fold of the extrusion: clamped
     uint32_t invertedPrisms = 0;  // a direction on or behind its triangle, or a fold no texel value
@@ -183,6 +198,7 @@ struct ShellParams {
     UvTransform uvTransform;
     double valueScale = 1.0, valueOffset = 0.0;  // texel -> glTF units: format::heightOfTexel
     double flatTolerance = 0.0;
+    double weldTolerance = kDefaultWeldTolerance;  // relative to the bounding-box diagonal (weldDirections)
     bool skipDegenerate = true;  // false: a degenerate triangle fails the cook
     int threads = 1;
 };

@@ -91,6 +91,12 @@ int main(int argc, char** argv)
     app.add_option("--flat-tolerance", settings.flatTolerance,
                    "glTF units within which a constant-height triangle counts as undisplaced and gets no prism "
                    "(default: half a step of the height map's bit depth)");
+    app.add_option("--weld-tolerance", settings.weldTolerance,
+                   "positions closer than REL times the primitive's bounding-box diagonal are one vertex for adjacency, "
+                   "extrusion directions and degenerate triangles (the base mesh keeps its positions; 0: bit-equal only; "
+                   "default 1e-6)")
+        ->type_name("REL")
+        ->check(CLI::Range(0.0, 1.0));
     bool skipDegenerate = false;  // the default now; the flag stays for scripts that pass it
     app.add_flag("--skip-degenerate", skipDegenerate, "(the default) degenerate triangles get no prism, with a warning");
     app.add_flag("--strict", settings.strict,

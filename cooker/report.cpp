@@ -39,6 +39,7 @@ Json reportJson(const Settings& settings, const CookResult& result)
     Json report = {{"input", settings.input},
             {"output", settings.output},
             {"status", int(result.status)},
+            {"weldTolerance", settings.weldTolerance},
             {"triangles", s.triangles},
             {"prisms", s.prisms},
             {"flatTriangles", s.flatTriangles},

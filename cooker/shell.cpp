@@ -1,4 +1,5 @@
-// shell.cpp - welded extrusion directions, adjacency, and the prism shell of one primitive.
+// shell.cpp - welded extrusion directions (bit-equal positions and a tolerance), adjacency, and
+// the prism shell of one primitive.
 #include "cook.h"
 
 #include <algorithm>
@@ -60,20 +61,119 @@ std::vector<glm::vec3> faceNormalSums(const Geometry& g, const std::vector<uint3
     return sums;
 }
 
+// The cell of the tolerance grid a position falls in.
+struct CellKey {
+    int64_t c[3];
+    bool operator==(const CellKey& o) const { return c[0] == o.c[0] && c[1] == o.c[1] && c[2] == o.c[2]; }
+};
+struct CellKeyHash {
+    size_t operator()(const CellKey& k) const
+    {
+        uint64_t h = 1469598103934665603ull;
+        for (int64_t c : k.c) h = (h ^ uint64_t(c)) * 1099511628211ull;
+        return size_t(h);
+    }
+};
+
+bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// Clusters the distinct positions `points` (in order of first use) by representatives: point i
+// joins the nearest representative within `tolerance` (ties: the earliest) or becomes one. The
+// grid's cells are at least the tolerance wide, so every representative in reach lies in the 27
+// cells around a point; each cell lists its representatives, and the nearest one is chosen by
+// distance and index, so nothing depends on the hash table's order. Returns the cluster of each
+// point, clusters numbered in order of their representatives.
+std::vector<uint32_t> clusterByRepresentatives(const std::vector<glm::vec3>& points, double relativeTolerance,
+                                               std::vector<uint32_t>& representatives)
+{
+    const size_t n = points.size();
+    std::vector<uint32_t> cluster(n);
+    representatives.clear();
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (glm::vec3 p : points)
+        if (finite(p)) {
+            lo = glm::min(lo, glm::dvec3(p));
+            hi = glm::max(hi, glm::dvec3(p));
+        }
+    const double diagonal = lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
+    const double tolerance = relativeTolerance * diagonal;
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {  // exact positions only
+        for (size_t i = 0; i < n; ++i) {
+            cluster[i] = uint32_t(i);
+            representatives.push_back(uint32_t(i));
+        }
+        return cluster;
+    }
+    // Cells no finer than 1e-12 of the diagonal keep the cell coordinates exact enough in double
+    // (and in int64); the margin absorbs the division's rounding.
+    const double cell = std::max(tolerance, diagonal * 1e-12) * (1.0 + 1e-6);
+    auto cellOf = [&](glm::vec3 p) {
+        glm::dvec3 q = glm::floor((glm::dvec3(p) - lo) / cell);
+        return CellKey{{int64_t(q.x), int64_t(q.y), int64_t(q.z)}};
+    };
+    std::unordered_map<CellKey, uint32_t, CellKeyHash> head;  // cell -> its latest representative (cluster id)
+    std::vector<uint32_t> next;                               // per cluster: the previous one in its cell
+    const double tolerance2 = tolerance * tolerance;
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec3 p = points[i];
+        uint32_t best = UINT32_MAX;
+        double bestDistance2 = INFINITY;
+        if (finite(p)) {
+            const CellKey home = cellOf(p);
+            for (int64_t dx = -1; dx <= 1; ++dx)
+                for (int64_t dy = -1; dy <= 1; ++dy)
+                    for (int64_t dz = -1; dz <= 1; ++dz) {
+                        auto it = head.find(CellKey{{home.c[0] + dx, home.c[1] + dy, home.c[2] + dz}});
+                        for (uint32_t c = it == head.end() ? UINT32_MAX : it->second; c != UINT32_MAX; c = next[c]) {
+                            glm::dvec3 d = glm::dvec3(points[representatives[c]]) - glm::dvec3(p);
+                            double d2 = glm::dot(d, d);
+                            if (d2 <= tolerance2 && (d2 < bestDistance2 || (d2 == bestDistance2 && c < best))) {
+                                best = c;
+                                bestDistance2 = d2;
+                            }
+                        }
+                    }
+        }
+        if (best == UINT32_MAX) {  // a new representative (non-finite positions stay alone)
+            best = uint32_t(representatives.size());
+            representatives.push_back(uint32_t(i));
+            next.push_back(UINT32_MAX);
+            if (finite(p)) {
+                auto [it, inserted] = head.try_emplace(cellOf(p), best);
+                if (!inserted) {
+                    next[best] = it->second;
+                    it->second = best;
+                }
+            }
+        }
+        cluster[i] = best;
+    }
+    return cluster;
+}
+
 }  // namespace
 
-Weld weldDirections(const Geometry& g)
+Weld weldDirections(const Geometry& g, double relativeTolerance)
 {
     Weld weld;
     const size_t vertexCount = g.positions.size();
     weld.vertexToPosition.resize(vertexCount);
+    // Bit-equal positions first, numbered in order of first use; then the tolerance's clusters.
     std::unordered_map<PositionKey, uint32_t, PositionKeyHash> ids;
     ids.reserve(vertexCount);
+    std::vector<glm::vec3> unique;
     for (size_t v = 0; v < vertexCount; ++v) {
         auto [it, inserted] = ids.try_emplace(keyOf(g.positions[v]), uint32_t(ids.size()));
+        if (inserted) unique.push_back(g.positions[v]);
         weld.vertexToPosition[v] = it->second;
     }
-    weld.positionCount = uint32_t(ids.size());
+    std::vector<uint32_t> representatives;
+    std::vector<uint32_t> cluster = clusterByRepresentatives(unique, relativeTolerance, representatives);
+    for (uint32_t& id : weld.vertexToPosition) id = cluster[id];
+    weld.positionCount = uint32_t(representatives.size());
+    weld.toleranceMerges = uint32_t(unique.size() - representatives.size());
+    weld.positions.reserve(weld.positionCount);
+    for (uint32_t r : representatives) weld.positions.push_back(unique[r]);
 
     // Sum the distinct input normals at each position: a cube corner's three copies of +x, +y, +z
     // give the diagonal, a UV seam's two equal copies give that normal.
@@ -143,6 +243,8 @@ std::vector<uint32_t> triangleAdjacency(const Geometry& g, const Weld& weld, con
 
 namespace {
 
+// Degenerate: two corners welded into one position (bit-equal, or within the weld tolerance: a
+// pole fan stored in float around a circle of radius 1e-16), or zero area in float.
 bool isDegenerate(const Geometry& g, const Weld& weld, size_t t)
 {
     uint32_t p0 = weld.vertexToPosition[g.indices[t * 3]], p1 = weld.vertexToPosition[g.indices[t * 3 + 1]],
@@ -154,10 +256,13 @@ bool isDegenerate(const Geometry& g, const Weld& weld, size_t t)
 
 uint8_t slabDiagonals(const Geometry& g, const Weld& weld, size_t t)
 {
+    // From the welded positions' representatives: both sides of an edge whose corners the
+    // tolerance welded decide from the same numbers (bit-equal positions: the same as their own).
     uint8_t bits = 0;
     for (int k = 0; k < 3; ++k) {
         uint32_t ia = g.indices[t * 3 + size_t(k)], ib = g.indices[t * 3 + size_t((k + 1) % 3)];
-        if (core::slabSplitsBottomStartToTopEnd(g.positions[ia], g.positions[ib], weld.directions[ia], weld.directions[ib]))
+        glm::vec3 a = weld.positions[weld.vertexToPosition[ia]], b = weld.positions[weld.vertexToPosition[ib]];
+        if (core::slabSplitsBottomStartToTopEnd(a, b, weld.directions[ia], weld.directions[ib]))
             bits |= uint8_t(1u << k);
     }
     return bits;
@@ -342,7 +447,8 @@ void reportBadPrisms(const Shell& shell, const ShellParams& params, const std::s
 
     if (shell.degenerateTriangles > 0) {
         std::string message = where + ": " + std::to_string(shell.degenerateTriangles) +
-                              " degenerate triangles (repeated or coincident corners, or zero area)";
+                              " degenerate triangles (repeated or coincident corners, corners within the weld tolerance, or "
+                              "zero area)";
         if (!params.skipDegenerate) fail(Status::Load, message);
         warnings.push_back(message + " get no prism");
     }
@@ -383,8 +489,9 @@ Shell buildShell(const Geometry& g, const ShellParams& params, const std::string
     if (g.uvs.empty()) fail(Status::Load, where + ": has a height map but no texture coordinates for it");
     // Neighbour links pack a triangle or prism index with a 2-bit edge into 32 bits.
     if (triangleCount > format::kMaxPrismCount) fail(Status::Unsupported, where + ": more than 2^30 - 1 triangles");
-    Weld weld = weldDirections(g);
+    Weld weld = weldDirections(g, params.weldTolerance);
     shell.zeroDirections = weld.zeroDirections;
+    shell.toleranceMerges = weld.toleranceMerges;
     if (weld.zeroDirections > 0)
         warnings.push_back(where + ": " + std::to_string(weld.zeroDirections) +
                            " positions have normals that cancel out; extruded along face normals or not at all");

@@ -2,7 +2,12 @@
 // hard normals and a sphere with a UV seam (also checked with OpenMesh), flat triangles, the
 // slab diagonal's outside property with both sides of every edge agreeing, and bad prisms (folds
 // clamped, inversions, slivers and cancelling normals reported), degenerate triangles left out of
-// edge matching (a UV sphere's collapsed pole quads, issue 12).
+// edge matching (a UV sphere's collapsed pole quads, issue 12), and the tolerance weld (a float
+// pole of radius 1e-16 collapses, chains do not merge, the same result every time; issue 21).
+#include <cmath>
+#include <random>
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -243,6 +248,184 @@ TEST(Degenerate, PoleFansTakeNoPartInEdgeMatching)
     size_t nonManifold = 0;
     for (uint32_t link : cook::triangleAdjacency(g, weld)) nonManifold += link == fmt::kNeighborNonManifold;
     EXPECT_GT(nonManifold, 0u);
+}
+
+// ---- the tolerance weld (issue 21 item 4) --------------------------------------------------------
+
+// A UV sphere as exporters write it: every vertex from the formula in double, stored in float,
+// no pole or seam special case. sin(pi) = 1.2e-16 puts the south pole's vertices on a circle of
+// radius ~1e-16 and sin(2 pi) the seam column 1e-16 off column 0. Each quad's first triangle
+// starts at its lower row, so the south row's slivers keep a non-zero float area (as in issue 21:
+// 44 slivers and 88 boundary edges under an exact weld). tests/cli/pole_cases.py writes the same.
+samples::Mesh doublePoleSphere(int slices, int stacks)
+{
+    samples::Mesh m;
+    for (int j = 0; j <= stacks; ++j)
+        for (int i = 0; i <= slices; ++i) {
+            double theta = M_PI * j / stacks, phi = 2.0 * M_PI * i / slices;
+            glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+            m.positions.push_back(glm::vec3(n));
+            m.normals.push_back(glm::vec3(n));
+            m.uvs.push_back(glm::vec2(float(double(i) / slices), float(double(j) / stacks)));
+        }
+    const uint32_t row = uint32_t(slices + 1);
+    for (int j = 0; j < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            uint32_t a = uint32_t(j) * row + uint32_t(i), b = a + row, c = b + 1, d = a + 1;
+            m.indices.insert(m.indices.end(), {b, c, a, a, c, d});
+        }
+    return m;
+}
+
+cook::Geometry pointCloud(const std::vector<glm::vec3>& points)
+{
+    cook::Geometry g;
+    g.positions = points;
+    g.normals.assign(points.size(), glm::vec3(0, 0, 1));
+    g.uvs.assign(points.size(), glm::vec2(0.5f));
+    return g;
+}
+
+TEST(WeldTolerance, PositionsWithinTheToleranceAreOneAndOthersAreNot)
+{
+    // The unit cube's corners set the diagonal (sqrt 3): the tolerance is 1.73e-6 units.
+    std::vector<glm::vec3> points = {{0, 0, 0}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}};
+    const float tol = float(std::sqrt(3.0) * 1e-6);
+    points.push_back(points[2] + glm::vec3(0.5f * tol, 0, 0));     // 3: within
+    points.push_back(points[2] + glm::vec3(0, 0, -0.9f * tol));    // 4: within
+    points.push_back(points[2] + glm::vec3(0, 1.5f * tol, 0));     // 5: outside
+    points.push_back(points[2]);                                   // 6: bit-equal
+    points.push_back(glm::vec3(0.25f, 0.0f, 0.0f));                // 7
+    points.push_back(glm::vec3(0.25f, -0.0f, 0.0f));               // 8: -0 is +0, even with no tolerance
+    cook::Geometry g = pointCloud(points);
+    cook::Weld weld = cook::weldDirections(g);
+    const auto& id = weld.vertexToPosition;
+    EXPECT_EQ(id[3], id[2]);
+    EXPECT_EQ(id[4], id[2]);
+    EXPECT_NE(id[5], id[2]);
+    EXPECT_EQ(id[6], id[2]);
+    EXPECT_EQ(id[8], id[7]);
+    EXPECT_EQ(weld.toleranceMerges, 2u);
+    EXPECT_EQ(weld.positionCount, 5u);  // 0, 1, 2 (with 3, 4, 6), 5, 7 (with 8)
+    EXPECT_EQ(weld.positions[id[2]], points[2]);  // the representative: the first used
+
+    cook::Weld exact = cook::weldDirections(g, 0.0);
+    EXPECT_NE(exact.vertexToPosition[3], exact.vertexToPosition[2]);
+    EXPECT_EQ(exact.vertexToPosition[6], exact.vertexToPosition[2]);
+    EXPECT_EQ(exact.vertexToPosition[8], exact.vertexToPosition[7]);
+    EXPECT_EQ(exact.toleranceMerges, 0u);
+
+    // A larger tolerance takes 5 in too.
+    cook::Weld wide = cook::weldDirections(g, 1e-5);
+    EXPECT_EQ(wide.vertexToPosition[5], wide.vertexToPosition[2]);
+}
+
+// A chain of points each 0.8 tolerances from the next does not merge into one: every position is
+// within the tolerance of its cluster's representative, and representatives are more than the
+// tolerance apart. Seeded clouds of near points hold the same two properties.
+TEST(WeldTolerance, ChainsDoNotMergeBeyondTheRepresentative)
+{
+    std::vector<glm::vec3> chain = {{0, 0, 0}, {1, 1, 1}};
+    const double tol = std::sqrt(3.0) * 1e-6;
+    for (int i = 0; i < 40; ++i) chain.push_back(glm::vec3(0.5f + float(0.8 * tol * i), 0.5f, 0.5f));
+    cook::Geometry g = pointCloud(chain);
+    cook::Weld weld = cook::weldDirections(g);
+    std::set<uint32_t> clusters(weld.vertexToPosition.begin() + 2, weld.vertexToPosition.end());
+    EXPECT_GE(clusters.size(), 15u);  // 40 points over 31 tolerances: at least one cluster per 2 tolerances
+
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), jitter(-2e-6f, 2e-6f);
+    for (int round = 0; round < 5; ++round) {
+        std::vector<glm::vec3> points = {{0, 0, 0}, {1, 1, 1}};
+        for (int i = 0; i < 300; ++i) {
+            glm::vec3 centre(unit(rng), unit(rng), unit(rng));
+            for (int k = 0; k < 6; ++k) points.push_back(centre + glm::vec3(jitter(rng), jitter(rng), jitter(rng)));
+        }
+        cook::Geometry cloud = pointCloud(points);
+        cook::Weld w = cook::weldDirections(cloud);
+        ASSERT_GT(w.toleranceMerges, 0u);
+        for (size_t v = 0; v < points.size(); ++v) {
+            glm::dvec3 d = glm::dvec3(points[v]) - glm::dvec3(w.positions[w.vertexToPosition[v]]);
+            ASSERT_LE(glm::length(d), tol * (1.0 + 1e-9)) << "round " << round << " vertex " << v;
+        }
+        for (uint32_t a = 0; a < w.positionCount; ++a)
+            for (uint32_t b = a + 1; b < w.positionCount; ++b)
+                ASSERT_GT(glm::length(glm::dvec3(w.positions[a]) - glm::dvec3(w.positions[b])), tol * (1.0 - 1e-9));
+        // Deterministic: the same input welds the same way again.
+        cook::Weld again = cook::weldDirections(cloud);
+        EXPECT_EQ(again.vertexToPosition, w.vertexToPosition);
+        EXPECT_EQ(again.directions, w.directions);
+    }
+}
+
+// Regression (issue 21, near-degenerate pole fans): the 1e-16 pole's slivers were prisms and the
+// shell had 88 boundary edges on a mesh closed to 1e-16. Under the tolerance weld they collapse
+// (degenerate, no prism), the seam closes and every link is symmetric; the same shell for any
+// thread count; the base positions are not touched.
+TEST(WeldTolerance, AFloatPoleOfRadius1e16CollapsesAndTheShellCloses)
+{
+    const int slices = 44, stacks = 22;
+    cook::Geometry g = geometryOf(doublePoleSphere(slices, stacks));
+    const std::vector<glm::vec3> positions = g.positions;
+    cook::MipLevel level = test::randomLevel(32, 32, 5);
+    cook::ShellParams params;
+    params.level0 = &level;
+    params.valueScale = 0.1;
+    params.flatTolerance = 0.0;
+    params.threads = 1;
+    std::vector<std::string> warnings;
+    params.weldTolerance = 0.0;  // the exact weld: issue 21's figures
+    cook::Shell exact = cook::buildShell(g, params, "test", warnings);
+    EXPECT_EQ(exact.degenerateTriangles, uint32_t(slices));  // the exact north pole's collapsed quads
+    EXPECT_EQ(exact.sliverTriangles, uint32_t(slices));
+    EXPECT_EQ(exact.boundaryEdges, uint32_t(slices + 2 * stacks));
+
+    params.weldTolerance = cook::kDefaultWeldTolerance;
+    warnings.clear();
+    cook::Shell shell = cook::buildShell(g, params, "test", warnings);
+    EXPECT_EQ(shell.degenerateTriangles, uint32_t(2 * slices));
+    EXPECT_EQ(shell.prismTriangles.size(), size_t(2 * slices * (stacks - 1)));
+    EXPECT_EQ(shell.sliverTriangles, 0u);
+    EXPECT_EQ(shell.boundaryEdges, 0u);
+    EXPECT_EQ(shell.nonManifoldEdges, 0u);
+    EXPECT_GT(shell.toleranceMerges, 0u);
+    for (size_t p = 0; p < shell.prismTriangles.size(); ++p)
+        for (uint32_t k = 0; k < 3; ++k) {
+            uint32_t link = shell.neighbors[p * 3 + k];
+            ASSERT_TRUE(fmt::isNeighborLink(link)) << "prism " << p << " edge " << k;
+            ASSERT_EQ(shell.neighbors[fmt::neighborPrism(link) * 3 + fmt::neighborEdge(link)], fmt::packNeighbor(uint32_t(p), k));
+        }
+    // One extrusion direction at the whole 1e-16 pole, straight down.
+    const uint32_t south = uint32_t(stacks * (slices + 1));
+    for (int i = 0; i <= slices; ++i) {
+        ASSERT_EQ(shell.extrusion[south + uint32_t(i)], shell.extrusion[south]);
+        EXPECT_NEAR(shell.extrusion[south + uint32_t(i)].y, -1.0f, 1e-6f);
+    }
+    EXPECT_EQ(g.positions, positions);
+
+    params.threads = 2;
+    cook::Shell two = cook::buildShell(g, params, "test", warnings);
+    EXPECT_EQ(two.prismTriangles, shell.prismTriangles);
+    EXPECT_EQ(two.neighbors, shell.neighbors);
+    EXPECT_EQ(two.diagonals, shell.diagonals);
+    EXPECT_EQ(two.extrusion, shell.extrusion);
+    ASSERT_EQ(two.bounds.size(), shell.bounds.size());
+    for (size_t p = 0; p < shell.bounds.size(); ++p) {
+        EXPECT_EQ(two.bounds[p].lo, shell.bounds[p].lo);
+        EXPECT_EQ(two.bounds[p].hi, shell.bounds[p].hi);
+    }
+}
+
+// Where no two distinct positions lie within the tolerance, the weld is the exact one.
+TEST(WeldTolerance, MeshesWithoutNearPositionsWeldAsBefore)
+{
+    for (const Shape& s : shapes()) {
+        cook::Geometry g = geometryOf(s.mesh);
+        cook::Weld exact = cook::weldDirections(g, 0.0), tolerant = cook::weldDirections(g);
+        EXPECT_EQ(tolerant.toleranceMerges, 0u) << s.name;
+        EXPECT_EQ(tolerant.vertexToPosition, exact.vertexToPosition) << s.name;
+        EXPECT_EQ(tolerant.directions, exact.directions) << s.name;
+    }
 }
 
 // A zero-area triangle with distinct corners along a boundary, and one with a repeated corner over
