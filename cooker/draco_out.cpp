@@ -71,6 +71,7 @@ bool eligible(const Asset& asset, const Json& primitive, const std::map<int64_t,
     // a primitive whose indices accessor lost its count cooked to a file the runtime refused.
     const Json& position = member(member(primitive, "attributes"), "POSITION");
     if (!position.is_number_integer()) return why = "has no POSITION", false;
+    if (gltf::datalessBufferRead(asset, primitive) >= 0) return why = "reads a buffer whose bytes are not in the file", false;
     const Json& corners = member(asset.doc["accessors"][size_t(primitive.contains("indices") ? accessors.back() : position.get<int64_t>())], "count");
     if (!corners.is_number_integer() || corners.get<int64_t>() < 3) return why = "has no triangles", false;
     return true;

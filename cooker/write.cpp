@@ -81,16 +81,27 @@ OutputBuilder::OutputBuilder(Asset& asset, const std::string& outputPath, bool e
     // Merge every input buffer into one, keeping each at a 16-byte aligned offset so the
     // alignment of the accessors inside it is preserved.
     std::vector<size_t> base;
-    for (const auto& buffer : asset_.buffers) {
+    std::vector<int64_t> datalessIndex(asset_.buffers.size(), -1);  // output index of each dataless buffer
+    for (size_t b = 0; b < asset_.buffers.size(); ++b) {
+        const auto& buffer = asset_.buffers[b];
         // An unused buffer was not read (gltf::loadAsset): it adds no bytes, not even padding.
         if (!buffer.empty()) bin_.resize(alignUp(bin_.size(), 16));
         base.push_back(bin_.size());
         bin_.insert(bin_.end(), buffer.begin(), buffer.end());
+        if (b < asset_.dataless.size() && asset_.dataless[b]) {
+            // Carried as it is, after the merged buffer: its views keep their offsets.
+            datalessIndex[b] = int64_t(1 + dataless_.size());
+            dataless_.push_back(asset_.doc["buffers"][b]);
+        }
     }
     Json& doc = asset_.doc;
     if (doc.contains("bufferViews"))
         for (Json& view : doc["bufferViews"]) {
             size_t buffer = view.value("buffer", size_t(0));
+            if (buffer < datalessIndex.size() && datalessIndex[buffer] >= 0) {
+                view["buffer"] = datalessIndex[buffer];
+                continue;
+            }
             view["buffer"] = 0;
             view["byteOffset"] = view.value("byteOffset", size_t(0)) + (buffer < base.size() ? base[buffer] : 0);
         }
@@ -243,6 +254,11 @@ void OutputBuilder::dropUnreferencedBufferViews()
     for (size_t i = 0; i < views.size(); ++i) {
         if (remap[i] < 0) continue;
         Json view = views[i];
+        if (view.value("buffer", 0) != 0) {  // a dataless buffer's view: no bytes to move
+            remap[i] = int64_t(kept.size());
+            kept.push_back(view);
+            continue;
+        }
         size_t offset = view.value("byteOffset", size_t(0)), length = view.value("byteLength", size_t(0));
         bin.resize(alignUp(bin.size(), 16));
         view["byteOffset"] = bin.size();
@@ -264,10 +280,24 @@ std::vector<OutputFile> OutputBuilder::finish()
     Json buffer = Json::object();
     buffer["byteLength"] = bin_.size();
     std::vector<OutputFile> files;
+    if (bin_.empty() && !dataless_.empty()) {
+        if (glb_) {
+            // A GLB's URI-less buffer 0 must be its BIN chunk (else BUFFER_MISSING_GLB_DATA), so
+            // the dataless buffers need one before them: four zero bytes.
+            bin_.assign(4, 0);
+            buffer["byteLength"] = bin_.size();
+        } else {
+            for (Json& view : doc["bufferViews"]) view["buffer"] = view["buffer"].get<int64_t>() - 1;
+        }
+    }
     // No bytes, no buffer: glTF requires byteLength >= 1 (an input without binary data, or whose
     // only buffers were unused placeholders).
-    if (bin_.empty()) doc.erase("buffers");
-    else doc["buffers"] = Json::array({buffer});
+    if (bin_.empty() && dataless_.empty()) doc.erase("buffers");
+    else if (bin_.empty()) doc["buffers"] = dataless_;
+    else {
+        doc["buffers"] = Json::array({buffer});
+        for (const Json& carried : dataless_) doc["buffers"].push_back(carried);
+    }
     if (glb_) {
         std::string json = doc.dump();
         std::vector<uint8_t> head(12);

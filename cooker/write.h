@@ -61,6 +61,7 @@ private:
     bool glb_ = false;
     bool embed_ = false;
     std::vector<uint8_t> bin_;
+    Json dataless_ = Json::array();  // the input's dataless buffers (gltf::Asset::dataless), carried after bin_'s
 };
 
 // Writes every file to a temporary and renames them into place once all writes succeeded.

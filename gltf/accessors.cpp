@@ -82,6 +82,8 @@ ViewBytes viewBytes(const Asset& asset, int64_t viewIndex, const Where& where)
     const Json& view = arrayEntry(asset.doc, "bufferViews", viewIndex, where);
     int64_t buffer = intField(view, "buffer", -1, where);
     if (buffer < 0 || buffer >= int64_t(asset.buffers.size())) where.error("bufferView's buffer out of range");
+    if (size_t(buffer) < asset.dataless.size() && asset.dataless[size_t(buffer)])
+        where.error("buffer " + std::to_string(buffer) + " has no uri: its bytes are not in the file");
     uint64_t offset = uint64_t(intField(view, "byteOffset", 0, where));
     uint64_t length = uint64_t(intField(view, "byteLength", 0, where));
     const auto& bytes = asset.buffers[size_t(buffer)];
@@ -239,6 +241,64 @@ BufferViewBytes bufferViewBytes(const Asset& asset, int64_t index)
     Where where{asset.path, "bufferView " + std::to_string(index)};
     ViewBytes view = viewBytes(asset, index, where);
     return {view.data, view.length};
+}
+
+namespace {
+
+// The buffer a bufferView index reads, or -1 for anything malformed (left to the readers' errors).
+int64_t bufferOfView(const Json& doc, const Json& viewIndex)
+{
+    auto views = doc.find("bufferViews");
+    if (!viewIndex.is_number_unsigned() || views == doc.end() || !views->is_array() ||
+        viewIndex.get<uint64_t>() >= views->size())
+        return -1;
+    const Json& view = (*views)[viewIndex.get<size_t>()];
+    auto buffer = view.is_object() ? view.find("buffer") : view.end();
+    return buffer != view.end() && buffer->is_number_unsigned() ? buffer->get<int64_t>() : -1;
+}
+
+// The views an accessor reads: its own and its sparse indices and values.
+std::vector<Json> viewsOfAccessor(const Json& doc, const Json& accessorIndex)
+{
+    auto accessors = doc.find("accessors");
+    if (!accessorIndex.is_number_unsigned() || accessors == doc.end() || !accessors->is_array() ||
+        accessorIndex.get<uint64_t>() >= accessors->size() || !(*accessors)[accessorIndex.get<size_t>()].is_object())
+        return {};
+    const Json& accessor = (*accessors)[accessorIndex.get<size_t>()];
+    std::vector<Json> views;
+    if (accessor.contains("bufferView")) views.push_back(accessor["bufferView"]);
+    if (auto sparse = accessor.find("sparse"); sparse != accessor.end() && sparse->is_object())
+        for (const char* part : {"indices", "values"})
+            if (auto it = sparse->find(part); it != sparse->end() && it->is_object() && it->contains("bufferView"))
+                views.push_back((*it)["bufferView"]);
+    return views;
+}
+
+}  // namespace
+
+int64_t datalessBufferRead(const Asset& asset, const Json& primitive)
+{
+    if (!primitive.is_object()) return -1;
+    std::vector<Json> views;
+    auto addAccessor = [&](const Json& index) {
+        for (Json& view : viewsOfAccessor(asset.doc, index)) views.push_back(std::move(view));
+    };
+    if (auto attributes = primitive.find("attributes"); attributes != primitive.end() && attributes->is_object())
+        for (const auto& [name, index] : attributes->items()) addAccessor(index);
+    if (auto indices = primitive.find("indices"); indices != primitive.end()) addAccessor(*indices);
+    if (auto targets = primitive.find("targets"); targets != primitive.end() && targets->is_array())
+        for (const Json& target : *targets)
+            if (target.is_object())
+                for (const auto& [name, index] : target.items()) addAccessor(index);
+    if (auto ext = primitive.find("extensions"); ext != primitive.end() && ext->is_object())
+        if (auto draco = ext->find("KHR_draco_mesh_compression"); draco != ext->end() && draco->is_object() &&
+                                                                   draco->contains("bufferView"))
+            views.push_back((*draco)["bufferView"]);
+    for (const Json& view : views) {
+        int64_t buffer = bufferOfView(asset.doc, view);
+        if (buffer >= 0 && size_t(buffer) < asset.dataless.size() && asset.dataless[size_t(buffer)]) return buffer;
+    }
+    return -1;
 }
 
 int accessorComponents(const Asset& asset, int64_t index)

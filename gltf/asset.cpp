@@ -3,6 +3,7 @@
 // preserve everything it does not touch. Images are not decoded (the writer passes them through).
 #include "gltf_asset.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -98,6 +99,18 @@ std::string glbJsonChunk(const std::vector<uint8_t>& bytes, const std::string& p
             fail(ErrorKind::Load, path + ": GLB BIN chunk runs past the end of the file");
     }
     return std::string(reinterpret_cast<const char*>(bytes.data()) + 20, length);
+}
+
+// A GLB's bytes up to its declared length. Bytes after it are valid glTF (the validator does not
+// object): they are dropped with a warning. A declared length past the end is an error.
+void dropGlbTrailingBytes(std::vector<uint8_t>& bytes, const std::string& path, std::vector<std::string>& warnings)
+{
+    if (bytes.size() < 12) return;  // glbJsonChunk names the problem
+    uint32_t declared = readU32(bytes, 8);
+    if (declared >= bytes.size() || declared < 12) return;
+    warnings.push_back(path + ": " + std::to_string(bytes.size() - declared) + " bytes after the GLB's declared length of " +
+                       std::to_string(declared) + " are ignored");
+    bytes.resize(declared);
 }
 
 // A non-negative integer member of a JSON object, or `fallback` when it is absent.
@@ -222,7 +235,7 @@ std::vector<bool> usedBuffers(const Json& doc)
 // `loaded`) and the bufferViews re-pointed at them. Images are left out: they are checked here,
 // never decoded, and tinygltf reads a data URI of a media type it does not list as a file name.
 Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, const std::string& path,
-                  std::vector<size_t>& loaded)
+                  std::vector<size_t>& loaded, std::vector<bool>& dataless, std::vector<std::string>& warnings)
 {
     Json storage = Json::object();
     if (auto asset = doc.find("asset"); asset != doc.end()) storage["asset"] = *asset;
@@ -234,10 +247,15 @@ Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, cons
         // glTF 2.0 section 4.4.3.3: only the first buffer may refer to the BIN chunk; tinygltf
         // would give any URI-less buffer the chunk's bytes.
         bool noUri = buffer.is_object() && !buffer.contains("uri");
-        if (noUri && !glb)
-            fail(ErrorKind::Load, path + ": buffer " + std::to_string(i) + " is used but has no uri (a .gltf has no BIN chunk to hold it)");
-        if (noUri && i != 0)
-            fail(ErrorKind::Load, path + ": buffer " + std::to_string(i) + " is used but has no uri, and only buffer 0 can be the GLB's BIN chunk");
+        if (noUri && (!glb || i != 0)) {
+            // Valid glTF (the validator's own samples do it): a .gltf has no BIN chunk, and in a
+            // GLB only buffer 0 is the BIN chunk, so there is nothing to read. What reads it passes
+            // through as it is.
+            dataless[i] = true;
+            warnings.push_back(path + ": buffer " + std::to_string(i) +
+                               " has no uri, so its bytes are not in the file; what reads it is passed through as it is");
+            continue;
+        }
         remap[i] = int64_t(buffers.size());
         loaded.push_back(i);
         buffers.push_back(buffer);
@@ -258,9 +276,14 @@ Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, cons
                     view = plain;
                 }
                 auto buffer = view.find("buffer");
-                if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < remap.size())
-                    *buffer = remap[buffer->get<size_t>()];
+                if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < remap.size()) {
+                    // A view of a dataless buffer points nowhere tinygltf could check: dropped
+                    // here (only buffers come back from tinygltf, so no index shifts matter).
+                    if (dataless[buffer->get<size_t>()]) view = nullptr;
+                    else *buffer = remap[buffer->get<size_t>()];
+                }
             }
+        copy.erase(std::remove(copy.begin(), copy.end(), nullptr), copy.end());
         storage["bufferViews"] = copy;
     }
     return storage;
@@ -271,9 +294,7 @@ Json tinygltfPart(const Json& doc, const std::vector<bool>& used, bool glb, cons
 std::vector<uint8_t> externalImageHead(Asset& asset, const FileAccess& access, const std::string& uri,
                                        const std::string& where)
 {
-    fs::path file = access.root / percentDecode(uri);
-    if (!access.allowOutside && !isInside(access.root, file))
-        fail(ErrorKind::Load, where + ": URI '" + uri + "' leaves the input's folder (allowed only with --allow-external-uris)");
+    fs::path file = imageFile(asset, uri, access.allowOutside, where);
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) fail(ErrorKind::Load, where + ": cannot read '" + uri + "'");
     uint64_t size = fs::file_size(file, ec);
@@ -331,6 +352,15 @@ void checkImages(Asset& asset, const FileAccess& access)
 
 }  // namespace
 
+std::string imageFile(const Asset& asset, const std::string& uri, bool allowOutside, const std::string& where)
+{
+    fs::path root = asset.baseDir.empty() ? fs::path(".") : fs::path(asset.baseDir);
+    fs::path file = root / percentDecode(uri);
+    if (!allowOutside && !isInside(root, file))
+        fail(ErrorKind::Load, where + ": URI '" + uri + "' leaves the input's folder (allowed only with --allow-external-uris)");
+    return file.string();
+}
+
 Asset loadAsset(const std::string& path, const LoadOptions& options)
 {
     Asset asset;
@@ -340,6 +370,7 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     std::vector<uint8_t> bytes = readInputFile(path, options.memoryBudget);
     asset.dependencies.push_back(path);
     asset.glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    if (asset.glb) dropGlbTrailingBytes(bytes, path, asset.warnings);
 
     FileAccess access;
     access.root = asset.baseDir.empty() ? fs::path(".") : fs::path(asset.baseDir);
@@ -362,7 +393,8 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     checkImageViews(asset.doc, path);
     std::vector<bool> used = usedBuffers(asset.doc);
     std::vector<size_t> loaded;
-    std::string storageJson = tinygltfPart(asset.doc, used, asset.glb, path, loaded).dump();
+    asset.dataless.assign(used.size(), false);
+    std::string storageJson = tinygltfPart(asset.doc, used, asset.glb, path, loaded, asset.dataless, asset.warnings).dump();
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({fileExists, keepPath, readWholeFile, writeNothing, &access});
     tinygltf::Model model;
@@ -382,7 +414,7 @@ Asset loadAsset(const std::string& path, const LoadOptions& options)
     asset.buffers.resize(used.size());
     for (size_t k = 0; k < loaded.size() && k < model.buffers.size(); ++k)
         asset.buffers[loaded[k]] = std::move(model.buffers[k].data);
-    checkImages(asset, access);
+    if (options.checkImages) checkImages(asset, access);
     asset.meshoptDecoded = decodeMeshoptViews(asset);
     if (asset.doc.contains("extensionsRequired"))
         for (const auto& ext : asset.doc["extensionsRequired"]) {

@@ -26,6 +26,10 @@ struct Error {
 struct LoadOptions {
     uint64_t memoryBudget = 4ull << 30;  // bytes; larger declared sizes are refused before allocating
     bool allowExternalUris = false;      // let URIs leave the file's folder
+    // Vet every image (exists, stays inside the folder, known format: a warning if not). The
+    // runtime turns it off: it reads only the images its materials sample, and checks those itself
+    // (imageFile), so an image nothing draws cannot make a drawable file unloadable.
+    bool checkImages = true;
 };
 
 struct Asset {
@@ -35,6 +39,8 @@ struct Asset {
     uint64_t memoryBudget = 0;
     Json doc;              // the JSON, key order kept
     std::vector<std::vector<uint8_t>> buffers;  // decoded bytes of every buffer; empty for one no bufferView uses
+    std::vector<bool> dataless;                 // per buffer: used, but its bytes are not in the file (a .gltf
+                                                // buffer without uri, valid glTF): what reads it passes through
     std::vector<std::string> dependencies;      // files read (depfiles)
     std::vector<std::string> warnings;          // valid but doubtful content (naming the file), e.g. an
                                                 // image of no known format
@@ -58,6 +64,10 @@ bool decodeMeshoptViews(Asset& asset);
 Asset loadAsset(const std::string& path, const LoadOptions& options);
 
 // ---- URIs and images (uri.cpp) --------------------------------------------------------------------
+
+// The file an external URI names, resolved against the asset's folder. Throws Error (naming
+// `where`) when it leaves that folder and `allowOutside` is false.
+std::string imageFile(const Asset& asset, const std::string& uri, bool allowOutside, const std::string& where);
 
 std::string percentDecode(const std::string& uri);
 bool isDataUri(const std::string& uri);
@@ -98,6 +108,11 @@ struct BufferViewBytes {
     size_t length = 0;
 };
 BufferViewBytes bufferViewBytes(const Asset& asset, int64_t bufferView);
+
+// The first dataless buffer (Asset::dataless) the primitive's accessors, sparse storage or Draco
+// data read, or -1 when all its bytes are in the file. Such a primitive cannot be decoded: the
+// cooker and the runtime pass it through.
+int64_t datalessBufferRead(const Asset& asset, const Json& primitive);
 
 // Any accessor as doubles (normalized integers decoded, sparse applied), bounds-checked.
 int accessorComponents(const Asset& asset, int64_t accessor);

@@ -697,11 +697,28 @@ TEST(Inputs, UnusedBuffersWithoutUriAreNotRead)
     rewriteInput(s, doc);
     cookOk(s);
     EXPECT_EQ(cook::loadAsset(s.output, s).doc["buffers"].size(), 1u);
-    // Used, it has no data to give: refused by name.
-    doc["bufferViews"][0]["buffer"] = 1;
+}
+
+// Valid glTF (four of the glTF-Validator's samples): a used buffer without uri holds no bytes. What
+// reads it passes through with a warning; the buffer and its views are carried as they are.
+TEST(Inputs, UsedBuffersWithoutUriPassThrough)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f), ".gltf");
+    Json doc = Json::parse(std::ifstream(s.input));
+    doc["buffers"].push_back({{"byteLength", 48}});
+    doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 48}});
+    doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}});
     rewriteInput(s, doc);
-    s.output = dir.file("refused.glb");
-    expectFailsCleanly(s, cook::Status::Load, "in.gltf: buffer 1 is used but has no uri");
+    s.output = dir.file("out.glb");
+    cook::CookResult r = cookOk(s);
+    EXPECT_TRUE(anyMentions(r.warnings, "in.gltf: buffer 1 has no uri, so its bytes are not in the file"))
+        << ::testing::PrintToString(r.warnings);
+    EXPECT_GT(r.stats.prisms, 0u);
+    cook::Asset out = cook::loadAsset(s.output, s);
+    ASSERT_EQ(out.doc["buffers"].size(), 2u);
+    EXPECT_EQ(out.doc["buffers"][1], Json({{"byteLength", 48}}));
+    EXPECT_EQ(out.doc["bufferViews"][out.doc["accessors"][doc["accessors"].size() - 1]["bufferView"].get<size_t>()]["buffer"], 1);
 }
 
 }  // namespace

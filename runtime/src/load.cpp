@@ -472,7 +472,9 @@ void addInstances(const gltf::Asset& asset, const std::vector<std::pair<size_t, 
                 slot = kLeftOut;
                 std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
                 try {
-                    if (isDrawn(primitives[p])) {
+                    // A primitive reading a buffer whose bytes are not in the file (the cooker
+                    // passes it through) has nothing to draw.
+                    if (isDrawn(primitives[p]) && gltf::datalessBufferRead(asset, primitives[p]) < 0) {
                         scene.primitives.push_back(readPrimitive(asset, scene, mesh, p, where));
                         slot = uint32_t(scene.primitives.size() - 1);
                     }
@@ -490,12 +492,12 @@ void addInstances(const gltf::Asset& asset, const std::vector<std::pair<size_t, 
 }
 
 // Anything but a problem local to one primitive stops the load (a Bad or gltf::Error).
-CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std::string>& problems)
+CookedScene loadScene(const gltf::Asset& asset, const LoadOptions& options, std::vector<std::string>& problems)
 {
     CookedScene scene;
     const Json& doc = asset.doc;
     const std::vector<std::pair<size_t, glm::mat4>> instances = meshInstances(doc);
-    const uint64_t arrayBytes = checkBudget(doc, instances, budget);
+    const uint64_t arrayBytes = checkBudget(doc, instances, options.memoryBudget);
     const Json& root = member(member(doc, "extensions"), format::kExtensionName);
     if (!root.is_null()) {
         const Json& version = member(root, key::kVersion);
@@ -510,7 +512,7 @@ CookedScene loadScene(const gltf::Asset& asset, uint64_t budget, std::vector<std
                                                "materials[" + std::to_string(m) + "]"));
     try {
         scene.textures = images::readTextures(doc);
-        scene.images = images::decodeMaterialImages(asset, scene.materials, scene.textures, arrayBytes, budget);
+        scene.images = images::decodeMaterialImages(asset, scene.materials, scene.textures, arrayBytes, options);
     } catch (const std::runtime_error& e) {
         bad(e.what());
     }
@@ -527,9 +529,11 @@ LoadResult loadCookedScene(const std::string& path, const LoadOptions& options)
     try {
         gltf::LoadOptions gltfOptions;
         gltfOptions.memoryBudget = options.memoryBudget;
+        gltfOptions.allowExternalUris = options.allowExternalUris;
+        gltfOptions.checkImages = false;  // images::decodeMaterialImages reads and checks what materials sample
         gltf::Asset asset = gltf::loadAsset(path, gltfOptions);
         std::vector<std::string> problems;
-        result.scene = loadScene(asset, options.memoryBudget, problems);
+        result.scene = loadScene(asset, options, problems);
         for (std::string& problem : sceneProblems(result.scene)) problems.push_back(std::move(problem));
         for (const std::string& problem : problems) result.problems.push_back(path + ": " + problem);
     } catch (const gltf::Error& e) {

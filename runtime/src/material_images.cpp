@@ -52,9 +52,10 @@ size_t arraySize(const Json& doc, const char* name)
     return it != doc.end() && it->is_array() ? it->size() : 0;
 }
 
-// The encoded bytes of image i: its bufferView, its data URI, or its file beside the asset
-// (gltf::loadAsset has checked that the file exists and stays inside the asset's folder).
-std::vector<uint8_t> encodedBytes(const gltf::Asset& asset, const Json& image, const std::string& where)
+// The encoded bytes of image i: its bufferView, its data URI, or its file beside the asset, which
+// must stay inside the asset's folder (gltf::loadAsset checks no image for the runtime: an image no
+// material samples, of whatever format wherever it points, does not stop a load).
+std::vector<uint8_t> encodedBytes(const gltf::Asset& asset, const Json& image, bool allowOutside, const std::string& where)
 {
     if (auto view = image.find("bufferView"); view != image.end()) {
         if (!view->is_number_unsigned()) fail(where + ": 'bufferView' is not an index");
@@ -68,7 +69,16 @@ std::vector<uint8_t> encodedBytes(const gltf::Asset& asset, const Json& image, c
         if (!gltf::decodeDataUri(*uri, data)) fail(where + ": data URI is not base64 data");
         return std::move(data.bytes);
     }
-    std::filesystem::path file = std::filesystem::path(asset.baseDir.empty() ? "." : asset.baseDir) / gltf::percentDecode(*uri);
+    std::string file;
+    try {
+        file = gltf::imageFile(asset, *uri, allowOutside, where);
+    } catch (const gltf::Error& e) {
+        fail(e.message);
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) fail(where + ": cannot read '" + uri->get<std::string>() + "'");
+    if (uint64_t size = std::filesystem::file_size(file, ec); !ec && size > asset.memoryBudget)
+        fail(where + ": " + std::to_string(size) + " bytes, over the memory budget");
     std::ifstream in(file, std::ios::binary);
     std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in.good() && !in.eof()) fail(where + ": cannot read '" + uri->get<std::string>() + "'");
@@ -129,7 +139,8 @@ std::vector<Texture> readTextures(const Json& doc)
 }
 
 std::vector<Image> decodeMaterialImages(const gltf::Asset& asset, const std::vector<Material>& materials,
-                                        const std::vector<Texture>& textures, uint64_t bytesUsed, uint64_t budget)
+                                        const std::vector<Texture>& textures, uint64_t bytesUsed,
+                                        const LoadOptions& options)
 {
     std::vector<Image> out(arraySize(asset.doc, "images"));
     std::vector<uint8_t> used(out.size(), 0);
@@ -145,7 +156,7 @@ std::vector<Image> decodeMaterialImages(const gltf::Asset& asset, const std::vec
         if (image.contains("name") && image["name"].is_string()) where += " '" + image["name"].get<std::string>() + "'";
         if (image.contains("uri") && image["uri"].is_string() && !gltf::isDataUri(image["uri"]))
             where += " (" + image["uri"].get<std::string>() + ")";
-        out[i] = decode(encodedBytes(asset, image, where), bytesUsed, budget, where);
+        out[i] = decode(encodedBytes(asset, image, options.allowExternalUris, where), bytesUsed, options.memoryBudget, where);
     }
     return out;
 }

@@ -14,9 +14,11 @@ std::vector<Texture> readTextures(const gltf::Json& doc);
 
 // Every image a material slot of `materials` uses, decoded to RGBA8; the others stay empty.
 // `bytesUsed` is what the scene's arrays already take: each image adds width x height x 4 (its
-// header is read first), and one that would take the total over `budget` is refused before it is
-// decoded. Throws std::runtime_error naming the image (and its file when external) when it cannot be read.
+// header is read first), and one that would take the total over `options.memoryBudget` is refused before it is
+// decoded. An external file must stay inside the asset's folder unless `options.allowExternalUris`.
+// Throws std::runtime_error naming the image (and its file when external) when it cannot be read.
 std::vector<Image> decodeMaterialImages(const gltf::Asset& asset, const std::vector<Material>& materials,
-                                        const std::vector<Texture>& textures, uint64_t bytesUsed, uint64_t budget);
+                                        const std::vector<Texture>& textures, uint64_t bytesUsed,
+                                        const LoadOptions& options);
 
 }  // namespace ppom::images

@@ -284,7 +284,7 @@ def case_webp_and_unknown_images(folder):
     textured_scene(b, ["fallback.png"], webp="data:image/webp;base64," + base64.b64encode(WEBP_1X1).decode())
     b.doc["images"].append({"uri": "mystery.img"})
     return {"input": write_gltf(folder, "webp_unknown", b), "prisms": 8,
-            "warnings": ["image 2: not a PNG, JPEG, WebP or KTX2 image"], "checks": ["images_carried"]}
+            "warnings": ["image 2: not a PNG, JPEG, WebP or KTX2 image"], "checks": ["images_carried", "renders"]}
 
 
 def case_unused_uriless_buffer(folder):
@@ -326,13 +326,48 @@ def case_strict(folder):
 
 
 def case_used_uriless_buffer(folder):
-    """Invalid: a .gltf whose only buffer has no URI but is used. Refused, naming the file."""
+    """Valid (four of the glTF-Validator's own samples): a .gltf whose second buffer has no URI but is
+    used, here by a second primitive. A .gltf has no BIN chunk, so its bytes are not in the file: the
+    cooker warns, passes that primitive through untouched, keeps the buffer as it is (no URI, same
+    byteLength) and still cooks primitive 0."""
+    b = Builder()
+    first = b.primitive(plane(2))
+    cut = len(b.bin)
+    second = b.primitive(plane(2))
+    for view in b.doc["bufferViews"]:
+        if view["byteOffset"] >= cut:
+            view["buffer"], view["byteOffset"] = 1, view["byteOffset"] - cut
+    dataless = {"byteLength": len(b.bin) - cut}
+    b.bin = b.bin[:cut]
+    b.scene([first, second])
+    return {"input": write_gltf(folder, "uriless_used", b, extra_buffers=[dataless]), "prisms": 8,
+            "warnings": ["buffer 1 has no uri, so its bytes are not in the file",
+                         "mesh 0 primitive 1: reads buffer 1, whose bytes are not in the file"],
+            "checks": ["dataless_buffer_carried", "renders"], "dataless": dataless}
+
+
+def case_uriless_buffer_only(folder):
+    """Valid, as the validator's accessor/valid.gltf: a .gltf whose only buffer has no URI, read by an
+    accessor no mesh uses. Nothing to cook; the output keeps the buffer, views and accessor."""
+    doc = {"asset": {"version": "2.0"},
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                          "min": [0.0, 0.0, 0.0], "max": [1.0, 1.0, 1.0]}],
+           "bufferViews": [{"buffer": 0, "byteLength": 48}], "buffers": [{"byteLength": 74}]}
+    with open(os.path.join(folder, "uriless_only.gltf"), "w") as f:
+        json.dump(doc, f)
+    return {"input": "uriless_only.gltf", "warnings": ["buffer 0 has no uri", "no primitive got a prism shell"],
+            "checks": ["dataless_buffer_carried"], "dataless": {"byteLength": 74}}
+
+
+def case_glb_trailing_bytes(folder):
+    """Valid (the validator's own sample has it): a GLB with bytes after its declared length. Cooked
+    from the declared bytes, with a warning that names how many were ignored."""
     b = Builder()
     b.scene([b.primitive(plane(2))])
-    b.doc["buffers"] = [b.buffer_json()]
-    with open(os.path.join(folder, "uriless_used.gltf"), "w") as f:
-        json.dump(b.doc, f)
-    return {"input": "uriless_used.gltf", "exit": 2, "error": "uriless_used.gltf", "valid": False}
+    name = write_glb(folder, "trailing", b)
+    with open(os.path.join(folder, name), "ab") as f:
+        f.write(b"\0" * 12)
+    return {"input": name, "prisms": 8, "warnings": ["12 bytes after the GLB's declared length"], "checks": ["renders"]}
 
 
 CASES = {
@@ -350,6 +385,8 @@ CASES = {
     "placeholders_only": case_glb_placeholders_only,
     "strict": case_strict,
     "uriless_used": case_used_uriless_buffer,
+    "uriless_only": case_uriless_buffer_only,
+    "trailing": case_glb_trailing_bytes,
 }
 
 

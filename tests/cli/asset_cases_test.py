@@ -74,7 +74,7 @@ def read_output(path):
     return doc, binary
 
 
-def check_no_buffers(doc, binary, out, inp):
+def check_no_buffers(doc, binary, out, inp, spec=None):
     return "buffers" not in doc and "bufferViews" not in doc and binary is None
 
 
@@ -90,7 +90,7 @@ def image_bytes(doc, binary, image, folder):
         return f.read()
 
 
-def check_images_carried(doc, binary, out, inp):
+def check_images_carried(doc, binary, out, inp, spec=None):
     """Every image holds the input's bytes; in a GLB each has bufferView + mimeType unless it is of no
     known format (then it keeps a URI to the file); no bufferView object holds image keys."""
     src_doc, src_bin = read_output(inp)
@@ -108,17 +108,47 @@ def check_images_carried(doc, binary, out, inp):
     return ok
 
 
-def check_one_buffer(doc, binary, out, inp):
+def check_one_buffer(doc, binary, out, inp, spec=None):
     return len(doc.get("buffers", [])) == 1
 
 
-def check_untouched(doc, binary, out, inp):
+def check_untouched(doc, binary, out, inp, spec=None):
     src_doc, _ = read_output(inp)
     prims, src = doc["meshes"][0]["primitives"], src_doc["meshes"][0]["primitives"]
     return "extensions" in prims[0] and all(prims[k] == src[k] for k in (1, 2, 3))
 
 
-CHECKS = {"no_buffers": check_no_buffers, "images_carried": check_images_carried, "one_buffer": check_one_buffer,
+def check_dataless_buffer_carried(doc, binary, out, inp, spec):
+    """The input's URI-less buffer is in the output as it was (no URI, same byteLength), and every
+    view the input had into it still points at it with the same offset and length."""
+    src_doc, _ = read_output(inp)
+    carried = [i for i, b in enumerate(doc.get("buffers", [])) if b == spec["dataless"]]
+    source = [i for i, b in enumerate(src_doc["buffers"]) if "uri" not in b]
+    if len(carried) != 1 or len(source) != 1:
+        return False
+    def views(d, buffer):
+        return sorted((v.get("byteOffset", 0), v["byteLength"]) for v in d["bufferViews"] if v["buffer"] == buffer)
+    return views(doc, carried[0]) == views(src_doc, source[0])
+
+
+def check_renders(doc, binary, out, inp, spec):
+    """ppom-render (beside ppom-cook) loads the output and draws it: nothing a cooked file carries
+    through (an image nothing samples, wherever it points; a primitive whose bytes are not in the
+    file) may stop the runtime."""
+    render = os.path.join(os.path.dirname(cook), "ppom-render")
+    png = out + ".render.png"
+    # A .gltf cooked into sub/ points back at the input's images: the runtime follows such URIs
+    # only when told to.
+    outside = ["--allow-external-uris"] if os.path.basename(os.path.dirname(out)) == "sub" else []
+    p = subprocess.run([render, "-i", out, "-o", png, "--size", "64x64"] + outside, capture_output=True, text=True)
+    ok = p.returncode == 0 and os.path.getsize(png) > 0
+    if not ok:
+        print("ppom-render: exit %d: %s" % (p.returncode, p.stderr.strip()))
+    return ok
+
+
+CHECKS = {"dataless_buffer_carried": check_dataless_buffer_carried, "renders": check_renders,
+          "no_buffers": check_no_buffers, "images_carried": check_images_carried, "one_buffer": check_one_buffer,
           "primitives_1_2_3_untouched": check_untouched}
 
 
@@ -138,7 +168,7 @@ def main():
                     continue
                 doc, binary = read_output(out)
                 for check in spec.get("checks", []):
-                    expect(CHECKS[check](doc, binary, out, inp), "%s %s: %s" % (name, label, check))
+                    expect(CHECKS[check](doc, binary, out, inp, spec), "%s %s: %s" % (name, label, check))
                 pairs.append([inp, out])
                 if report["prisms"] > 0:
                     cooked.append(out)

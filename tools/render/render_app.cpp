@@ -62,6 +62,8 @@ void addInputOutputOptions(CLI::App& app, Options& o)
 {
     app.add_option("-i,--input", o.input, "cooked .gltf or .glb")->required();
     ppom::cli::addMemoryBudgetOption(app, o.load.memoryBudget);
+    app.add_flag("--allow-external-uris", o.load.allowExternalUris,
+                 "follow image URIs that leave the file's folder (a .gltf cooked into another folder points back at the input's images)");
     app.add_option("-o,--output", o.colorPath, "colour PNG (RGBA, alpha = coverage)");
     app.add_option("--depth", o.depthPath, "depth image (.exr: view-space depth along the camera axis, 0 = empty)");
     app.add_option("--coverage", o.coveragePath, "coverage PNG (255 where something was drawn)");

@@ -134,6 +134,9 @@ struct LoadOptions {
     // plus the decoded RGBA of each material image (from its header, before decoding). Larger
     // files are refused. The tools take --memory-budget in MiB.
     uint64_t memoryBudget = 4ull << 30;
+    // Follow image URIs that leave the file's folder (a .gltf cooked into another folder points back
+    // at the input's images). Off by default: a file from elsewhere reads only its own folder.
+    bool allowExternalUris = false;
 };
 
 struct LoadResult {
