@@ -211,6 +211,8 @@ private:
         if (smallIntOr(primitive, "mode", 4) != 4) return "not a triangle list";
         const Json* attributes = primitive.contains("attributes") ? &primitive["attributes"] : nullptr;
         if (!attributes || !attributes->is_object() || !attributes->contains("POSITION")) return "has no POSITION";
+        if (int64_t buffer = gltf::datalessBufferRead(asset_, primitive); buffer >= 0)
+            return "reads buffer " + std::to_string(buffer) + ", whose bytes are not in the file";
         std::string uvName = "TEXCOORD_" + std::to_string(texCoord);
         if (!attributes->contains(uvName)) return "has no " + uvName + " (the height map's UV set)";
         // The validator warns about a triangle list whose index count is not a multiple of 3 (a GPU
