@@ -270,6 +270,10 @@ void cookInto(const Settings& settings, CookResult& result)
     CookStats& stats = result.stats;
     StageTimer timer(stats);
     const int threads = resolveThreads(settings.threads);
+    // Draco moves the base meshes into its own streams, meshopt compresses the views in place: one
+    // codec per file keeps every reader's decode path to one extension.
+    if (settings.dracoOutput && settings.meshoptOutput)
+        fail(Status::Usage, settings.output + ": --meshopt and --draco exclude each other (choose one)");
     Asset asset = loadUncookedAsset(settings);
     result.warnings.insert(result.warnings.end(), asset.warnings.begin(), asset.warnings.end());
     timer.lap("load");

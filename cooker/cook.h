@@ -52,6 +52,7 @@ struct Settings {
     bool strict = false;             // every warning is an error: nothing is written
     bool embedBuffers = false;       // .gltf output: data URIs instead of a .bin file
     bool dracoOutput = false;        // compress the base meshes with KHR_draco_mesh_compression
+    bool meshoptOutput = false;      // compress every bufferView it can with EXT_meshopt_compression
     bool allowExternalUris = false;  // let input URIs leave the input's folder
     uint64_t memoryBudget = 4ull << 30;  // bytes; inputs declaring more are refused before allocating
     int threads = 0;                     // 0: hardware concurrency
@@ -234,6 +235,12 @@ struct CookedPrimitive {
 
 // ---- write and report ---------------------------------------------------------------------------
 
+// One stream's bytes before and after --meshopt (meshopt_out.cpp).
+struct MeshoptStream {
+    std::string name;  // "base POSITION", "shell neighbors", "shell height levels", ...
+    uint64_t bytesBefore = 0, bytesAfter = 0, viewsCompressed = 0;
+};
+
 struct CookStats {
     uint64_t triangles = 0, prisms = 0, flatTriangles = 0, degenerateTriangles = 0;
     uint64_t boundaryEdges = 0, nonManifoldEdges = 0, zeroDirections = 0;
@@ -241,6 +248,7 @@ struct CookStats {
     uint64_t bytesPrismStreams = 0, bytesExtrusion = 0, bytesHeightLevels = 0, bytesOutput = 0;
     std::vector<std::pair<std::string, double>> stageSeconds;
     std::vector<std::string> heightMaps;  // "path WxH, N levels"
+    std::vector<MeshoptStream> meshopt;   // --meshopt: per stream, in name order
 };
 
 struct CookResult {

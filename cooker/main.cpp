@@ -106,6 +106,10 @@ int main(int argc, char** argv)
                  ".gltf output: embed the buffer and the images (of known formats) as data URIs instead of writing a .bin");
     app.add_flag("--draco", settings.dracoOutput,
                  "compress the base meshes with KHR_draco_mesh_compression (lossless: no quantization, so the shell stays exact)");
+    app.add_flag("--meshopt", settings.meshoptOutput,
+                 "compress the base meshes and the shell's streams and height levels with EXT_meshopt_compression "
+                 "(lossless: no filters; the extension becomes required)")
+        ->excludes("--draco");
     app.add_flag("--allow-external-uris", settings.allowExternalUris, "allow input URIs that point outside the input's folder");
     ppom::cli::addMemoryBudgetOption(app, settings.memoryBudget);
     app.add_option("-j,--threads", settings.threads, "worker threads (default: all cores; the output does not depend on it)");

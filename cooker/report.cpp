@@ -27,6 +27,9 @@ void printStatistics(std::FILE* out, const Settings& settings, const CookResult&
                  (unsigned long long)s.bytesExtrusion, format::kBytesPerVertex);
     std::fprintf(out, "output: height levels %llu bytes, file(s) %llu bytes\n", (unsigned long long)s.bytesHeightLevels,
                  (unsigned long long)s.bytesOutput);
+    for (const MeshoptStream& m : s.meshopt)
+        std::fprintf(out, "output: meshopt %-24s %10llu -> %10llu bytes (%llu views compressed)\n", m.name.c_str(),
+                     (unsigned long long)m.bytesBefore, (unsigned long long)m.bytesAfter, (unsigned long long)m.viewsCompressed);
     for (const auto& [stage, seconds] : s.stageSeconds)
         std::fprintf(out, "time: %-14s %.3f s\n", stage.c_str(), seconds);
 }
@@ -58,6 +61,13 @@ Json reportJson(const Settings& settings, const CookResult& result)
             {"heightMaps", s.heightMaps},
             {"warnings", result.warnings},
             {"secondsPerStage", stages}};
+    if (settings.meshoptOutput) {
+        Json streams = Json::array();
+        for (const MeshoptStream& m : s.meshopt)
+            streams.push_back({{"stream", m.name}, {"bytesBefore", m.bytesBefore}, {"bytesAfter", m.bytesAfter},
+                               {"viewsCompressed", m.viewsCompressed}});
+        report["meshopt"] = streams;
+    }
     // Only a failed cook has a message; a successful report stays as it always was.
     if (result.status != Status::Ok) report["message"] = result.message;
     return report;

@@ -4,6 +4,8 @@
 // and renamed so a failure never leaves a partial output.
 #include "write.h"
 
+#include "meshopt_out.h"
+
 #include <cassert>
 #include <cstdio>
 #include <cstring>
@@ -90,8 +92,8 @@ OutputBuilder::OutputBuilder(Asset& asset, const std::string& outputPath, bool e
         bin_.insert(bin_.end(), buffer.begin(), buffer.end());
         if (b < asset_.dataless.size() && asset_.dataless[b]) {
             // Carried as it is, after the merged buffer: its views keep their offsets.
-            datalessIndex[b] = int64_t(1 + dataless_.size());
-            dataless_.push_back(asset_.doc["buffers"][b]);
+            datalessIndex[b] = int64_t(1 + extraBuffers_.size());
+            extraBuffers_.push_back(asset_.doc["buffers"][b]);
         }
     }
     Json& doc = asset_.doc;
@@ -207,6 +209,12 @@ int OutputBuilder::addAccessor(const void* data, size_t count, int componentType
     return int(accessors.size() - 1);
 }
 
+int OutputBuilder::appendBuffer(Json buffer)
+{
+    extraBuffers_.push_back(std::move(buffer));
+    return int(extraBuffers_.size());
+}
+
 void OutputBuilder::declareExtension(const char* name)
 {
     Json& used = asset_.doc["extensionsUsed"];
@@ -280,7 +288,7 @@ std::vector<OutputFile> OutputBuilder::finish()
     Json buffer = Json::object();
     buffer["byteLength"] = bin_.size();
     std::vector<OutputFile> files;
-    if (bin_.empty() && !dataless_.empty()) {
+    if (bin_.empty() && !extraBuffers_.empty()) {
         if (glb_) {
             // A GLB's URI-less buffer 0 must be its BIN chunk (else BUFFER_MISSING_GLB_DATA), so
             // the dataless buffers need one before them: four zero bytes.
@@ -292,11 +300,11 @@ std::vector<OutputFile> OutputBuilder::finish()
     }
     // No bytes, no buffer: glTF requires byteLength >= 1 (an input without binary data, or whose
     // only buffers were unused placeholders).
-    if (bin_.empty() && dataless_.empty()) doc.erase("buffers");
-    else if (bin_.empty()) doc["buffers"] = dataless_;
+    if (bin_.empty() && extraBuffers_.empty()) doc.erase("buffers");
+    else if (bin_.empty()) doc["buffers"] = extraBuffers_;
     else {
         doc["buffers"] = Json::array({buffer});
-        for (const Json& carried : dataless_) doc["buffers"].push_back(carried);
+        for (const Json& carried : extraBuffers_) doc["buffers"].push_back(carried);
     }
     if (glb_) {
         std::string json = doc.dump();
@@ -561,6 +569,7 @@ std::vector<OutputFile> assembleOutput(Asset& asset, std::vector<CookedHeightMap
     ExtensionWriter extension(out, maps, settings, stats);
     for (CookedPrimitive& c : cooked) extension.add(c);
     extension.finish();
+    if (settings.meshoptOutput) applyMeshopt(out, stats);
     return out.finish();
 }
 

@@ -45,6 +45,10 @@ public:
     // counts as a reference), renumbers the rest and repacks the buffer.
     void dropUnreferencedBufferViews();
     Json& doc() { return asset_.doc; }
+    // The merged buffer (buffer 0) as it stands; a stage that re-lays it out re-points every view.
+    std::vector<uint8_t>& bin() { return bin_; }
+    // Adds a buffer after the merged one (and the input's dataless ones); returns its output index.
+    int appendBuffer(Json buffer);
 
     // The files to write: the .glb, or the .gltf plus its .bin unless embedded.
     std::vector<OutputFile> finish();
@@ -61,7 +65,9 @@ private:
     bool glb_ = false;
     bool embed_ = false;
     std::vector<uint8_t> bin_;
-    Json dataless_ = Json::array();  // the input's dataless buffers (gltf::Asset::dataless), carried after bin_'s
+    // Buffers after the merged one: the input's dataless buffers (gltf::Asset::dataless), carried as
+    // they are, then any appendBuffer() adds (the meshopt fallback).
+    Json extraBuffers_ = Json::array();
 };
 
 // Writes every file to a temporary and renames them into place once all writes succeeded.

@@ -722,3 +722,59 @@ TEST(Inputs, UsedBuffersWithoutUriPassThrough)
 }
 
 }  // namespace
+
+namespace {
+
+// --meshopt is lossless: every bufferView of the compressed output decodes to the bytes of the same
+// view in the plain output, and the views it compressed are what the spec calls required data.
+TEST(Meshopt, OutputDecodesToThePlainOutputByteForByte)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::uvSphere(24, 12, 1.0f));
+    cookOk(s);
+    s.meshoptOutput = true;
+    s.output = dir.file("meshopt.glb");
+    cook::CookResult r = cookOk(s);
+    EXPECT_LT(fs::file_size(s.output), fs::file_size(dir.file("out.glb")));
+
+    std::vector<uint8_t> glb = readBytes(s.output);
+    uint32_t jsonLength;
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    Json raw = Json::parse(glb.begin() + 20, glb.begin() + 20 + jsonLength);
+    EXPECT_NE(std::find(raw["extensionsRequired"].begin(), raw["extensionsRequired"].end(), "EXT_meshopt_compression"),
+              raw["extensionsRequired"].end());
+    size_t compressed = 0;
+    for (const Json& view : raw["bufferViews"])
+        if (view.contains("extensions") && view["extensions"].contains("EXT_meshopt_compression")) {
+            const Json& ext = view["extensions"]["EXT_meshopt_compression"];
+            EXPECT_TRUE(ext.value("filter", "NONE") == "NONE");  // no lossy filter on anything
+            EXPECT_EQ(ext["count"].get<size_t>() * ext["byteStride"].get<size_t>(), view["byteLength"].get<size_t>());
+            ++compressed;
+        }
+    EXPECT_GT(compressed, 5u);  // base attributes and indices, the shell's streams, the levels
+
+    cook::Asset plain = cook::loadAsset(dir.file("out.glb"), s), decoded = cook::loadAsset(s.output, s);
+    ASSERT_EQ(plain.doc["bufferViews"].size(), decoded.doc["bufferViews"].size());
+    for (size_t i = 0; i < plain.doc["bufferViews"].size(); ++i) {
+        gltf::BufferViewBytes a = gltf::bufferViewBytes(plain, int64_t(i)), b = gltf::bufferViewBytes(decoded, int64_t(i));
+        ASSERT_EQ(a.length, b.length) << "view " << i;
+        EXPECT_EQ(std::memcmp(a.data, b.data, a.length), 0) << "view " << i;
+    }
+    // The report gives bytes before and after per stream; before sums to the plain file's views.
+    uint64_t before = 0, after = 0;
+    for (const cook::MeshoptStream& m : r.stats.meshopt) before += m.bytesBefore, after += m.bytesAfter;
+    EXPECT_LT(after, before);
+    EXPECT_TRUE(std::any_of(r.stats.meshopt.begin(), r.stats.meshopt.end(),
+                            [](const cook::MeshoptStream& m) { return m.name == "shell height levels" && m.viewsCompressed > 0; }));
+}
+
+TEST(Meshopt, RefusedWithDraco)
+{
+    test::TempDir dir;
+    cook::Settings s = sampleInput(dir, samples::plane(2, 1.0f));
+    s.meshoptOutput = true;
+    s.dracoOutput = true;
+    expectFailsCleanly(s, cook::Status::Usage, "--meshopt");
+}
+
+}  // namespace

@@ -6,7 +6,7 @@ import { NodeIO } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { dedup } from '@gltf-transform/functions';
 import draco3d from 'draco3dgltf';
-import { MeshoptDecoder } from 'meshoptimizer';
+import { MeshoptDecoder, MeshoptEncoder } from 'meshoptimizer';
 import { PPOMPrismShell } from '../../web/ppom-gltf-transform/src/index.js';
 
 const [input, output, pass] = process.argv.slice(2);
@@ -17,10 +17,12 @@ if (!input || !output || !(pass in passes)) {
 }
 try {
   await MeshoptDecoder.ready;
+  await MeshoptEncoder.ready;
   // Warnings (a dropped shell names its primitive and why) go to stderr for the caller to read.
   const logger = { debug() {}, info() {}, warn: (m) => console.error(`warning: ${m}`), error: (m) => console.error(`error: ${m}`) };
   const io = new NodeIO().setLogger(logger).registerExtensions([...ALL_EXTENSIONS, PPOMPrismShell]).registerDependencies({
     'meshopt.decoder': MeshoptDecoder,
+    'meshopt.encoder': MeshoptEncoder,
     'draco3d.decoder': await draco3d.createDecoderModule(),
     'draco3d.encoder': await draco3d.createEncoderModule(),
   });
