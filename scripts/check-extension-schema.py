@@ -167,7 +167,11 @@ class Checker:
     def view_bytes(self, view_index, where):
         view = self.array("bufferViews")[view_index]
         data = self.buffer_bytes(view.get("buffer", -1)) if is_index(view.get("buffer")) else None
-        if data is None:
+        if data is None and "EXT_meshopt_compression" in view.get("extensions", {}):
+            # This checker has no meshopt decoder; ppom-validate decodes such views.
+            self.error(where, f"bufferView {view_index} is EXT_meshopt_compression-compressed: this checker reads only "
+                              "plain views (check the file with ppom-validate, or a copy cooked without --meshopt)")
+        elif data is None:
             self.error(where, f"bufferView {view_index}: its buffer's bytes are not available")
             return None
         start, length = view.get("byteOffset", 0), view.get("byteLength", 0)
