@@ -171,7 +171,8 @@ class Checker:
             # This checker has no meshopt decoder; ppom-validate decodes such views.
             self.error(where, f"bufferView {view_index} is EXT_meshopt_compression-compressed: this checker reads only "
                               "plain views (check the file with ppom-validate, or a copy cooked without --meshopt)")
-        elif data is None:
+            return None
+        if data is None:
             self.error(where, f"bufferView {view_index}: its buffer's bytes are not available")
             return None
         start, length = view.get("byteOffset", 0), view.get("byteLength", 0)
