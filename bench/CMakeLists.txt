@@ -3,6 +3,8 @@ add_executable(make_bench_inputs make_bench_inputs.cpp)
 target_link_libraries(make_bench_inputs PRIVATE ppom_cooker ppom_warnings)
 add_executable(maxmip_bench maxmip_bench.cpp)
 target_link_libraries(maxmip_bench PRIVATE ppom_cooker ppom_warnings)
+add_executable(load_time load_time.cpp)  # bench/bytes.sh: load time of plain, R8 and --meshopt cooks
+target_link_libraries(load_time PRIVATE ppom::runtime ppom_warnings)
 add_executable(speed_error speed_error.cpp)
 target_link_libraries(speed_error PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_micromesh ppom_compare ppom_warnings)
 if(PPOM_HAVE_VULKAN)  # the OpenGL / Vulkan side-by-side table
