@@ -1,11 +1,13 @@
 // The walk (issue 11): a ray traced from the prism it first enters through its neighbours must
 // find the hit that tracing every prism finds. Run on the CPU over the frame layer's own code
-// (cpu_trace.h), pixel by pixel, so a disagreement names the pixel, the prisms and the faces.
+// (cpu_trace.h), pixel by pixel, so a disagreement names the pixel, the prisms and the faces. And
+// a ray under a neighbour's surface at a pole fan's UV steps meets its wall (issue 21).
 #include <algorithm>
 #include <cstdio>
 
 #include "cpu_trace.h"
 #include "render_util.h"
+#include "scenes.h"
 
 using namespace ppom;
 
@@ -179,6 +181,61 @@ TEST(Walk, WithoutHopsTheProbeSeesMissingHits)
     noHops.neighborTraversal = 0;
     WalkProbe w = probe(scene, test::sampleCamera(scene, 30, 20), noHops, 48, 0);
     EXPECT_GT(w.differ, w.everyPrismHits / 20);
+}
+
+// The step map of tests/cli/asset_cases.py: eight steps of 25/255 along u and v, so the map
+// jumps by seven steps at u = 0/1.
+samples::Height stepMap()
+{
+    samples::Height h;
+    h.width = h.height = 64;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) h.texels.push_back(uint16_t(257 * (40 + 25 * ((x * 8 / 64 + y * 8 / 64) % 8))));
+    return h;
+}
+
+// Regression (issue 21, the seam next to a pole): a UV sphere's fan corners at a pole carry one u
+// per slice, so two pole prisms sample the map along their shared edge at different u and the
+// surface steps there (most at the u = 0/1 seam). A ray that left one prism below the neighbour's
+// height range was lost and the background showed through next to the pole (3 pixels in each of
+// these views, 256x256); it meets the neighbour's surface at the shared slab. Every pixel within
+// 16 of the pole's must find the near surface (t < 1.5; the far side is beyond 2.5).
+TEST(Walk, RaysUnderANeighboursSurfaceAtAPoleFanMeetItsWall)
+{
+    test::TempDir dir;
+    test::Scene poles{"pole-steps", 1.0, [] { return samples::uvSphere(44, 22, 1.0f); }, stepMap, 0.08, -0.04, true, {}};
+    LoadResult loaded = loadCookedScene(test::cookScene(poles, dir));
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    const CookedScene& scene = loaded.scene;
+    const Primitive& p = scene.primitives[0];
+    struct Look {
+        glm::vec3 eye, target;
+    };
+    for (const Look& look : {Look{{0.3f, 1.8f, -0.4f}, {0, 1, 0}}, Look{{-0.3f, -1.8f, -0.4f}, {0, -1, 0}}}) {
+        Camera camera;
+        for (int i = 0; i < 3; ++i) camera.eye[i] = look.eye[i], camera.target[i] = look.target[i];
+        test::bindPrimitive(scene, p, RenderSettings{}, look.eye);
+        core::PpomMarchParams m = core::ppomMarchParams(1.0f);
+        const int size = 256;
+        size_t pixels = 0, holes = 0;
+        for (int y = size / 2 - 16; y < size / 2 + 16; ++y)
+            for (int x = size / 2 - 16; x < size / 2 + 16; ++x) {
+                glm::vec3 d = test::pixelRay(camera, size, x, y);
+                bool near = false;
+                for (const Crossing& c : crossedPrisms(look.eye, d, p.prismCount())) {
+                    if (!drawnEntry(c)) continue;
+                    int steps = 0;
+                    core::PpomTrace walked = core::ppomTraceFromHull(look.eye, d, c.prism, m, steps);
+                    near = near || (walked.inside && walked.s >= 0.0f && hitDistance(walked, look.eye, d) < 1.5f);
+                }
+                ++pixels;
+                if (!near) {
+                    ++holes;
+                    std::printf("  eye %.1f,%.1f,%.1f: pixel %d,%d misses the near surface\n", look.eye.x, look.eye.y, look.eye.z, x, y);
+                }
+            }
+        EXPECT_EQ(holes, 0u) << "of " << pixels << " pixels around the pole";
+    }
 }
 
 }  // namespace

@@ -120,6 +120,15 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
             for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
         } else if (r.inside && r.s < 0.0f && hops < ppomHopCap() && r.exit.face >= 2) {
             next = ppomNeighbor(current, r.exit.face - 2);
+            // Leaving below the neighbour's range, the ray is under the neighbour's surface: it
+            // meets it at the shared slab, a wall. A height field continuous across the edge never
+            // gets here (the edge's height lies in both ranges, below the ray); one whose UVs differ
+            // on the two sides does: the pole corners of a UV sphere's fan carry one u per slice,
+            // so the fan's prisms meet in steps, the highest at the u = 0/1 seam (issue 21).
+            if (next < PPOM_NEIGHBOR_SENTINELS && r.exit.w < ppomPrismRange(next >> 2).x) {
+                r.s = 1.0f;
+                next = PPOM_NEIGHBOR_NONE;
+            }
             if (next < PPOM_NEIGHBOR_SENTINELS) {
                 hops += 1;
                 int k = r.exit.face - 2, k1 = k == 2 ? 0 : k + 1;

@@ -36,7 +36,7 @@ check "depfile written" grep -q "bricks.png" "$work/a.d"
 # --help documents every flag the parser knows.
 check "help" run 0 --help
 for flag in --input --output --height --height-scale --height-offset --height-channel --wrap --wrap-s --wrap-t \
-            --no-uv-inherit --flat-tolerance --skip-degenerate --strict --embed --draco --allow-external-uris --memory-budget \
+            --no-uv-inherit --flat-tolerance --weld-tolerance --skip-degenerate --strict --embed --draco --allow-external-uris --memory-budget \
             --threads --verbose --report --depfile; do
   check "help mentions $flag" grep -q -- "$flag" "$work/out"
 done
@@ -48,6 +48,7 @@ check "embed with glb" run 1 -i "$in" -o "$work/b.glb" --height "$height" --embe
 check "no height" run 1 -i "$in" -o "$work/b.glb"
 check "bad extension" run 1 -i "$in" -o "$work/b.obj" --height "$height"
 check "unknown flag" run 1 --frobnicate
+check "negative weld tolerance" run 1 -i "$in" -o "$work/b.glb" --height "$height" --weld-tolerance -1e-6
 check "no output written" test ! -e "$work/b.glb"
 
 # Load errors (exit 2) name the file.

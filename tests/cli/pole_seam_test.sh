@@ -5,15 +5,22 @@
 # column 0). Cooked, then rendered from above each pole from two sides by ppom-render (GLSL, HLSL) and
 # ppom-reference, compared by ppom-compare (render_check.sh).
 #
-# The seam crack next to the pole: with bit-equal welding only, the double sphere's seam was 44 boundary
-# edges, and the shell has no walls across a boundary: the wall of the map's u = 0/1 step was missing
-# and the background showed through along the seam. Measured, 256x256, llvmpipe (mismatched px per
-# silhouette px, --weld-tolerance 0 -> default 1e-6):
-#   north, eye z -0.4:  0.2305 (207 px, 198 of them only in the reference, along the seam) -> 0.0145
-#   south, eye z +0.4:  0.0189 -> 0.0078        south, eye z -0.4: 0.0203 -> 0.0102
-#   north, eye z +0.4:  0.0293 -> 0.0293 (the limb's step edges; this camera sees no seam wall)
-# The exact sphere measures as the double one does with the default weld. Bounds: the issue's 0.05, and
-# below the exact weld's figures where the weld made the difference.
+# The seam crack next to the pole, two causes:
+# - With bit-equal welding only, the double sphere's seam was 44 boundary edges, and the shell has no
+#   walls across a boundary: the wall of the map's u = 0/1 step was missing and the background showed
+#   through along the seam. Fixed by the tolerance weld (ppom-cook --weld-tolerance, default 1e-6).
+# - The fan's pole corners carry one u per slice, so neighbouring pole prisms sample the map along their
+#   shared edge at different u and the surface steps there (most at the u = 0/1 seam). The walk lost a
+#   ray that left one prism below the neighbour's range (pinholes next to the pole); it now meets the
+#   neighbour's wall (ppom_fragment.h, Walk.RaysUnderANeighboursSurfaceAtAPoleFanMeetItsWall).
+# Measured, 256x256, llvmpipe, mismatched px per silhouette px: before (exact weld, old walk) -> weld
+# -> weld and walk:
+#   double north, eye z -0.4:  0.2305 (207 px, 198 only in the reference, along the seam) -> 0.0145 -> 0.0111
+#   double south, eye z +0.4:  0.0189 -> 0.0078 -> 0.0078
+#   double south, eye z -0.4:  0.0203 -> 0.0102 -> 0.0068
+#   north, eye z +0.4:         0.0293 -> 0.0293 -> 0.0293 (the limb's step edges; no seam wall in view)
+# The exact sphere measures as the double one does with the weld (its PSNR is higher). Bounds: below
+# the issue's 0.05, and below the exact weld's figures where the weld made the difference.
 # Usage: pole_seam_test.sh BIN_DIR
 . "$(dirname "$0")/render_check.sh" "$1"
 python3 "$here/pole_cases.py" "$work/poles"
@@ -53,8 +60,8 @@ PY
 near=(--near 0.05 --far 5 --size 256x256)
 for sphere in exact double; do
   check_render "$sphere north z+" "$work/$sphere.glb" 50000 0.04 0.04 35 --eye 0.3,1.8,0.4 --target 0,1,0 "${near[@]}"
-  check_render "$sphere north z-" "$work/$sphere.glb" 50000 0.03 0.04 35 --eye 0.3,1.8,-0.4 --target 0,1,0 "${near[@]}"
-  check_render "$sphere south z+" "$work/$sphere.glb" 50000 0.015 0.05 44 --eye -0.3,-1.8,0.4 --target 0,-1,0 "${near[@]}"
-  check_render "$sphere south z-" "$work/$sphere.glb" 50000 0.015 0.05 43 --eye -0.3,-1.8,-0.4 --target 0,-1,0 "${near[@]}"
+  check_render "$sphere north z-" "$work/$sphere.glb" 50000 0.02 0.04 35 --eye 0.3,1.8,-0.4 --target 0,1,0 "${near[@]}"
+  check_render "$sphere south z+" "$work/$sphere.glb" 50000 0.012 0.05 44 --eye -0.3,-1.8,0.4 --target 0,-1,0 "${near[@]}"
+  check_render "$sphere south z-" "$work/$sphere.glb" 50000 0.012 0.05 44 --eye -0.3,-1.8,-0.4 --target 0,-1,0 "${near[@]}"
 done
 [ $fail = 0 ] && echo "1 passed, 0 failed" || exit 1
