@@ -1,10 +1,12 @@
 // main.js - the demo: loads a cooked file (a built-in sample from out/web-sample, or one picked)
-// with GLTFLoader + PPOMPrismShellPlugin, orbit controls, one directional and one ambient light,
-// ACES tone mapping and sRGB output; shows the frame time (median of the last 30 frames, each
-// finished by a 1-pixel read so the time is the GPU's, not just the submission's).
+// with GLTFLoader + PPOMPrismShellPlugin (and three's MeshoptDecoder, for ppom-cook --meshopt
+// files), orbit controls, one directional and one ambient light, ACES tone mapping and sRGB output;
+// shows the frame time (median of the last 30 frames, each finished by a 1-pixel read so the time is
+// the GPU's, not just the submission's).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 import { PPOMPrismShellPlugin } from 'ppom-three';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false });
@@ -25,6 +27,7 @@ let current = null, source = null, framed = false;
 async function load() {
   const method = document.querySelector('input[name=method]:checked').value;
   const loader = new GLTFLoader();
+  loader.setMeshoptDecoder(MeshoptDecoder);
   loader.register((parser) => new PPOMPrismShellPlugin(parser, { method, shadows: $('shadows').checked }));
   $('stats').textContent = 'loading…';
   const gltf = source instanceof File ? await loader.parseAsync(await source.arrayBuffer(), '') : await loader.loadAsync(source);

@@ -1,7 +1,8 @@
 // Reading PPOM_prism_shell (schemas/PPOM_prism_shell/README.md) through GLTFLoader's parser, and the
 // checks the C++ runtime makes before it draws a shell (runtime/src/load.cpp, validate.cpp). Every
 // byte comes through parser.getDependency ('accessor' for the five streams, 'bufferView' for the
-// height levels), so whatever the loader decodes for the base mesh it decodes here too.
+// height levels), so whatever the loader decodes for the base mesh it decodes here too
+// (EXT_meshopt_compression views of ppom-cook --meshopt, with the loader's setMeshoptDecoder).
 // A failed check throws ShellProblem; the plugin then leaves the primitive as three loaded it.
 
 export const EXTENSION = 'PPOM_prism_shell';

@@ -5,7 +5,8 @@
 //
 //   node browser.mjs --root DIR --data DIR --jobs JOBS.json --out DIR [--timeout S] [--chromium PATH]
 // --root is served at / (page.html's import map points into it), --data at /data/. A job:
-// { name, file, method: 'ppom'|'pom'|'base'|'three', width, height, yaw, pitch, frames, png? }.
+// { name, file, method: 'ppom'|'pom'|'base'|'three', width, height, yaw, pitch, frames, png?,
+// meshoptDecoder? (false: a loader without one) }.
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';

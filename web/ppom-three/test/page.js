@@ -1,8 +1,10 @@
 // page.js - renders one file per call for browser.mjs: GLTFLoader with or without the plugin,
+// with three's MeshoptDecoder (EXT_meshopt_compression) unless a job sets meshoptDecoder: false,
 // ppom-render's orbit camera, light and ambient, into an RGBA8 target (linear, no tone mapping,
 // clear (0, 0, 0, 0): alpha is coverage), read back top row first.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 import { PPOMPrismShellPlugin } from 'ppom-three';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false, alpha: true, preserveDrawingBuffer: true });
@@ -49,6 +51,7 @@ window.ppomRender = async (o) => {
   console.error = (...a) => { errors.push(a.join(' ')); error(...a); };
   try {
     const loader = new GLTFLoader();
+    if (o.meshoptDecoder !== false) loader.setMeshoptDecoder(MeshoptDecoder);
     if (o.method !== 'three') loader.register((parser) => new PPOMPrismShellPlugin(parser, { method: o.method, filteredHeights: o.filteredHeights, linearMarch: o.linearMarch }));
     const t0 = performance.now();
     let gltf;

@@ -4,7 +4,8 @@
 # headless Debian Chromium (WebGL 2 on SwiftShader) at ppom-render's orbit camera, against
 # ppom-render on GL (coverage, colour PSNR with tone mapping off), against ppom-reference
 # (coverage, within GL's own mismatch plus a margin), three's own base mesh against ppom-render's;
-# 8-bit levels drawn as their 16-bit widening; damaged files (truncated, corrupt extension data, a
+# 8-bit levels drawn as their 16-bit widening; a --meshopt cook (EXT_meshopt_compression) drawn as the
+# plain cook, and failing to load without a decoder; damaged files (truncated, corrupt extension data, a
 # newer format version): the base mesh, one warning, no
 # exception; the tarball of scripts/pack-web.sh installed into a scratch project next to three.
 # Exits 77 (a CTest skip) without chromium, node, glslangValidator or the npm packages.
@@ -56,6 +57,12 @@ oiiotool "$work/data/bricks.png" -d uint8 -o "$work/bricks8.png" && oiiotool "$w
     "$bin/ppom-cook" -i "$work/data/sphere.source.glb" --height "$work/bricks$v.png" --height-scale 0.08 --height-offset -0.04 \
       -o "$work/data/sphere-r$v.glb" >/dev/null || exit 1
   done || { ko "8-bit cooks"; finish; }
+# --meshopt (EXT_meshopt_compression, required): the sphere cooked from its source as sphere.glb is,
+# and the same with --meshopt; the decoded file must draw the plain one's pixels.
+for m in plain meshopt; do
+  "$bin/ppom-cook" -i "$work/data/sphere.source.glb" --height "$work/data/bricks.png" --height-scale 0.08 --height-offset -0.04 \
+    $([ $m = meshopt ] && echo --meshopt) -o "$work/data/sphere-$m.glb" >/dev/null || exit 1
+done || { ko "--meshopt cooks"; finish; }
 damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle-range level-size version-3"
 
 # 3. The browser: the plugin and three's base mesh for each file, then the damaged files.
@@ -66,6 +73,9 @@ damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle
     echo "{\"name\":\"$n three\",\"file\":\"$n.glb\",\"method\":\"three\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"$n-three.png\"},"
   done
   for v in 8 8w; do echo "{\"name\":\"sphere r$v\",\"file\":\"sphere-r$v.glb\",\"method\":\"ppom\",\"width\":128,\"height\":128,\"png\":\"sphere-r$v.png\"},"; done
+  for m in plain meshopt; do echo "{\"name\":\"sphere $m\",\"file\":\"sphere-$m.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m.png\"},"; done
+  echo "{\"name\":\"sphere meshopt three 64\",\"file\":\"sphere-meshopt.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-meshopt-three-64.png\"},"
+  echo "{\"name\":\"sphere meshopt, no decoder\",\"file\":\"sphere-meshopt.glb\",\"method\":\"ppom\",\"meshoptDecoder\":false,\"width\":64,\"height\":64,\"png\":\"sphere-meshopt-no-decoder.png\"},"
   for d in $damaged; do echo "{\"name\":\"$d\",\"file\":\"$d.glb\",\"method\":\"ppom\",\"width\":64,\"height\":64,\"png\":\"$d.png\"},"; done
   echo "{\"name\":\"sphere three 64\",\"file\":\"sphere.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-three-64.png\"}]"
 } >"$work/jobs.json"
@@ -85,6 +95,31 @@ done
 counted compare identical "8-bit levels (R8_UNORM, version 2) draw as their 16-bit widening" "$out/sphere-r8.png" "$out/sphere-r8w.png" 0
 grep -q '"R8_UNORM"' "$work/data/sphere-r8.glb" && ok "the 8-bit cook stores R8_UNORM" || ko "the 8-bit cook stores R8_UNORM"
 
+# EXT_meshopt_compression: the shell's five streams and its level 0 are compressed views (so the
+# plugin reads them decoded through the parser), the plugin draws them without a warning and with the
+# plain cook's passes, pixel-identical to the plain cook; three's base mesh likewise; a loader
+# without setMeshoptDecoder fails the load with three's error naming it, and draws nothing.
+node -e "
+  const fs = require('fs'), glb = fs.readFileSync('$work/data/sphere-meshopt.glb'), j = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)));
+  const ext = 'EXT_meshopt_compression', shell = j.meshes[0].primitives[0].extensions.PPOM_prism_shell;
+  const views = Object.entries(shell).map(([k, a]) => [k, j.accessors[a].bufferView]).concat([['level 0', j.extensions.PPOM_prism_shell.heightMaps[0].levels[0].bufferView]]);
+  const plain = views.filter(([, v]) => !j.bufferViews[v].extensions?.[ext]).map(([k]) => k);
+  const bad = !j.extensionsRequired?.includes(ext) || plain.length;
+  console.log((bad ? 'FAIL' : 'PASS') + ' the --meshopt cook requires ' + ext + ' and compresses the shell (' + views.map(([k]) => k).join(', ') + ')' + (plain.length ? ': not ' + plain : ''));
+  process.exit(bad ? 1 : 0);" && passed=$((passed + 1)) || failed=$((failed + 1))
+if node -e "
+  const rs = require('$out/results.json'), r = rs.find((x) => x.name === 'sphere meshopt'), p = rs.find((x) => x.name === 'sphere plain');
+  const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length || !(r.passes > 0) || r.passes !== p.passes;
+  console.log((bad ? 'FAIL' : 'PASS') + ' --meshopt: loads with the decoder, ' + r.passes + ' passes (plain: ' + p.passes + ')' + (r.loadError ? ', load error ' + r.loadError : '') + (r.warnings.length ? ', ' + r.warnings.join(' | ') : ''));
+  process.exit(bad ? 1 : 0);"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+counted compare identical "--meshopt: the plugin draws the plain cook's pixels" "$out/sphere-meshopt.png" "$out/sphere-plain.png" 0
+counted compare identical "--meshopt: three's base mesh as three draws the plain cook" "$out/sphere-meshopt-three-64.png" "$out/sphere-three-64.png" 0
+if node -e "
+  const r = require('$out/results.json').find((x) => x.name === 'sphere meshopt, no decoder');
+  const bad = !/setMeshoptDecoder/.test(r.loadError ?? '') || r.pageErrors.length || r.warnings.some((w) => w.startsWith('PPOM_prism_shell'));
+  console.log((bad ? 'FAIL' : 'PASS') + ' --meshopt without a decoder: ' + (r.loadError ? 'load error ' + r.loadError : 'loaded, ' + r.passes + ' passes'));
+  process.exit(bad ? 1 : 0);" && [ ! -e "$out/sphere-meshopt-no-decoder.png" ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+
 # 4. Damaged files: no load error, no page exception, exactly one warning naming PPOM_prism_shell,
 # no ppom pass, and the base mesh exactly as three draws the file without the plugin.
 for d in $damaged; do
@@ -103,10 +138,12 @@ if "$src/scripts/pack-web.sh" "$work/pack" >/dev/null && mkdir -p "$work/scratch
   mkdir -p "$work/scratch/page"
   sed 's#"/web/ppom-three/src/index.js"#"/node_modules/ppom-three/src/index.js"#' "$here/page.html" >"$work/scratch/page/page.html"
   cp "$here/page.js" "$work/scratch/page/"
-  echo "[{\"name\":\"tarball sphere\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-tarball.png\"}]" >"$work/jobs2.json"
+  echo "[{\"name\":\"tarball sphere\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-tarball.png\"},
+    {\"name\":\"tarball sphere meshopt\",\"file\":\"sphere-meshopt.glb\",\"method\":\"ppom\",\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-meshopt-tarball.png\"}]" >"$work/jobs2.json"
   if (cd "$src" && node "$here/browser.mjs" --root "$work/scratch" --page /page/page.html --data "$work/data" --jobs "$work/jobs2.json" --out "$work/tar" --timeout 120) &&
      [ -f "$work/scratch/node_modules/ppom-three/gen/ppom-gles.js" ]; then
     counted compare identical "tarball: the installed package draws as the repository's" "$work/tar/sphere-tarball.png" "$out/sphere-web.png" 0
+    counted compare identical "tarball: the installed package draws the --meshopt cook as the plain one (three's MeshoptDecoder)" "$work/tar/sphere-meshopt-tarball.png" "$out/sphere-plain.png" 0
   else ko "tarball: render from the installed package"; fi
 else ko "tarball: pack and install"; fi
 finish
