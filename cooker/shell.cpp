@@ -79,8 +79,8 @@ bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && st
 
 // Clusters the distinct positions `points` (in order of first use) by representatives: point i
 // joins the nearest representative within `tolerance` (ties: the earliest) or becomes one. The
-// grid's cells are at least the tolerance wide, so every representative in reach lies in the 27
-// cells around a point; each cell lists its representatives, and the nearest one is chosen by
+// grid's cells are wider than the tolerance, so every representative in reach lies in the cells
+// next to a point; each cell lists its representatives, and the nearest one is chosen by
 // distance and index, so nothing depends on the hash table's order. Returns the cluster of each
 // point, clusters numbered in order of their representatives.
 std::vector<uint32_t> clusterByRepresentatives(const std::vector<glm::vec3>& points, double relativeTolerance,
@@ -104,14 +104,18 @@ std::vector<uint32_t> clusterByRepresentatives(const std::vector<glm::vec3>& poi
         }
         return cluster;
     }
-    // Cells no finer than 1e-12 of the diagonal keep the cell coordinates exact enough in double
-    // (and in int64); the margin absorbs the division's rounding.
-    const double cell = std::max(tolerance, diagonal * 1e-12) * (1.0 + 1e-6);
+    // Cells four tolerances wide (and no finer than 1e-12 of the diagonal, which keeps the cell
+    // coordinates exact enough in double and int64): a point's tolerance ball reaches into the
+    // neighbouring cell on an axis only where the point lies within a quarter cell of that side, so
+    // most points look into one to eight cells, not 27.
+    const double cell = 4.0 * std::max(tolerance, diagonal * 1e-12);
+    const double reach = tolerance / cell + 1e-3;  // in cells, with a margin for the division's rounding
     auto cellOf = [&](glm::vec3 p) {
         glm::dvec3 q = glm::floor((glm::dvec3(p) - lo) / cell);
         return CellKey{{int64_t(q.x), int64_t(q.y), int64_t(q.z)}};
     };
     std::unordered_map<CellKey, uint32_t, CellKeyHash> head;  // cell -> its latest representative (cluster id)
+    head.reserve(n);
     std::vector<uint32_t> next;                               // per cluster: the previous one in its cell
     const double tolerance2 = tolerance * tolerance;
     for (size_t i = 0; i < n; ++i) {
@@ -119,10 +123,16 @@ std::vector<uint32_t> clusterByRepresentatives(const std::vector<glm::vec3>& poi
         uint32_t best = UINT32_MAX;
         double bestDistance2 = INFINITY;
         if (finite(p)) {
-            const CellKey home = cellOf(p);
-            for (int64_t dx = -1; dx <= 1; ++dx)
-                for (int64_t dy = -1; dy <= 1; ++dy)
-                    for (int64_t dz = -1; dz <= 1; ++dz) {
+            const glm::dvec3 f = (glm::dvec3(p) - lo) / cell, q = glm::floor(f);
+            const CellKey home{{int64_t(q.x), int64_t(q.y), int64_t(q.z)}};
+            int64_t from[3], to[3];
+            for (int a = 0; a < 3; ++a) {
+                from[a] = f[a] - q[a] < reach ? -1 : 0;
+                to[a] = f[a] - q[a] > 1.0 - reach ? 1 : 0;
+            }
+            for (int64_t dx = from[0]; dx <= to[0]; ++dx)
+                for (int64_t dy = from[1]; dy <= to[1]; ++dy)
+                    for (int64_t dz = from[2]; dz <= to[2]; ++dz) {
                         auto it = head.find(CellKey{{home.c[0] + dx, home.c[1] + dy, home.c[2] + dz}});
                         for (uint32_t c = it == head.end() ? UINT32_MAX : it->second; c != UINT32_MAX; c = next[c]) {
                             glm::dvec3 d = glm::dvec3(points[representatives[c]]) - glm::dvec3(p);
