@@ -19,3 +19,5 @@ ppom_numerics_core_object(ppom_numerics_core_nofma nofma numericsCoreNoFma ppom_
 add_executable(numerics_report numerics_report.cpp $<TARGET_OBJECTS:ppom_numerics_core_fma>
   $<TARGET_OBJECTS:ppom_numerics_core_nofma>)
 target_link_libraries(numerics_report PRIVATE ppom_numerics_common ppom_warnings)
+add_executable(many_objects many_objects.cpp)  # hundreds of instances: all prism POM, the relief LOD, all classic POM
+target_link_libraries(many_objects PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_compare ppom_warnings)

@@ -2,6 +2,8 @@
 // nothing outside the prism hull, zero height equal to the base mesh, the HLSL path against GLSL.
 #include "render_util.h"
 
+#include <ppom/render_plan.h>
+
 using namespace ppom;
 
 namespace {
@@ -122,6 +124,117 @@ TEST(Render, BoundaryHullShadesAboutOncePerPixelAndDrawsWhatEveryHullDraws)
         EXPECT_GT(b.stats.neighborHops, 0u) << "the walk never left the rasterized prism";
         EXPECT_LE(coverageMismatch(b, e), b.coverage() / 1000) << "yaw " << yaw;
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Interior pinholes: uncovered pixels whose four neighbours are covered. On a closed shell each is
+// the background showing through the surface, which sparkles in motion.
+size_t interiorPinholes(const test::Image& image)
+{
+    size_t holes = 0;
+    for (int y = 1; y + 1 < image.height; ++y)
+        for (int x = 1; x + 1 < image.width; ++x)
+            holes += !image.covered(x, y) && image.covered(x - 1, y) && image.covered(x + 1, y) && image.covered(x, y - 1) &&
+                     image.covered(x, y + 1);
+    return holes;
+}
+
+// The orbit sweep of the watertightness work: 10 yaws x 3 pitches at 512x512 on the sample sphere
+// (closed) and the textured wall (from above, its front), in both shader languages, boundary hull and
+// every prism's hull. It prints the count per configuration; each bound is what this build measures
+// on llvmpipe, so a change that opens more holes fails here. The target, 0 in every view, is not
+// reached: the boundary hull leaves 39 pinholes in 21 views on the sphere and 14 in 12 on the wall,
+// where every prism's whole hull leaves 2 and 0, so the holes are in the rasterized boundary.
+TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
+{
+    struct Case {
+        const char* file;
+        ShaderLanguage language;
+        bool boundaryHull;
+        size_t bound;
+    };
+    const Case cases[] = {
+        {"sphere.glb", ShaderLanguage::Glsl, true, 39},   {"sphere.glb", ShaderLanguage::Hlsl, true, 39},
+        {"textured.glb", ShaderLanguage::Glsl, true, 14}, {"textured.glb", ShaderLanguage::Hlsl, true, 14},
+        {"sphere.glb", ShaderLanguage::Glsl, false, 2},   {"textured.glb", ShaderLanguage::Glsl, false, 0},
+    };
+    const int size = 512;
+    for (const Case& c : cases) {
+        CookedScene scene = test::loadSample(c.file);
+        test::context();
+        std::string error;
+        auto renderer = GlRenderer::create(scene, error);
+        ASSERT_TRUE(renderer) << error;
+        tools::OffscreenTarget target(size, size);
+        target.bind();
+        RenderSettings settings;
+        settings.shaders = c.language;
+        settings.boundaryHull = c.boundaryHull;  // false: ppom-render --full-hulls (the walk stays on)
+        size_t holes = 0, viewsWithHoles = 0;
+        // The wall lies in the xz plane facing up, single-sided and open: its views stay above it.
+        const bool wall = std::string(c.file) == "textured.glb";
+        for (int pitch : {wall ? 30 : -30, 10, 50})
+            for (int yaw = 0; yaw < 360; yaw += 36) {
+                test::Image image;
+                ASSERT_TRUE(renderer->render(test::sampleCamera(scene, float(yaw) + 7.0f, float(pitch)), DirectionalLight{}, settings,
+                                             size, size, &image.stats, error))
+                    << error;
+                image.width = image.height = size;
+                image.rgba = target.readColor();
+                size_t n = interiorPinholes(image);
+                holes += n;
+                viewsWithHoles += n > 0;
+            }
+        std::printf("%s %s %s: %zu interior pinholes in %zu of 30 views\n", c.file,
+                    c.language == ShaderLanguage::Glsl ? "GLSL" : "HLSL", c.boundaryHull ? "boundary hull" : "every hull", holes,
+                    viewsWithHoles);
+        EXPECT_LE(holes, c.bound) << c.file;
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// The relief LOD picks each instance's method from its relief's size on screen, and only lowers
+// it: the sample sphere seen from a distance where its relief spans 4, 0.3 and 0.05 pixels is drawn
+// with prism POM, classic POM and the base mesh; with the LOD off, or asked for classic POM, as
+// asked (POM drops to the base mesh only).
+TEST(Render, ReliefLodPicksTheMethodByProjectedReliefAndNeverRaisesIt)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    SceneResources resources = prepareScene(scene);
+    const PrimitiveResources& p = resources.primitives[0];
+    ASSERT_GT(p.reliefExtent, 0.0f);
+    const int size = 256;
+    const float focalPixels = float(size) / (2.0f * std::tan(glm::radians(45.0f) * 0.5f));
+    auto planAt = [&](float pixels, RenderSettings s) {
+        // Distance from the eye to the shell's box (the sphere's: a cube around it) for `pixels`.
+        float toBox = p.reliefExtent * focalPixels / pixels;
+        Camera camera = test::sampleCamera(scene, 0.0f, 0.0f, toBox + 0.5f * (p.shellMax.z - p.shellMin.z));
+        camera.farPlane = 1e5f;
+        return planFrame(scene, resources, camera, DirectionalLight{}, s, size, size, ClipDepth::MinusOneToOne);
+    };
+    auto programs = [](const FramePlan& plan) {
+        std::string out;
+        for (const Pass& pass : plan.draws.at(0).passes) out += pass.variant.program + (pass.variant.feature.empty() ? "" : ":" + pass.variant.feature) + " ";
+        return out;
+    };
+    RenderSettings ppom, off, pom;
+    off.reliefLod = false;
+    pom.method = Method::Pom;
+    EXPECT_EQ(programs(planAt(4.0f, ppom)), "prism ");
+    EXPECT_EQ(planAt(4.0f, ppom).counts.instancesPrism, 1u);
+    EXPECT_EQ(programs(planAt(0.3f, ppom)), "base:PPOM_USE_CLASSIC_POM ");
+    EXPECT_EQ(planAt(0.3f, ppom).counts.instancesPom, 1u);
+    EXPECT_EQ(programs(planAt(0.05f, ppom)), "base ");
+    EXPECT_EQ(planAt(0.05f, ppom).counts.instancesBase, 1u);
+    EXPECT_EQ(programs(planAt(0.05f, off)), "prism ");
+    EXPECT_EQ(programs(planAt(4.0f, pom)), "base:PPOM_USE_CLASSIC_POM ");
+    EXPECT_EQ(programs(planAt(0.05f, pom)), "base ");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // draw_lists.cpp - the arrays a GPU backend derives from a primitive at upload (runtime.h): GL-free,
 // so that the loader's fuzz target checks them along with what it loads.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <ppom/format.h>
@@ -28,6 +29,7 @@ DrawLists drawLists(const CookedScene& scene, const Primitive& p)
         const uint32_t b = p.bounds[k];
         // As the shader turns texels into units; w = 0 for a faded-out height.
         const float ws[3] = {format::heightOfTexel(scale, offset, b & 0xFFFFu), format::heightOfTexel(scale, offset, b >> 16), 0.0f};
+        out.reliefExtent = std::max({out.reliefExtent, std::abs(ws[0]), std::abs(ws[1])});
         for (uint32_t c = 0; c < 3; ++c) {
             const size_t v = p.indices[size_t(p.prismTriangles[k]) * 3 + c];
             for (float w : ws)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -90,6 +91,7 @@ void preparePrimitiveInto(const CookedScene& scene, const Primitive& p, Primitiv
     r.flatCount = uint32_t(r.lists.flatTriangles.size());
     r.shellMin = glm::make_vec3(r.lists.shellMin);
     r.shellMax = glm::make_vec3(r.lists.shellMax);
+    r.reliefExtent = r.lists.reliefExtent;
     boxOfVertices(p, r.boxMin, r.boxMax);
     addMaterialMaps(scene, m, r, textures, made);
 }
@@ -232,6 +234,40 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     }
 }
 
+// The instance's relief in pixels at its nearest point: the object-space extent scaled by the
+// model's largest axis scale, over the distance from the eye to the world box of its shell (at
+// least the near plane), times the focal length in pixels. Infinite with the eye in the box.
+float projectedReliefPixels(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, int height)
+{
+    float scale = std::max({glm::length(glm::vec3(model[0])), glm::length(glm::vec3(model[1])), glm::length(glm::vec3(model[2]))});
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (int corner = 0; corner < 8; ++corner) {
+        glm::vec3 c((corner & 1) ? p.shellMax.x : p.shellMin.x, (corner & 2) ? p.shellMax.y : p.shellMin.y,
+                    (corner & 4) ? p.shellMax.z : p.shellMin.z);
+        glm::vec3 w = glm::vec3(model * glm::vec4(c, 1.0f));
+        lo = glm::min(lo, w), hi = glm::max(hi, w);
+    }
+    glm::vec3 eye = glm::make_vec3(camera.eye);
+    float distance = glm::length(glm::max(glm::max(lo - eye, eye - hi), glm::vec3(0.0f)));
+    if (distance == 0.0f) return std::numeric_limits<float>::infinity();
+    float focalPixels = float(height) / (2.0f * std::tan(glm::radians(camera.fovYDegrees) * 0.5f));
+    return p.reliefExtent * scale * focalPixels / std::max(distance, camera.nearPlane);
+}
+
+// The method the instance is drawn with under the relief LOD (RenderSettings::reliefLod).
+Method lodMethod(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, const RenderSettings& s, int height)
+{
+    if (!s.reliefLod || s.method == Method::Base || p.heightMap < 0 || p.prismCount == 0) return s.method;
+    float pixels = projectedReliefPixels(p, model, camera, height);
+    if (s.method == Method::Ppom && pixels >= s.reliefLodPrismPixels) return Method::Ppom;
+    return pixels >= s.reliefLodPomPixels ? Method::Pom : Method::Base;
+}
+
+void countMethod(Method method, FrameStats& counts)
+{
+    (method == Method::Ppom ? counts.instancesPrism : method == Method::Pom ? counts.instancesPom : counts.instancesBase) += 1;
+}
+
 }  // namespace
 
 FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, const Camera& camera,
@@ -257,10 +293,13 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
         in.towardLight = glm::make_vec3(light.towardLight);
         in.material = primitive.material >= 0 ? &scene.materials[size_t(primitive.material)] : nullptr;
         in.map = p.heightMap >= 0 ? &shape : nullptr;
-        in.settings = &settings;
+        RenderSettings chosen = settings;
+        chosen.method = lodMethod(p, in.model, camera, settings, height);
+        countMethod(chosen.method, plan.counts);
+        in.settings = &chosen;
         in.targetHeight = height;
         draw.frame = makeFrameBlock(in);
-        planPasses(p, in.model, camera, settings, draw, plan.counts);
+        planPasses(p, in.model, camera, chosen, draw, plan.counts);
         for (const Pass& pass : draw.passes)
             if (std::find(plan.variants.begin(), plan.variants.end(), pass.variant) == plan.variants.end())
                 plan.variants.push_back(pass.variant);

@@ -41,6 +41,7 @@ struct StageFailure {
 struct Options {
     bool reference = false;  // ppom-reference: render the displaced micro-mesh instead of the shell
     std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light, api = "gl";
+    std::string reliefLod = "on";
     bool validation = false;  // --validation: the Vulkan validation layer, every message an error
     float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f, nearPlane = 0.0f, farPlane = 0.0f;
     int frames = 1;
@@ -101,6 +102,12 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
     app.add_option("--ao-directions", s.aoDirections, "AO directions, rotated per pixel (default 4)");
     app.add_option("--horizon-samples", s.horizonSamples, "max-mip samples per horizon (default 6)");
     app.add_option("--shadow-softness", s.shadowSoftness, "penumbra in radians (default 0.1)");
+    app.add_option("--relief-lod", o.reliefLod,
+                   "on: draw each instance by its relief's size on screen (prism POM, classic POM below "
+                   "--lod-prism-pixels, the base mesh below --lod-pom-pixels; default); off: every instance with --method")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--lod-prism-pixels", s.reliefLodPrismPixels, "relief LOD: pixels of relief at an instance's nearest point from which prism POM draws it (default 0.5)");
+    app.add_option("--lod-pom-pixels", s.reliefLodPomPixels, "relief LOD: pixels from which classic POM draws it; below, the base mesh (default 0.1)");
     app.add_option("--traverse", s.neighborTraversal, "hop cap of the walk into neighbouring prisms per fragment (default 64)");
     app.add_flag("--full-hulls", [&s](int64_t) { s.boundaryHull = false; },
                  "rasterize every prism's whole hull (the first version: a pixel shaded once per prism it crosses) instead of "
@@ -152,6 +159,7 @@ void checkOptions(Options& o)
     ppom::RenderSettings& s = o.settings;
     if (!o.reference) s.method = o.method == "pom" ? ppom::Method::Pom : o.method == "base" ? ppom::Method::Base : ppom::Method::Ppom;
     s.shaders = o.hlsl ? ppom::ShaderLanguage::Hlsl : ppom::ShaderLanguage::Glsl;
+    s.reliefLod = o.reliefLod == "on";
     if (o.validation && o.api != "vulkan") fail(Exit::Usage, "--validation goes with --api vulkan");
 }
 
@@ -318,6 +326,9 @@ void printCounters(const Options& o, const std::string& renderer, const Scene& s
     std::printf("method: %s (%s shaders), %dx%d\n", o.method.c_str(), o.hlsl ? "HLSL" : "GLSL", o.width, o.height);
     std::printf("prisms drawn: %llu, triangles drawn: %llu\n", (unsigned long long)stats.prismsDrawn,
                 (unsigned long long)stats.trianglesDrawn);
+    if (o.settings.reliefLod && !o.reference)
+        std::printf("relief LOD: %llu instances prism POM, %llu classic POM, %llu base mesh\n", (unsigned long long)stats.instancesPrism,
+                    (unsigned long long)stats.instancesPom, (unsigned long long)stats.instancesBase);
     if (o.reference) std::printf("micro-triangles: %zu (edges <= %.3g texels)\n", scene.microTriangles, o.texelsPerEdge);
     std::printf("fragment shader invocations: %llu (pipeline statistics query: %llu)\n",
                 (unsigned long long)stats.fragmentInvocations, (unsigned long long)stats.pipelineFragmentInvocations);

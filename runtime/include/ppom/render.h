@@ -50,6 +50,15 @@ struct RenderSettings {
     ShaderLanguage shaders = ShaderLanguage::Glsl;
     bool showHull = false;        // debug (Ppom): draw the rasterized prism hulls flat, no ray casting
     bool counters = true;         // shader statistics (FrameStats' counted fields); off for timings
+    // Relief only where the screen can show it: each frame the plan projects every displaced
+    // instance's relief (PrimitiveResources::reliefExtent, scaled by its transform) to pixels at
+    // the instance's nearest point and draws it with `method` from reliefLodPrismPixels up, with
+    // classic POM from reliefLodPomPixels up, and as the base mesh (with the height map's shading
+    // normal) below. Never raises the method: Pom drops to Base only, Base stays. Off: every
+    // instance with `method`. FrameStats::instancesPrism/Pom/Base count the choice.
+    bool reliefLod = true;
+    float reliefLodPrismPixels = 0.5f;
+    float reliefLodPomPixels = 0.1f;
 };
 
 struct Camera {
@@ -77,6 +86,7 @@ struct FrameStats {
     uint64_t prismsDrawn = 0;
     uint64_t trianglesDrawn = 0;       // base triangles (Pom/Base) or hull triangles (Ppom)
     uint64_t insidePasses = 0;         // primitives also drawn by their back faces (camera in the shell box)
+    uint64_t instancesPrism = 0, instancesPom = 0, instancesBase = 0;  // draws per method after the relief LOD
     double gpuMilliseconds = 0.0;      // the API's timer query (llvmpipe: does not cover its deferred rasterization)
     double wallMilliseconds = 0.0;     // CPU wall time of the draws up to the finish: the figure for software drivers
     double cpuMilliseconds = 0.0;      // CPU time of this process (all threads) over the same span: a software

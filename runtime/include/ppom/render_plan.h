@@ -80,6 +80,7 @@ struct PrimitiveResources {
     // Object-space boxes: the shell (every prism at its full heights, and the base; empty, min >
     // max, without prisms), which decides the inside pass; the base vertices', BLEND's sort key.
     glm::vec3 shellMin{0.0f}, shellMax{-1.0f}, boxMin{0.0f}, boxMax{0.0f};
+    float reliefExtent = 0.0f;  // DrawLists::reliefExtent: what the relief LOD projects
     // Owned storage the buffers above point into.
     DrawLists lists;
     MaterialStreams streams;

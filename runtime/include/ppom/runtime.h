@@ -169,6 +169,10 @@ struct DrawLists {
     std::vector<uint32_t> flatTriangles;
     float shellMin[3] = {0, 0, 0};
     float shellMax[3] = {-1, -1, -1};
+    // Object units: the farthest any prism's heights reach from the base surface along the unit
+    // extrusion directions, max |height| over every prism's bounds (0 without prisms). The draw
+    // plan's relief LOD projects it to pixels.
+    float reliefExtent = 0.0f;
 };
 DrawLists drawLists(const CookedScene& scene, const Primitive& p);
 
