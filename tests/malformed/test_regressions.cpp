@@ -148,7 +148,8 @@ TEST(Regression, ImageBufferViewOutsideItsBuffer)
 
 // An external image URI refused by the file callback (outside the input's folder) or missing
 // was only a tinygltf warning: the file loaded, and a GLB output then embedded the image read
-// from outside the folder (../secret.png ended up in the cooked file).
+// from outside the folder (../secret.png ended up in the cooked file). The image is the material's
+// base colour: the runtime reads (and refuses) only the images its materials sample.
 TEST(Regression, ExternalImageOutsideTheFolderIsRefused)
 {
     test::TempDir dir;
@@ -157,6 +158,8 @@ TEST(Regression, ExternalImageOutsideTheFolderIsRefused)
     fs::copy_file(dir.file("height.png"), dir.file("secret.png"));
     Glb glb(readBytes(s.input));
     glb.doc["images"] = Json::array({{{"uri", "../secret.png"}}});
+    glb.doc["textures"] = Json::array({{{"source", 0}}});
+    glb.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
     s.input = dir.file("sub/in.glb");
     writeBytes(s.input, glb.bytes());
     expectRefused(s, "leaves the input's folder");
