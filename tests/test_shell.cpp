@@ -210,16 +210,25 @@ TEST(Degenerate, SkippedWithAWarningUnlessRefused)
 // A closed UV sphere of quads only (issue 12 part 3): in the two pole rows one corner pair of each
 // quad is the pole, so every such quad is one real triangle and one collapsed to a segment.
 // samples::uvSphere's grid (poles exact, seam column = column 0), its pole rows re-triangulated.
-samples::Mesh poleFanSphere(int slices, int stacks)
+// Two triangles per quad of a (slices + 1) x (stacks + 1) vertex grid, every quad's first
+// triangle from its upper row (a b c) or, with lowerFirst, from its lower row (b c a).
+std::vector<uint32_t> quadIndices(int slices, int stacks, bool lowerFirst)
 {
-    samples::Mesh m = samples::uvSphere(slices, stacks, 1.0f);
-    m.indices.clear();
+    std::vector<uint32_t> indices;
     const uint32_t row = uint32_t(slices + 1);
     for (int j = 0; j < stacks; ++j)
         for (int i = 0; i < slices; ++i) {
             uint32_t a = uint32_t(j) * row + uint32_t(i), b = a + row, c = b + 1, d = a + 1;
-            m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+            if (lowerFirst) indices.insert(indices.end(), {b, c, a, a, c, d});
+            else indices.insert(indices.end(), {a, b, c, a, c, d});
         }
+    return indices;
+}
+
+samples::Mesh poleFanSphere(int slices, int stacks)
+{
+    samples::Mesh m = samples::uvSphere(slices, stacks, 1.0f);
+    m.indices = quadIndices(slices, stacks, false);
     return m;
 }
 
@@ -268,12 +277,7 @@ samples::Mesh doublePoleSphere(int slices, int stacks)
             m.normals.push_back(glm::vec3(n));
             m.uvs.push_back(glm::vec2(float(double(i) / slices), float(double(j) / stacks)));
         }
-    const uint32_t row = uint32_t(slices + 1);
-    for (int j = 0; j < stacks; ++j)
-        for (int i = 0; i < slices; ++i) {
-            uint32_t a = uint32_t(j) * row + uint32_t(i), b = a + row, c = b + 1, d = a + 1;
-            m.indices.insert(m.indices.end(), {b, c, a, a, c, d});
-        }
+    m.indices = quadIndices(slices, stacks, true);
     return m;
 }
 

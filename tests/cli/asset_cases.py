@@ -125,18 +125,20 @@ def plane(n=4):
     return positions, normals, uvs, indices
 
 
-def pole_sphere(slices, stacks, radius=1.0):
+def pole_sphere(slices, stacks, radius=1.0, exact=True):
     """A closed UV sphere built from quads only: in the two pole rows one corner pair of every quad
-    is the pole, so each of those quads is one real triangle and one collapsed (degenerate) one. Every
-    pole vertex sits exactly on the pole and the seam column repeats column 0, so the welded shell is
-    closed. 2 * slices * stacks triangles, 2 * slices of them degenerate."""
+    is the pole, so each of those quads is one real triangle and one collapsed (degenerate) one.
+    exact: every pole vertex sits exactly on the pole and the seam column repeats column 0, so the
+    welded shell is closed; 2 * slices * stacks triangles, 2 * slices of them degenerate. Not exact:
+    every vertex from the formula in double (float32 happens in the writer), as exporters write it;
+    each quad's first triangle then starts at its lower row (pole_cases.py says why)."""
     positions, normals, uvs, indices = [], [], [], []
     for j in range(stacks + 1):
         theta = math.pi * j / stacks
         for i in range(slices + 1):
-            phi = 0.0 if i == slices else 2 * math.pi * i / slices
+            phi = 0.0 if exact and i == slices else 2 * math.pi * i / slices
             n = (math.sin(theta) * math.cos(phi), math.cos(theta), -math.sin(theta) * math.sin(phi))
-            if j in (0, stacks):
+            if exact and j in (0, stacks):
                 n = (0.0, 1.0 if j == 0 else -1.0, 0.0)
             positions.append(tuple(radius * c for c in n))
             normals.append(n)
@@ -146,7 +148,7 @@ def pole_sphere(slices, stacks, radius=1.0):
         for i in range(slices):
             a = j * row + i
             b, c, d = a + row, a + row + 1, a + 1
-            indices += [a, b, c, a, c, d]
+            indices += [a, b, c, a, c, d] if exact else [b, c, a, a, c, d]
     return positions, normals, uvs, indices
 
 

@@ -11,7 +11,6 @@
 
 Usage: pole_cases.py FOLDER  writes FOLDER/{exact,double}_sphere.glb and FOLDER/height.png (the step map).
 """
-import math
 import os
 import sys
 
@@ -23,26 +22,11 @@ SLICES, STACKS = 44, 22
 
 
 def double_sphere(slices=SLICES, stacks=STACKS, radius=1.0):
-    """Every vertex from the formula (no pole or seam special case); float32 happens in the writer."""
-    positions, normals, uvs, indices = [], [], [], []
-    for j in range(stacks + 1):
-        theta = math.pi * j / stacks
-        for i in range(slices + 1):
-            phi = 2 * math.pi * i / slices
-            n = (math.sin(theta) * math.cos(phi), math.cos(theta), -math.sin(theta) * math.sin(phi))
-            positions.append(tuple(radius * c for c in n))
-            normals.append(n)
-            uvs.append((i / slices, j / stacks))
-    row = slices + 1
-    for j in range(stacks):
-        for i in range(slices):
-            a = j * row + i
-            b, c, d = a + row, a + row + 1, a + 1
-            # Each quad's first triangle starts at its lower row: in the south pole row that corner
-            # is a pole vertex, so the sliver's float area is not exactly 0 and it stays a prism
-            # under an exact weld (from the other corner the 1e-16 edge rounds away).
-            indices += [b, c, a, a, c, d]
-    return positions, normals, uvs, indices
+    """Every vertex from the formula (no pole or seam special case); float32 happens in the writer.
+    Each quad's first triangle starts at its lower row: in the south pole row that corner is a pole
+    vertex, so the sliver's float area is not exactly 0 and it stays a prism under an exact weld
+    (from the other corner the 1e-16 edge rounds away)."""
+    return asset_cases.pole_sphere(slices, stacks, radius, exact=False)
 
 
 def write(folder):
