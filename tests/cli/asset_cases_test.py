@@ -140,7 +140,12 @@ def check_renders(doc, binary, out, inp, spec):
     # A .gltf cooked into sub/ points back at the input's images: the runtime follows such URIs
     # only when told to.
     outside = ["--allow-external-uris"] if os.path.basename(os.path.dirname(out)) == "sub" else []
-    p = subprocess.run([render, "-i", out, "-o", png, "--size", "64x64"] + outside, capture_output=True, text=True)
+    # Under the sanitizer run (scripts/test.sh) this test is in the LeakSanitizer group, but the
+    # GL driver (Mesa's llvmpipe, loaded at run time) keeps allocations LeakSanitizer cannot name;
+    # the render tests run ppom-render without leak checks for the same reason.
+    env = dict(os.environ)
+    env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
+    p = subprocess.run([render, "-i", out, "-o", png, "--size", "64x64"] + outside, capture_output=True, text=True, env=env)
     ok = p.returncode == 0 and os.path.getsize(png) > 0
     if not ok:
         print("ppom-render: exit %d: %s" % (p.returncode, p.stderr.strip()))
