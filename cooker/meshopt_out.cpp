@@ -27,26 +27,6 @@ struct ViewUse {
     size_t accessorUsers = 0;
 };
 
-size_t componentBytes(int componentType)
-{
-    switch (componentType) {
-    case 5120: case 5121: return 1;
-    case 5122: case 5123: return 2;
-    default: return 4;
-    }
-}
-
-size_t componentsOf(const std::string& type)
-{
-    if (type == "SCALAR") return 1;
-    if (type == "VEC2") return 2;
-    if (type == "VEC3") return 3;
-    if (type == "VEC4" || type == "MAT2") return 4;
-    if (type == "MAT3") return 9;
-    if (type == "MAT4") return 16;
-    return 0;
-}
-
 // A glTF index: the cooker writes its own as signed JSON integers, the parser reads unsigned ones.
 bool isGltfIndex(const Json& value) { return value.is_number_integer() && value.get<int64_t>() >= 0; }
 
@@ -76,7 +56,7 @@ public:
         if (!counted_.insert(index.get<size_t>()).second) return;  // an accessor shared by several users counts once
         const Json& a = doc_["accessors"][index.get<size_t>()];
         if (!a.contains("bufferView")) return;
-        size_t element = componentsOf(a.value("type", "")) * componentBytes(a.value("componentType", 0));
+        size_t element = size_t(gltf::componentCount(a.value("type", "")) * gltf::componentSize(a.value("componentType", 0)));
         ViewUse* use = at(a["bufferView"], label);
         if (!use) return;
         bool wasIndices = use->accessorUsers == 0 || use->indices;

@@ -11,13 +11,6 @@
 #include <draco/compression/decode.h>
 
 namespace ppom::gltf {
-namespace {
-
-struct Where {
-    const std::string& file;
-    std::string what;
-    [[noreturn]] void error(const std::string& problem) const { fail(ErrorKind::Load, file + ": " + what + ": " + problem); }
-};
 
 int componentCount(const std::string& type)
 {
@@ -40,6 +33,14 @@ int componentSize(int componentType)
     default: return 0;
     }
 }
+
+namespace {
+
+struct Where {
+    const std::string& file;
+    std::string what;
+    [[noreturn]] void error(const std::string& problem) const { fail(ErrorKind::Load, file + ": " + what + ": " + problem); }
+};
 
 // glTF 2.0 section 3.11: signed normalized values map c to max(c / (2^(b-1) - 1), -1).
 double decodeComponent(const uint8_t* p, int componentType, bool normalized)

@@ -114,6 +114,11 @@ BufferViewBytes bufferViewBytes(const Asset& asset, int64_t bufferView);
 // cooker and the runtime pass it through.
 int64_t datalessBufferRead(const Asset& asset, const Json& primitive);
 
+// Components per element of an accessor type ("VEC3": 3; 0 for none) and bytes per component of a
+// componentType (0 for none), glTF 2.0 section 3.6.2.
+int componentCount(const std::string& type);
+int componentSize(int componentType);
+
 // Any accessor as doubles (normalized integers decoded, sparse applied), bounds-checked.
 int accessorComponents(const Asset& asset, int64_t accessor);
 std::vector<double> readAccessorValues(const Asset& asset, int64_t accessor, int components);
