@@ -28,7 +28,7 @@ add_test(NAME cook_pipeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_tes
 set_tests_properties(cook_pipeline PROPERTIES LABELS cooker)
 
 # Rendering through the OpenGL backend on llvmpipe (EGL surfaceless): needs no display.
-add_executable(ppom_render_tests test_render.cpp test_core_gpu_agreement.cpp test_shader_pack.cpp test_walk.cpp test_material.cpp)
+add_executable(ppom_render_tests test_render.cpp test_core_gpu_agreement.cpp test_shader_pack.cpp test_walk.cpp test_material.cpp test_watertight.cpp)
 # The CPU tracer (cpu_trace.h) fills the frame block as the renderer does: runtime/src/frame_block.h.
 target_include_directories(ppom_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/src)
 target_link_libraries(ppom_render_tests PRIVATE ppom::gl ppom::cooker ppom_offscreen PkgConfig::EPOXY GTest::gtest_main ppom_warnings)

@@ -114,7 +114,14 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     PpomTrace r;
     for (int i = 0; i <= 3 + ppomHopCap(); ++i) {
         r = ppomTraceEntering(current, o, d, hop, m, steps);
-        crossed = crossed || r.inside;
+        // A ray that only grazes the rasterized prism: a segment of a few ulps at a shared edge or
+        // corner (the rasterizer put the pixel on this side of the edge, the exact test puts the
+        // ray on the other), without a hit and leaving through a top, a bottom or a boundary. It
+        // belongs to a neighbour, tried as if this prism had been missed. (Leaving through a
+        // shared slab, the hop goes on: chains of such segments pass a vertex.)
+        bool grazed = !crossed && r.inside && r.s < 0.0f && r.exit.t - r.entry.t <= 1e-5f * r.exit.t &&
+                      (r.exit.face < 2 || ppomNeighbor(current, max(r.exit.face - 2, 0)) >= PPOM_NEIGHBOR_SENTINELS);
+        crossed = crossed || (r.inside && !grazed);
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
             for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
