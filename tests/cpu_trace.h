@@ -100,6 +100,7 @@ inline void bindPrimitive(const CookedScene& scene, const Primitive& p, const Re
     in.material = &m;
     in.map = &shape;
     in.settings = &settings;
+    in.innerHullPrisms = r.openShell ? r.prismCount : 0;
     ppomFrame = makeFrameBlock(in);
     bindMaterial(scene, bound);
 }

@@ -155,7 +155,7 @@ TEST(Walk, HopsEnterWhereThePreviousPrismLeft)
                 hop.toEdge = int(link & 3u), hop.t = r.exit.t, hop.w = r.exit.w;
                 hop.along = r.exit.bary[k1] / (r.exit.bary[k] + r.exit.bary[k1]);
                 hop.from1 = r.prism.v[k1];
-                core::PpomTrace next = core::ppomTraceEntering(link >> 2, o, d, hop, m, steps);
+                core::PpomTrace next = core::ppomTraceEntering(link >> 2, o, d, hop, false, m, steps);
                 if (!next.inside) break;
                 // Where the ray passes above (or below) the neighbour's part of the slab, it leaves
                 // the shell and the neighbour's own faces decide (the re-entry through its top).

@@ -3,6 +3,8 @@
 // test, the variant of each pass, the passes and their state, the counts.
 #include <ppom/render_plan.h>
 
+#include <ppom/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -92,6 +94,8 @@ void preparePrimitiveInto(const CookedScene& scene, const Primitive& p, Primitiv
     r.shellMin = glm::make_vec3(r.lists.shellMin);
     r.shellMax = glm::make_vec3(r.lists.shellMax);
     r.reliefExtent = r.lists.reliefExtent;
+    r.openShell = std::any_of(p.neighbors.begin(), p.neighbors.end(),
+                              [](uint32_t link) { return link == format::kNeighborBoundary || link == format::kNeighborNonManifold; });
     boxOfVertices(p, r.boxMin, r.boxMax);
     addMaterialMaps(scene, m, r, textures, made);
 }
@@ -217,9 +221,11 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     BlendMode blend = p.alphaMode == AlphaMode::Blend ? BlendMode::Over : BlendMode::Opaque;
     bool prismPass = s.method == Method::Ppom && p.prismCount > 0;
     if (prismPass) {
-        draw.passes.push_back({{"prism", prismFeature(s, false), s.counters}, CullMode::Back, blend, p.prismCount * 24, TriangleList::None});
+        // An open shell's boundary hull: the outer side, then the inner side (ppom_hull.h).
+        uint32_t sides = p.openShell && s.boundaryHull ? 2 : 1;
+        draw.passes.push_back({{"prism", prismFeature(s, false), s.counters}, CullMode::Back, blend, p.prismCount * 24 * sides, TriangleList::None});
         counts.prismsDrawn += p.prismCount;
-        counts.trianglesDrawn += uint64_t(p.prismCount) * 8;
+        counts.trianglesDrawn += uint64_t(p.prismCount) * 8 * sides;
     }
     if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
         draw.passes.push_back({{"prism", prismFeature(s, true), s.counters}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
@@ -298,6 +304,7 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
         countMethod(chosen.method, plan.counts);
         in.settings = &chosen;
         in.targetHeight = height;
+        in.innerHullPrisms = p.openShell ? p.prismCount : 0;
         draw.frame = makeFrameBlock(in);
         planPasses(p, in.model, camera, chosen, draw, plan.counts);
         for (const Pass& pass : draw.passes)

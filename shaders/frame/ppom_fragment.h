@@ -25,6 +25,7 @@ struct PpomTrace {
     PpomPoint entry;
     PpomPoint exit;
     float s;         // hit parameter along entry -> exit; < 0: no hit in this prism
+    bool behind;     // entered below the surface where the shell has no wall: sees it from behind
 };
 
 // How the walk came into a prism: the previous prism left at ray parameter t and height w through
@@ -74,25 +75,62 @@ PPOM_INLINE PpomPoint ppomHopEntry(PpomPrism p, PpomHop hop)
     return e;
 }
 
-PPOM_INLINE PpomTrace ppomTraceEntering(uint prism, vec3 o, vec3 d, PpomHop hop, PpomMarchParams m, PPOM_INOUT(int) steps)
+// Where a ray that starts behind the surface at s = 0 of the segment (uv0, w0) -> (uv1, w1)
+// comes out above it: just past the start when it starts at the surface (within the hit
+// tolerance: a tight bottom), else at the first of two samples a texel of the footprint (at most
+// 64) above it. -1: not within the segment. The hit search goes on from there.
+PPOM_INLINE float ppomEmergence(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m)
+{
+    const float justPast = 1e-4f;
+    if (mix(w0, w1, justPast) - ppomHeightAt(mix(uv0, uv1, justPast), m) > m.hitTolerance) return justPast;
+    vec2 footprint = (uv1 - uv0) * m.texSize;
+    float n = clamp(ceil(2.0f * max(abs(footprint.x), abs(footprint.y))), 2.0f, 64.0f);
+    for (float i = 1.0f; i <= n; i += 1.0f) {
+        float s = i / n;
+        if (mix(w0, w1, s) - ppomHeightAt(mix(uv0, uv1, s), m) > m.hitTolerance) return s < 1.0f ? s : -1.0f;
+    }
+    return -1.0f;
+}
+
+// The ray through prism `prism`, entering as `hop` says (or every face tested), and its first hit.
+// `underneath`: the walk came in from a prism where the ray was behind the surface.
+PPOM_INLINE PpomTrace ppomTraceEntering(uint prism, vec3 o, vec3 d, PpomHop hop, bool underneath, PpomMarchParams m,
+                                        PPOM_INOUT(int) steps)
 {
     PpomTrace r;
     r.prism = ppomLoadPrism(prism);
     r.s = -1.0f;
+    r.behind = false;
     r.inside = ppomPrismSegmentFrom(r.prism, o, d, ppomHopEntry(r.prism, hop), r.entry, r.exit);
     if (!r.inside) return r;
-    r.s = ppomFirstHit(ppomPrismUv(r.prism, r.entry.bary), r.entry.w, ppomPrismUv(r.prism, r.exit.bary), r.exit.w, m, steps);
+    vec2 uv0 = ppomPrismUv(r.prism, r.entry.bary), uv1 = ppomPrismUv(r.prism, r.exit.bary);
     // Entering through a slab already below the surface: across a shared edge the surface was hit
     // before (in the neighbour), but across a boundary (or towards a flat triangle) there is no
-    // surface at all: the shell has no walls there.
-    if (r.s == 0.0f && r.entry.face >= 2 && ppomNeighbor(prism, r.entry.face - 2) >= PPOM_NEIGHBOR_SENTINELS) r.s = -1.0f;
+    // surface at all: the shell has no walls there. Through a bottom, through a shared slab below
+    // the neighbour's range (an open shell's inner side), or on from a prism where it was behind
+    // the surface, the ray comes from under the surface. Each way it sees the surface from
+    // behind, which a single-sided glTF material does not show; where it comes out above it, it
+    // may meet its front side further on (seen through an open shell's back). One hit search,
+    // from the entry or from there: every copy of it costs a software rasterizer on every fragment.
+    bool below = r.entry.w - ppomHeightAt(uv0, m) <= m.hitTolerance;
+    if (below && r.entry.face >= 2) {
+        uint link = ppomNeighbor(prism, r.entry.face - 2);
+        r.behind = underneath || link >= PPOM_NEIGHBOR_SENTINELS || r.entry.w < ppomPrismRange(link >> 2).x;
+    }
+    r.behind = r.behind || (below && r.entry.face == 0);
+    float start = r.behind ? ppomEmergence(uv0, r.entry.w, uv1, r.exit.w, m) : 0.0f;
+    float s = ppomFirstHit(mix(uv0, uv1, max(start, 0.0f)), mix(r.entry.w, r.exit.w, max(start, 0.0f)), uv1, r.exit.w, m, steps);
+    r.s = start < 0.0f || s < 0.0f ? -1.0f : start + s * (1.0f - start);
+    // Out from behind and a hit: a front hit. Out and no hit: the ray is above the surface at the
+    // exit, so the next prism is not entered from behind.
+    if (r.behind && start >= 0.0f) r.behind = false;
     return r;
 }
 
 // The ray through one prism, every face tested.
 PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m, PPOM_INOUT(int) steps)
 {
-    return ppomTraceEntering(prism, o, d, ppomNoHop(), m, steps);
+    return ppomTraceEntering(prism, o, d, ppomNoHop(), false, m, steps);
 }
 
 // The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
@@ -110,10 +148,12 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     int retries = 0;      // neighbours of the rasterized prism tried after it missed
     int hops = 0;
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
+    bool underneath = false;  // the ray entered the shell below the surface and is below it still
     PpomHop hop = ppomNoHop();
     PpomTrace r;
     for (int i = 0; i <= 3 + ppomHopCap(); ++i) {
-        r = ppomTraceEntering(current, o, d, hop, m, steps);
+        r = ppomTraceEntering(current, o, d, hop, underneath, m, steps);
+        underneath = r.behind;  // still behind the surface at the exit: the next prism is entered from behind
         // A ray that only grazes the rasterized prism: a segment of a few ulps at a shared edge or
         // corner (the rasterizer put the pixel on this side of the edge, the exact test puts the
         // ray on the other), without a hit and leaving through a top, a bottom or a boundary. It
@@ -122,6 +162,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         bool grazed = !crossed && r.inside && r.s < 0.0f && r.exit.t - r.entry.t <= 1e-5f * r.exit.t &&
                       (r.exit.face < 2 || ppomNeighbor(current, max(r.exit.face - 2, 0)) >= PPOM_NEIGHBOR_SENTINELS);
         crossed = crossed || (r.inside && !grazed);
+        underneath = underneath && !grazed;
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
             for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
@@ -132,8 +173,9 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
             // gets here (the edge's height lies in both ranges, below the ray); one whose UVs differ
             // on the two sides does: the pole corners of a UV sphere's fan carry one u per slice,
             // so the fan's prisms meet in steps, the highest at the u = 0/1 seam (issue 21).
+            // (From underneath, the ray passes below the neighbour's shell: behind the surface.)
             if (next < PPOM_NEIGHBOR_SENTINELS && r.exit.w < ppomPrismRange(next >> 2).x) {
-                r.s = 1.0f;
+                if (!underneath) r.s = 1.0f;
                 next = PPOM_NEIGHBOR_NONE;
             }
             if (next < PPOM_NEIGHBOR_SENTINELS) {

@@ -1,5 +1,6 @@
 // ppom_hull.h - what the vertex stages rasterize, by vertex pulling (no vertex attributes):
-// the prism hulls (8 triangles, 24 vertices per prism) and the base triangles.
+// the prism hulls (8 triangles, 24 vertices per prism) and the base triangles. An open shell's
+// boundary hull draws 24 more per prism after every prism's first 24: the shell's inner side.
 #ifndef PPOM_HULL_H
 #define PPOM_HULL_H
 
@@ -23,10 +24,18 @@ PPOM_INLINE vec3 ppomSlabCorner(PpomPrism p, int k, int c, float w0, float w1)
 // lower prism's top to the higher prism's top, drawn by the higher one. Bottom strips are not drawn,
 // as bottoms are not: they face into the object. Slabs over boundary, non-manifold and
 // flat-neighbour edges are drawn whole. Empty (bottom >= top) where nothing is exposed.
-PPOM_INLINE vec2 ppomDrawnSlabRange(PpomPrism p, uint prism, int k)
+//
+// The inner side (`inner`, open shells only): where the base has open edges, the space under the
+// surface is open to the camera, and a ray that passes under it (or through its back) can meet its
+// front side further on. The inner side is the bottoms and the bottom strips: of a shared slab,
+// from the lower prism's bottom up to the higher prism's bottom, drawn by the lower one (a ray
+// entering there comes from under the neighbour's shell). Slabs without a neighbour are the outer
+// side's, drawn whole there.
+PPOM_INLINE vec2 ppomDrawnSlabRange(PpomPrism p, uint prism, int k, bool inner)
 {
     uint link = ppomNeighbor(prism, k);
 #ifndef PPOM_USE_INSIDE_PASS
+    if (inner) return link < PPOM_NEIGHBOR_SENTINELS ? vec2(p.wlo, min(ppomPrismRange(link >> 2).x, p.whi)) : vec2(p.whi, p.whi);
     if (ppomBoundaryHullOnly() && link < PPOM_NEIGHBOR_SENTINELS)
         return vec2(max(ppomPrismRange(link >> 2).y, p.wlo), p.whi);
 #endif
@@ -38,24 +47,24 @@ PPOM_INLINE vec2 ppomDrawnSlabRange(PpomPrism p, uint prism, int k)
 // outside: split a0-b1 gives (a0 b0 b1) (a0 b1 a1), split b0-a1 gives (a0 b0 a1) (b0 b1 a1). The
 // split does not depend on the heights (slabTwist in ppom_core.h), so it bounds any strip of the
 // slab too. An empty strip collapses onto one point (a degenerate triangle, not rasterized).
-PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corner)
+PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corner, bool inner)
 {
     if (face == 0) {
-#ifdef PPOM_USE_INSIDE_PASS
         // From a camera inside the prism every face is a back face, the bottom too: wound
-        // outward (0 2 1) like the others.
-        int c = corner == 0 ? 0 : 3 - corner;
-        return p.v[c] + p.wlo * p.n[c];
-#else
-        // The bottom faces into the object: a ray through it sees the surface from behind, which
-        // a single-sided glTF material does not show. Not rasterized (a degenerate triangle);
-        // the ray test still uses the bottom as an exit.
-        return p.v[0] + p.wlo * p.n[0];
+        // outward (0 2 1) like the others. So is the inner side's bottom. Otherwise the bottom
+        // faces into the object: a ray through it sees the surface from behind, which a
+        // single-sided glTF material does not show. Not rasterized (a degenerate triangle); the
+        // ray test still uses the bottom as an exit.
+        bool drawn = inner;
+#ifdef PPOM_USE_INSIDE_PASS
+        drawn = true;
 #endif
+        int c = !drawn ? 0 : (corner == 0 ? 0 : 3 - corner);
+        return p.v[c] + p.wlo * p.n[c];
     }
-    if (face == 1) return p.v[corner] + p.whi * p.n[corner];
+    if (face == 1) return p.v[inner ? 0 : corner] + p.whi * p.n[inner ? 0 : corner];
     int k = (face - 2) / 2;
-    vec2 range = ppomDrawnSlabRange(p, prism, k);
+    vec2 range = ppomDrawnSlabRange(p, prism, k, inner);
     if (range.x >= range.y) return p.v[k] + p.whi * p.n[k];
     bool firstHalf = (face - 2) % 2 == 0;
     bool startToEnd = ((PPOM_LOAD(bDiagonals, prism) >> uint(k)) & 1u) != 0u;
@@ -63,12 +72,19 @@ PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corne
     return ppomSlabCorner(p, k, c, range.x, range.y);
 }
 
-// Hull vertex `vertexId` of the prism draw (24 per prism): its object-space position and prism.
+// Hull vertex `vertexId` of the prism draw (24 per prism, then on an open shell 24 per prism of
+// its inner side): its object-space position and prism.
 PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
 {
     prism = uint(vertexId) / 24u;
+    bool inner = false;
+#ifndef PPOM_USE_INSIDE_PASS
+    uint outerPrisms = ppomInnerHullPrisms();
+    inner = outerPrisms > 0u && prism >= outerPrisms;
+    if (inner) prism -= outerPrisms;
+#endif
     int local = vertexId % 24;
-    return ppomHullFaceCorner(ppomLoadPrism(prism), prism, local / 3, local % 3);
+    return ppomHullFaceCorner(ppomLoadPrism(prism), prism, local / 3, local % 3, inner);
 }
 
 // Base vertex `vertexId` of a triangle-list draw: entry vertexId / 3 of the list names the

@@ -37,6 +37,7 @@ struct FrameInputs {
     const HeightMapShape* map = nullptr;
     const RenderSettings* settings = nullptr;  // required
     int targetHeight = 0;                      // pixels: the per-pixel AO rotation counts rows from the bottom
+    uint32_t innerHullPrisms = 0;              // prisms of an open shell (PrimitiveResources::openShell) whose inner side the boundary hull draws; 0: none
 };
 
 core::PpomFrame makeFrameBlock(const FrameInputs& in);

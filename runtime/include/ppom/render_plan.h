@@ -81,6 +81,9 @@ struct PrimitiveResources {
     // max, without prisms), which decides the inside pass; the base vertices', BLEND's sort key.
     glm::vec3 shellMin{0.0f}, shellMax{-1.0f}, boxMin{0.0f}, boxMax{0.0f};
     float reliefExtent = 0.0f;  // DrawLists::reliefExtent: what the relief LOD projects
+    // Some prism has an edge without a neighbour (a boundary, or non-manifold): the space under
+    // the surface is open to the camera, so the boundary hull draws the shell's inner side too.
+    bool openShell = false;
     // Owned storage the buffers above point into.
     DrawLists lists;
     MaterialStreams streams;
