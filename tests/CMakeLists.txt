@@ -97,6 +97,8 @@ if(TARGET ppom-render AND TARGET ppom-reference AND TARGET ppom-compare)
   # Issue 21: both poles of UV spheres with exact and 1e-16 poles, the seam next to the pole closed.
   add_test(NAME pole_seam_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pole_seam_test.sh $<TARGET_FILE_DIR:ppom-render>)
   set_tests_properties(pole_seam_cli PROPERTIES LABELS accuracy)
+  add_test(NAME open_edge_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/open_edge_test.sh $<TARGET_FILE_DIR:ppom-render>)
+  set_tests_properties(open_edge_cli PROPERTIES LABELS accuracy)
 endif()
 
 add_executable(ppom_runtime_tests test_runtime.cpp)

@@ -3,7 +3,6 @@
 // Whichever prism the fragment gets, the walk from it must find the same hit. Checked on the CPU
 // over the hull and fragment code itself (ppom_hull.h, ppom_fragment.h).
 #include <cstdio>
-#include <cstdlib>
 
 #include <ppom_hull.h>
 
@@ -98,55 +97,3 @@ TEST(Watertight, TheRasterizersChoiceAtAnEdgeDoesNotChangeTheHit)
 
 }  // namespace
 
-namespace {
-TEST(Watertight, DiagOpenEdge)
-{
-    const char* path = std::getenv("DIAG_ASSET");
-    if (!path) GTEST_SKIP();
-    LoadResult lr = loadCookedScene(path);
-    ASSERT_TRUE(lr.ok) << lr.error;
-    CookedScene& scene = lr.scene;
-    const Primitive& p = scene.primitives[0];
-    Camera cam;
-    std::sscanf(std::getenv("DIAG_EYE"), "%f,%f,%f", &cam.eye[0], &cam.eye[1], &cam.eye[2]);
-    cam.nearPlane = 0.05f; cam.farPlane = 5.0f;
-    int x, y;
-    std::sscanf(std::getenv("DIAG_PX"), "%d,%d", &x, &y);
-    glm::vec3 o = glm::make_vec3(cam.eye);
-    test::bindPrimitive(scene, p, RenderSettings{}, o);
-    glm::vec3 d = test::pixelRay(cam, 256, x, y);
-    std::printf("o %.7g %.7g %.7g d %.7g %.7g %.7g\n", o.x, o.y, o.z, d.x, d.y, d.z);
-    core::PpomMarchParams m = core::ppomMarchParams(1.0f);
-    test::CpuHit every = test::traceBound(o, d, p.prismCount());
-    std::printf("every-prism %s t %.5f\n", every.hit ? "hit" : "miss", every.t);
-    if (const char* probe = std::getenv("DIAG_PRISM")) {
-        uint32_t k = uint32_t(std::atoi(probe));
-        core::PpomPrism q = core::ppomLoadPrism(k);
-        for (int c = 0; c < 3; ++c) std::printf("  prism %u corner %d: v %.5f %.5f %.5f n %.4f %.4f %.4f uv %.4f %.4f\n", k, c, q.v[c].x, q.v[c].y, q.v[c].z, q.n[c].x, q.n[c].y, q.n[c].z, q.t[c].x, q.t[c].y);
-        for (int k = 0; k < 3; ++k) {
-            int k1 = (k + 1) % 3;
-            glm::vec3 a0 = q.v[k] + q.wlo * q.n[k], b0 = q.v[k1] + q.wlo * q.n[k1], a1 = q.v[k] + q.whi * q.n[k], b1 = q.v[k1] + q.whi * q.n[k1];
-            glm::vec3 h0, h1;
-            bool touch;
-            float m0, m1, s0, s1;
-            int hits = core::rayBilinearPatchTouch(o, d, a0, b0, a1, b1, h0, h1, touch, m0, m1, s0, s1);
-            std::printf("  slab %d: hits %d touch %d h0 %.5f %.5f %.5f m0 %.2e s0 %.0f h1 %.5f %.5f %.5f m1 %.2e s1 %.0f\n", k, hits, int(touch), h0.x, h0.y, h0.z, m0, s0, h1.x, h1.y, h1.z, m1, s1);
-        }
-        core::PpomPoint en, ex;
-        bool in = core::ppomPrismSegment(q, o, d, en, ex);
-        std::printf("  segment: %d entry t %.5f face %d w %.5f, exit t %.5f face %d w %.5f; at t 1.19: %.5f %.5f %.5f\n", int(in), en.t, en.face, en.w, ex.t, ex.face, ex.w, o.x + 1.19f * d.x, o.y + 1.19f * d.y, o.z + 1.19f * d.z);
-    }
-    for (uint32_t k = 0; k < p.prismCount(); ++k) {
-        int steps = 0;
-        core::PpomTrace r = core::ppomTraceOne(k, o, d, m, steps);
-        if (!r.inside) continue;
-        glm::vec2 uv0 = core::ppomPrismUv(r.prism, r.entry.bary), uv1 = core::ppomPrismUv(r.prism, r.exit.bary);
-        std::printf("  prism %u: entry t %.5f face %d w %.5f uv %.4f %.4f, exit t %.5f face %d w %.5f uv %.4f %.4f, s %.4f behind %d range %.4f %.4f links %08x %08x %08x\n", k,
-                    r.entry.t, r.entry.face, r.entry.w, uv0.x, uv0.y, r.exit.t, r.exit.face, r.exit.w, uv1.x, uv1.y, r.s, int(r.behind), r.prism.wlo, r.prism.whi,
-                    core::ppomNeighbor(k, 0), core::ppomNeighbor(k, 1), core::ppomNeighbor(k, 2));
-        int st = 0;
-        core::PpomTrace w = core::ppomTraceFromHull(o, d, k, m, st);
-        std::printf("     walk from it: inside %d s %.4f prism tri %u\n", int(w.inside), w.s, w.prism.tri);
-    }
-}
-}  // namespace

@@ -76,18 +76,20 @@ PPOM_INLINE PpomPoint ppomHopEntry(PpomPrism p, PpomHop hop)
 }
 
 // Where a ray that starts behind the surface at s = 0 of the segment (uv0, w0) -> (uv1, w1)
-// comes out above it: just past the start when it starts at the surface (within the hit
-// tolerance: a tight bottom), else at the first of two samples a texel of the footprint (at most
-// 64) above it. -1: not within the segment. The hit search goes on from there.
+// comes out of it: just past the start when it starts at the surface (within the hit tolerance:
+// a tight bottom), else at the first of four samples a texel of the footprint (at least 4, at most
+// 64) that is not below it (one at the surface is where the ray comes down onto a floor it had
+// come out above between two samples: a hit there). -1: not within the segment. The hit search
+// goes on from there.
 PPOM_INLINE float ppomEmergence(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m)
 {
     const float justPast = 1e-4f;
     if (mix(w0, w1, justPast) - ppomHeightAt(mix(uv0, uv1, justPast), m) > m.hitTolerance) return justPast;
     vec2 footprint = (uv1 - uv0) * m.texSize;
-    float n = clamp(ceil(2.0f * max(abs(footprint.x), abs(footprint.y))), 2.0f, 64.0f);
+    float n = clamp(ceil(4.0f * max(abs(footprint.x), abs(footprint.y))), 4.0f, 64.0f);
     for (float i = 1.0f; i <= n; i += 1.0f) {
         float s = i / n;
-        if (mix(w0, w1, s) - ppomHeightAt(mix(uv0, uv1, s), m) > m.hitTolerance) return s < 1.0f ? s : -1.0f;
+        if (mix(w0, w1, s) - ppomHeightAt(mix(uv0, uv1, s), m) >= -m.hitTolerance) return s;
     }
     return -1.0f;
 }

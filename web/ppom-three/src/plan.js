@@ -15,7 +15,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
 /**
  * planPasses (render_plan.cpp), without the camera: the prism pass, the inside pass (drawn only
  * while cameraInShellBox holds, decided per frame) and the base pass. `r`: prismCount,
- * triangleCount, flatCount, alphaMode, doubleSided.
+ * triangleCount, flatCount, openShell, alphaMode, doubleSided.
  */
 export function planPasses(r, method, settings) {
   const blend = r.alphaMode === 2;
@@ -23,7 +23,8 @@ export function planPasses(r, method, settings) {
   const linear = settings.linearMarch ? ['PPOM_USE_LINEAR_MARCH'] : [];
   const passes = [];
   if (prismPass) {
-    passes.push({ program: 'prism', features: linear, cull: 'back', blend, vertexCount: r.prismCount * 24 });
+    // An open shell's boundary hull: the outer side, then the inner side (ppom_hull.h).
+    passes.push({ program: 'prism', features: linear, cull: 'back', blend, vertexCount: r.prismCount * 24 * (r.openShell ? 2 : 1) });
     passes.push({ program: 'prism', features: ['PPOM_USE_INSIDE_PASS', ...linear], cull: 'front', blend, vertexCount: r.prismCount * 24, inside: true });
   }
   const count = prismPass ? r.flatCount : r.triangleCount;
@@ -33,6 +34,11 @@ export function planPasses(r, method, settings) {
       vertexCount: count * 3, triangles: prismPass ? 'flat' : 'all',
     });
   return passes;
+}
+
+/** PrimitiveResources::openShell (render_plan.cpp): some prism has an edge without a neighbour (boundary or non-manifold). */
+export function openShell(neighbors) {
+  return neighbors.some((link) => link === 0xffffffff || link === 0xfffffffe);
 }
 
 const _inverse = new Matrix4(), _eye = new Vector3();
@@ -49,7 +55,7 @@ export function cameraInShellBox(shellMin, shellMax, model, eyeWorld) {
 }
 
 /** A PpomFrame uniform value with its per-primitive fields filled (makeFrameBlock); per draw: updateFrame. */
-export function frameBlock(shellMaterial, map, settings) {
+export function frameBlock(shellMaterial, map, settings, innerHullPrisms = 0) {
   const s = settings;
   return {
     model: new Matrix4(), viewProj: new Matrix4(), cameraObj: new Vector4(), lightObj: new Vector4(0, 1, 0, 0),
@@ -61,7 +67,7 @@ export function frameBlock(shellMaterial, map, settings) {
     switches: new Vector4(s.shadows ? 1 : 0, s.ambientOcclusion ? 1 : 0, s.aoDirections, 0),
     tuning: new Vector4(s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, s.horizonSamples),
     wrap: new Vector4(map.wrapS, map.wrapT, 0, 0),
-    walk: new Vector4(s.neighborTraversal, 1, s.linearMarch ? 1 : 0, 0),
+    walk: new Vector4(s.neighborTraversal, 1, s.linearMarch ? 1 : 0, innerHullPrisms),
   };
 }
 

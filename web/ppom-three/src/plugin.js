@@ -12,7 +12,7 @@
 import { BufferGeometry, Mesh, Sphere, Box3, Vector3 } from 'three';
 import { EXTENSION, FORMAT_VERSION, OLDEST_FORMAT_VERSION, ShellProblem, loadHeightMap, loadShell, readShellMaterial } from './extension.js';
 import { SLOTS, dataTexture, drawLists, heightTexture, materialBlock, packMaterialStreams, packMaxMip, whiteTexture } from './resources.js';
-import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, planPasses, updateFrame } from './plan.js';
+import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, openShell, planPasses, updateFrame } from './plan.js';
 import { passMaterial } from './material.js';
 
 const METHODS = ['ppom', 'pom', 'base'];
@@ -117,7 +117,7 @@ export class PPOMPrismShellPlugin {
     return {
       where, shellMaterial, map, uniforms, triangleLists, lists,
       box: geometry.boundingBox.clone(),
-      counts: { prismCount: shell.prismTriangles.length, triangleCount, flatCount: lists.flat.length,
+      counts: { prismCount: shell.prismTriangles.length, triangleCount, flatCount: lists.flat.length, openShell: openShell(shell.neighbors),
         alphaMode: materialBlock(materialDef, streams).flags.x, doubleSided: !!materialDef.doubleSided },
     };
   }
@@ -126,7 +126,7 @@ export class PPOMPrismShellPlugin {
   _attach(mesh, r) {
     const passes = planPasses(r.counts, this.settings.method, this.settings);
     if (!passes.length) return;
-    const frame = frameBlock(r.shellMaterial, r.map, this.settings);
+    const frame = frameBlock(r.shellMaterial, r.map, this.settings, r.counts.openShell ? r.counts.prismCount : 0);
     // The bounding sphere: the shell's box and the base box (culling), centred on the base box
     // (three sorts BLEND objects by this centre, the plan by the base box centre).
     const box = r.box.clone();
