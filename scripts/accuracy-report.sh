@@ -75,5 +75,37 @@ without `--traverse 4`. Its failures (double hits for 0.15-0.32 % of rays aimed 
 shell gaps for 2.5 % in raw coordinates 1e4 from the origin; see `docs/numerics.md`) are below what these
 256x256 views resolve, and the node-translated file never puts raw far coordinates in front of the core.
 EOF
+  echo
+  echo "## Open edges, poles and pinholes"
+  echo
+  cat <<'EOF'
+The watertightness classes, run through the binaries (`ppom-render` against `ppom-reference`, judged by
+`ppom-compare`, 256x256): `tests/cli/open_edge_test.sh` (a flat patch seen across each of its four open edges at
+2, 5 and 10 degrees above its plane, outward noise 0 to 0.08 and mid-level bricks -0.04 to 0.04; an open tube with
+1-texel ridge rings, from the side and through its rim; the reference at a quarter texel per edge) and
+`tests/cli/pole_seam_test.sh` (both poles of a 44x22 UV sphere with the step map, exact poles and poles on a
+circle of 1e-16, the reference at one texel). Mismatch per silhouette pixel, depth p95 in height scales, PSNR:
+
+| case | mismatch / silhouette px | depth p95 | PSNR dB |
+|---|---|---|---|
+EOF
+  for t in open_edge_test pole_seam_test; do
+    "$root/tests/cli/$t.sh" "$root/build/bin" 2>/dev/null | python3 -c '
+import json, sys
+for line in sys.stdin:
+    label, sep, rest = line.partition(": {")
+    if not sep:
+        continue
+    m = json.loads("{" + rest)
+    print("| %s | %.4f | %.4f | %.2f |" % (label, m["mismatchPerSilhouette"], m["depthP95"], m["psnr"]))'
+  done
+  cat <<'EOF'
+
+Interior pinholes on closed shells (`Render.PinholeSweepOnClosedShellsDoesNotGrow`: 30 orbit views at 512x512,
+uncovered pixels whose four neighbours are covered):
+
+EOF
+  "$root/build/bin/ppom_render_tests" --gtest_filter='Render.PinholeSweepOnClosedShellsDoesNotGrow' 2>/dev/null |
+    grep 'interior pinholes' | sed 's/^/    /'
 } >"$root/docs/accuracy.md"
 echo "wrote docs/accuracy.md"

@@ -76,22 +76,31 @@ PPOM_INLINE PpomPoint ppomHopEntry(PpomPrism p, PpomHop hop)
 }
 
 // Where a ray that starts behind the surface at s = 0 of the segment (uv0, w0) -> (uv1, w1)
-// comes out of it: just past the start when it starts at the surface (within the hit tolerance:
-// a tight bottom), else at the first of four samples a texel of the footprint (at least 4, at most
-// 64) that is not below it (one at the surface is where the ray comes down onto a floor it had
-// come out above between two samples: a hit there). -1: not within the segment. The hit search
-// goes on from there.
-PPOM_INLINE float ppomEmergence(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarchParams m)
+// comes out of it: (s, 0) just past the start when it starts at the surface and rises above it
+// (a tight bottom), else the first of four samples a texel of the footprint (at least 4, at most
+// 64) that is not below it: (s, 0) above it, (s, 1) a landing: at it (within the hit tolerance),
+// coming from clearly below at the sample before and going down again after it (or leaving
+// through the bottom there): the ray came out above between two samples and comes down onto a
+// floor, a hit there. (-1, 0): not within the segment. The hit search goes on from there.
+PPOM_INLINE vec2 ppomEmergence(vec2 uv0, float w0, vec2 uv1, float w1, bool exitsBelow, PpomMarchParams m)
 {
-    const float justPast = 1e-4f;
-    if (mix(w0, w1, justPast) - ppomHeightAt(mix(uv0, uv1, justPast), m) > m.hitTolerance) return justPast;
+    const float justPast = 1e-3f;
+    if (mix(w0, w1, justPast) - ppomHeightAt(mix(uv0, uv1, justPast), m) > m.hitTolerance) return vec2(justPast, 0.0f);
     vec2 footprint = (uv1 - uv0) * m.texSize;
     float n = clamp(ceil(4.0f * max(abs(footprint.x), abs(footprint.y))), 4.0f, 64.0f);
+    float before = w0 - ppomHeightAt(uv0, m);
     for (float i = 1.0f; i <= n; i += 1.0f) {
         float s = i / n;
-        if (mix(w0, w1, s) - ppomHeightAt(mix(uv0, uv1, s), m) >= -m.hitTolerance) return s;
+        float f = mix(w0, w1, s) - ppomHeightAt(mix(uv0, uv1, s), m);
+        if (f >= -m.hitTolerance) {
+            bool landing = before < -m.hitTolerance && f <= m.hitTolerance;
+            float after = min(s + 0.5f / n, 1.0f);
+            if (landing) landing = s >= 1.0f ? exitsBelow : mix(w0, w1, after) - ppomHeightAt(mix(uv0, uv1, after), m) < f;
+            return vec2(s, landing ? 1.0f : 0.0f);
+        }
+        before = f;
     }
-    return -1.0f;
+    return vec2(-1.0f, 0.0f);
 }
 
 // The ray through prism `prism`, entering as `hop` says (or every face tested), and its first hit.
@@ -120,8 +129,13 @@ PPOM_INLINE PpomTrace ppomTraceEntering(uint prism, vec3 o, vec3 d, PpomHop hop,
         r.behind = underneath || link >= PPOM_NEIGHBOR_SENTINELS || r.entry.w < ppomPrismRange(link >> 2).x;
     }
     r.behind = r.behind || (below && r.entry.face == 0);
-    float start = r.behind ? ppomEmergence(uv0, r.entry.w, uv1, r.exit.w, m) : 0.0f;
+    vec2 emergence = r.behind ? ppomEmergence(uv0, r.entry.w, uv1, r.exit.w, r.exit.face == 0, m) : PPOM_VEC2(0.0f);
+    float start = emergence.x;
     float s = ppomFirstHit(mix(uv0, uv1, max(start, 0.0f)), mix(r.entry.w, r.exit.w, max(start, 0.0f)), uv1, r.exit.w, m, steps);
+    // Come out above the surface, a hit at the very start of the search is the ray's own way out
+    // through the surface (the root of an upward crossing, rounded into the segment), not a front
+    // hit; one at the surface (a landing) is.
+    if (r.behind && emergence.y == 0.0f && s >= 0.0f && s * (1.0f - start) < 1e-3f) s = -1.0f;
     r.s = start < 0.0f || s < 0.0f ? -1.0f : start + s * (1.0f - start);
     // Out from behind and a hit: a front hit. Out and no hit: the ray is above the surface at the
     // exit, so the next prism is not entered from behind.

@@ -16,7 +16,7 @@
 #     noise 8 deg across +z 1.704 -> 0.140, brick 8 deg across +x 3.519 -> 0.413;
 #   against the quarter-texel reference used here (an eighth of a texel agrees with it to 0.000):
 #     patch, noise: 0.004 to 0.029 over the 12 views; bricks: 0.000 to 0.003;
-#     tube through the rim 1.204 (inner side drawn, no search from behind) -> 0.012; from the side 0.000.
+#     tube through the rim 1.204 (inner side drawn, no search from behind) -> 0.006; from the side 0.000.
 # Bounds: what llvmpipe measures plus a margin; the figures per view are printed.
 # Usage: open_edge_test.sh BIN_DIR
 . "$(dirname "$0")/render_check.sh" "$1"
