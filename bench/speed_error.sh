@@ -4,7 +4,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$root/build/bin/speed_error" "$root/docs/speed-vs-error.md" "$work/data.dat"
+# The many-object section is bench/many_objects.cpp's (measured by hand): kept as it is.
+doc="$root/docs/speed-vs-error.md"
+sed -n '/^## Many objects/,$p' "$doc" >"$work/kept.md" 2>/dev/null || true
+"$root/build/bin/speed_error" "$doc" "$work/data.dat"
+if [ -s "$work/kept.md" ]; then { echo; cat "$work/kept.md"; } >>"$doc"; fi
 mkdir -p "$root/docs/images"
 # One panel per scene: coverage mismatch per silhouette pixel against cost, one curve per method.
 gnuplot <<GP
