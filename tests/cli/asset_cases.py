@@ -132,7 +132,7 @@ def pole_sphere(slices, stacks, radius=1.0, exact=True):
     welded shell is closed; 2 * slices * stacks triangles, 2 * slices of them degenerate. Not exact:
     every vertex from the formula in double (float32 happens in the writer), as exporters write it;
     each quad's first triangle then starts at its lower row (pole_cases.py says why)."""
-    positions, normals, uvs, indices = [], [], [], []
+    positions, normals, uvs = [], [], []
     for j in range(stacks + 1):
         theta = math.pi * j / stacks
         for i in range(slices + 1):
@@ -143,13 +143,20 @@ def pole_sphere(slices, stacks, radius=1.0, exact=True):
             positions.append(tuple(radius * c for c in n))
             normals.append(n)
             uvs.append((i / slices, j / stacks))
-    row = slices + 1
+    indices = grid_triangles(slices, stacks, (lambda a, b, c, d: [a, b, c, a, c, d]) if exact else (lambda a, b, c, d: [b, c, a, a, c, d]))
+    return positions, normals, uvs, indices
+
+
+def grid_triangles(slices, stacks, quad):
+    """Indices of a (slices + 1) x (stacks + 1) vertex grid, row by row: quad(a, b, c, d) gives the
+    two triangles of the quad with corners a (row j, column i), b (row j + 1), c (row j + 1, column
+    i + 1) and d (row j, column i + 1)."""
+    row, indices = slices + 1, []
     for j in range(stacks):
         for i in range(slices):
             a = j * row + i
-            b, c, d = a + row, a + row + 1, a + 1
-            indices += [a, b, c, a, c, d] if exact else [b, c, a, a, c, d]
-    return positions, normals, uvs, indices
+            indices += quad(a, a + row, a + row + 1, a + 1)
+    return indices
 
 
 # ---- cases ---------------------------------------------------------------------------------------

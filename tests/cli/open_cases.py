@@ -48,7 +48,7 @@ def lines(size=128, every=16):
 
 
 def cylinder(slices=48, stacks=16, radius=0.5, half_height=1.0):
-    positions, normals, uvs, indices = [], [], [], []
+    positions, normals, uvs = [], [], []
     for j in range(stacks + 1):
         y = -half_height + 2 * half_height * j / stacks
         for i in range(slices + 1):
@@ -57,13 +57,7 @@ def cylinder(slices=48, stacks=16, radius=0.5, half_height=1.0):
             positions.append((radius * n[0], y, radius * n[2]))
             normals.append(n)
             uvs.append((i / slices, j / stacks))
-    row = slices + 1
-    for j in range(stacks):
-        for i in range(slices):
-            a = j * row + i
-            b, c, d = a + row, a + row + 1, a + 1
-            indices += [a, d, c, a, c, b]
-    return positions, normals, uvs, indices
+    return positions, normals, uvs, asset_cases.grid_triangles(slices, stacks, lambda a, b, c, d: [a, d, c, a, c, b])
 
 
 def write(folder):
