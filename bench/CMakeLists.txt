@@ -7,6 +7,8 @@ add_executable(load_time load_time.cpp)  # bench/bytes.sh: load time of plain, R
 target_link_libraries(load_time PRIVATE ppom::runtime ppom_warnings)
 add_executable(speed_error speed_error.cpp)
 target_link_libraries(speed_error PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_micromesh ppom_compare ppom_warnings)
+add_executable(cost_breakdown cost_breakdown.cpp)  # bench/cost_breakdown.sh: where the frame goes, stage by stage
+target_link_libraries(cost_breakdown PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_micromesh ppom_compare ppom_warnings)
 if(PPOM_HAVE_VULKAN)  # the OpenGL / Vulkan side-by-side table
   target_link_libraries(speed_error PRIVATE ppom::vk)
   target_compile_definitions(speed_error PRIVATE PPOM_HAVE_VULKAN=1)

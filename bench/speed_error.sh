@@ -4,7 +4,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# The many-object section is bench/many_objects.cpp's (measured by hand): kept as it is.
+# The many-object section (bench/many_objects.cpp, measured by hand) and the cost breakdown
+# (bench/cost_breakdown.sh) come after the generated table: kept as they are.
 doc="$root/docs/speed-vs-error.md"
 sed -n '/^## Many objects/,$p' "$doc" >"$work/kept.md" 2>/dev/null || true
 "$root/build/bin/speed_error" "$doc" "$work/data.dat"

@@ -343,7 +343,7 @@ private:
 
     static std::string programKey(const ShaderVariant& v, ShaderLanguage language)
     {
-        return variantFileName(v, "prog") + (language == ShaderLanguage::Hlsl ? "|hlsl" : "|glsl");
+        return variantFileName(v, "prog") + (language == ShaderLanguage::Hlsl ? "|hlsl" : "|glsl") + (v.probe.empty() ? "" : "|" + v.probe);
     }
 
     GLuint program(const ShaderVariant& variant, ShaderLanguage language, std::string& error)

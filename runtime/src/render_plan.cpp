@@ -17,7 +17,7 @@ namespace ppom {
 
 bool operator==(const ShaderVariant& a, const ShaderVariant& b)
 {
-    return a.program == b.program && a.feature == b.feature && a.counters == b.counters;
+    return a.program == b.program && a.feature == b.feature && a.counters == b.counters && a.probe == b.probe;
 }
 
 std::string variantFileName(const ShaderVariant& v, const char* stage)
@@ -164,6 +164,8 @@ void readShaderCounters(const uint32_t counters[PPOM_COUNTER_SLOTS], FrameStats&
     stats.marchSteps = counters[PPOM_COUNTER_MARCH_STEPS];
     stats.shadedFragments = counters[PPOM_COUNTER_SHADED_FRAGMENTS];
     stats.neighborHops = counters[PPOM_COUNTER_HOPS];
+    stats.cellTests = counters[PPOM_COUNTER_CELL_TESTS];
+    stats.patchSolves = counters[PPOM_COUNTER_PATCH_SOLVES];
 }
 
 namespace {
@@ -223,18 +225,18 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     if (prismPass) {
         // An open shell's boundary hull: the outer side, then the inner side (ppom_hull.h).
         uint32_t sides = p.openShell && s.boundaryHull ? 2 : 1;
-        draw.passes.push_back({{"prism", prismFeature(s, false), s.counters}, CullMode::Back, blend, p.prismCount * 24 * sides, TriangleList::None});
+        draw.passes.push_back({{"prism", prismFeature(s, false), s.counters, s.costProbe}, CullMode::Back, blend, p.prismCount * 24 * sides, TriangleList::None});
         counts.prismsDrawn += p.prismCount;
         counts.trianglesDrawn += uint64_t(p.prismCount) * 8 * sides;
     }
     if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
-        draw.passes.push_back({{"prism", prismFeature(s, true), s.counters}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
+        draw.passes.push_back({{"prism", prismFeature(s, true), s.counters, s.costProbe}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
         counts.insidePasses += 1;
     }
     uint32_t count = prismPass ? p.flatCount : p.triangleCount;
     if (count > 0) {
         std::string feature = s.method == Method::Pom ? "PPOM_USE_CLASSIC_POM" : "";
-        draw.passes.push_back({{"base", feature, s.counters}, p.doubleSided ? CullMode::None : CullMode::Back, blend, count * 3,
+        draw.passes.push_back({{"base", feature, s.counters, s.costProbe}, p.doubleSided ? CullMode::None : CullMode::Back, blend, count * 3,
                                prismPass ? TriangleList::Flat : TriangleList::All});
         counts.trianglesDrawn += count;
     }

@@ -142,6 +142,17 @@ bool shaderProgramSources(const ShaderVariant& variant, bool hlsl, ResolvedShade
                 " is not in shaders/ppom_variants.txt";
         return false;
     }
+    if (!variant.probe.empty()) {
+        // A cost probe is one of the PPOM_COST_* switches ppom_fragment.h documents, GLSL only
+        // (the HLSL is cross-compiled at build time, without probes).
+        auto fragmentLayer = embeddedShaderFiles().find("frame/ppom_fragment.h");
+        bool known = variant.probe.rfind("PPOM_COST_", 0) == 0 && fragmentLayer != embeddedShaderFiles().end() &&
+                     fragmentLayer->second.find("//   " + variant.probe + " ") != std::string::npos;
+        if (!known || hlsl) {
+            error = "cost probe " + variant.probe + (known ? " is GLSL only" : " is not one of shaders/frame/ppom_fragment.h's");
+            return false;
+        }
+    }
     if (hlsl)  // cross-compiled ahead of time, the switches baked in
         return resolveShader(crossCompiledFile(variant, "vert"), {}, vertex, error) &&
                resolveShader(crossCompiledFile(variant, "frag"), {}, fragment, error);
@@ -153,6 +164,7 @@ bool shaderProgramSources(const ShaderVariant& variant, bool hlsl, ResolvedShade
         start = end + 1;
     }
     if (variant.counters) defines.push_back("PPOM_USE_COUNTERS");
+    if (!variant.probe.empty()) defines.push_back(variant.probe);
     return resolveShader("glsl/" + variant.program + ".vert", defines, vertex, error) &&
            resolveShader("glsl/" + variant.program + ".frag", defines, fragment, error);
 }

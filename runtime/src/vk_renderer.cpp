@@ -126,6 +126,10 @@ public:
     bool render(const Camera& camera, const DirectionalLight& light, const RenderSettings& settings, int width, int height,
                 FrameStats* stats, std::string& error) override
     {
+        if (!settings.costProbe.empty()) {
+            error = "cost probes (RenderSettings::costProbe) are for the OpenGL backend's GLSL only";
+            return false;
+        }
         try {
             size_t messagesBefore = context_.validationMessageCount();
             FramePlan plan = planFrame(scene_, resources_, camera, light, settings, width, height, ClipDepth::ZeroToOne);

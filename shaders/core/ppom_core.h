@@ -26,6 +26,9 @@ float ppomFilteredMaxHeight(vec2 uv, int level);
 vec4 ppomPatchTexels(ivec2 corner);           // the bilinear patch with level-0 texel `corner` at its (0, 0)
 float ppomBoundTexel(ivec2 texel, int level);  // level >= 1
 ivec2 ppomLevelSize(int level);                // size of level `level` in texels
+#if defined(PPOM_USE_COUNTERS)
+void ppomCountWork(int cellTests, int patchSolves);  // the exact hit's work, into the frame's counters
+#endif
 
 // ---- slab diagonals (used by the cooker) ----------------------------------------------------
 
@@ -738,6 +741,12 @@ PPOM_INLINE float ppomPatchCrossing(vec4 h, vec2 cell, vec2 q, vec2 dq, float w0
     float h2 = exy * dq.x * dq.y;
     float c0 = mix(w0, w1, s) - (m.heightScale * h0 + m.heightOffset) - m.hitTolerance;
     if (c0 <= 0.0f) return s;  // at or below the surface where the segment enters the patch
+#if defined(PPOM_COST_NO_PATCH_SOLVE)
+    // Cost probe (ppom_fragment.h): the crossing of the chord between the patch's two ends, not
+    // the quadratic's root (misses a dip in and out within one patch).
+    float T = sExit - s, cEnd = c0 + ((w1 - w0) - m.heightScale * h1) * T - m.heightScale * h2 * T * T;
+    return cEnd <= 0.0f ? s + T * c0 / (c0 - cEnd) : -1.0f;
+#endif
     float t = ppomFirstRoot(-m.heightScale * h2, (w1 - w0) - m.heightScale * h1, c0, sExit - s);
     return t >= 0.0f ? s + t : -1.0f;
 }
@@ -759,14 +768,21 @@ PPOM_INLINE float ppomExactHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarch
     vec2 q = uv0 * m.texSize - PPOM_VEC2(0.5f), dq = footprint;  // patch space: texel centres at integers
     float s = 0.0f;
     float patchEnd = 0.0f;  // while s < patchEnd, the patches of the current finest cell are intersected
+    int cellTests = 0, patchSolves = 0;  // counted in the counters' variants only
     for (int i = 0; i < 4096 && s < 1.0f; ++i) {
         if (s < patchEnd) {
             vec2 cell = ppomCellAt(q, dq, s);
             float sExit = min(ppomCellExit(q, dq, cell), patchEnd);
             vec4 h = ppomPatchTexels(ivec2(cell));
             steps += 4;
+            patchSolves += 1;
             float hit = ppomPatchCrossing(h, cell, q, dq, w0, w1, s, sExit, m);
-            if (hit >= 0.0f) return hit;
+            if (hit >= 0.0f) {
+#if defined(PPOM_USE_COUNTERS)
+                ppomCountWork(cellTests, patchSolves);
+#endif
+                return hit;
+            }
             s = sExit;
             if (s >= patchEnd && bounded) k = min(k + 1, top);  // climb again after the cell
         } else {
@@ -778,6 +794,7 @@ PPOM_INLINE float ppomExactHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarch
             if (k > 0 && bounded) {
                 float bound = m.heightScale * ppomBoundTexel(ivec2(cell), k) + m.heightOffset;
                 steps += 1;
+                cellTests += 1;
                 above = min(mix(w0, w1, s), mix(w0, w1, sExit)) - m.hitTolerance > bound;
             }
             if (above) {
@@ -790,6 +807,9 @@ PPOM_INLINE float ppomExactHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarch
             }
         }
     }
+#if defined(PPOM_USE_COUNTERS)
+    ppomCountWork(cellTests, patchSolves);
+#endif
     return -1.0f;
 }
 
@@ -802,6 +822,11 @@ PPOM_INLINE float ppomFirstHit(vec2 uv0, float w0, vec2 uv1, float w1, PpomMarch
 #if defined(__cplusplus)
     if (m.linearMarch != 0) return ppomMarch(uv0, w0, uv1, w1, m, steps);
     return ppomExactHit(uv0, w0, uv1, w1, m, steps);
+#elif defined(PPOM_COST_NO_CELL_WALK)
+    // Cost probe (ppom_fragment.h): neither cells nor patches, the segment's two ends only.
+    float f0 = w0 - ppomHeightAt(uv0, m) - m.hitTolerance, f1 = w1 - ppomHeightAt(uv1, m) - m.hitTolerance;
+    steps += 2;
+    return f0 <= 0.0f ? 0.0f : (f1 <= 0.0f ? f0 / (f0 - f1) : -1.0f);
 #elif defined(PPOM_USE_LINEAR_MARCH)
     return ppomMarch(uv0, w0, uv1, w1, m, steps);
 #else

@@ -29,7 +29,7 @@
 #define PPOM_SET_MAX_MIP 0
 #define PPOM_BINDING_MAX_MIP 2
 #define PPOM_GL_MAX_MIP 12
-// uint x4, read-write: the PPOM_COUNTER_* slots (only variants built with PPOM_USE_COUNTERS)
+// uint x6, read-write: the PPOM_COUNTER_* slots (only variants built with PPOM_USE_COUNTERS)
 #define PPOM_SET_COUNTERS 0
 #define PPOM_BINDING_COUNTERS 3
 #define PPOM_GL_COUNTERS 8
@@ -103,6 +103,8 @@
 #define PPOM_COUNTER_SHADED_FRAGMENTS 1
 #define PPOM_COUNTER_FRAGMENT_INVOCATIONS 2
 #define PPOM_COUNTER_HOPS 3  // prisms entered from a neighbour by the walk
-#define PPOM_COUNTER_SLOTS 4
+#define PPOM_COUNTER_CELL_TESTS 4    // the exact hit's max-mip cell tests (bound reads)
+#define PPOM_COUNTER_PATCH_SOLVES 5  // and its bilinear patches intersected
+#define PPOM_COUNTER_SLOTS 6
 
 #endif

@@ -4,6 +4,17 @@
 //
 // Switches (ppom_variants.txt): PPOM_USE_INSIDE_PASS, PPOM_USE_HULL_VIEW, PPOM_USE_CLASSIC_POM,
 // PPOM_USE_COUNTERS.
+//
+// Cost probes (RenderSettings::costProbe; bench/cost_breakdown.cpp, OpenGL's GLSL only): each
+// takes one stage out of the frame, so the frame time it saves is that stage's cost. They change
+// the picture (the benchmark reports by how much), never a shipped variant:
+//   PPOM_COST_VERTEX_ONLY     the vertex stage's work, nothing rasterized (ppom_hull.h)
+//   PPOM_COST_STOP_AT_FETCH   the fragment fetches its prism and sets up the ray, then writes it
+//   PPOM_COST_STOP_AT_EXIT    ... and finds the ray's segment through the rasterized prism
+//   PPOM_COST_STOP_AT_TRACE   ... and traces the ray to its hit (the walk too), then writes it
+//   PPOM_COST_NO_CELL_WALK    the first hit from the segment's two ends: no cells, no patches (ppom_core.h)
+//   PPOM_COST_NO_PATCH_SOLVE  the cells walked, each patch's crossing from the chord of its two ends
+//   PPOM_COST_NO_SHADING      the whole trace, the hit written without the material and BRDF
 #ifndef PPOM_FRAGMENT_H
 #define PPOM_FRAGMENT_H
 
@@ -221,6 +232,24 @@ PPOM_INLINE PpomFragment ppomDiscard()
     return f;
 }
 
+// The cost probes that stop early: what the fragment has computed by then goes into its colour,
+// so the compiler keeps the work (covered at the hull's depth).
+PPOM_INLINE PpomFragment ppomCostProbeFragment(uint hullPrism, vec3 o, vec3 d, vec3 hullObj, vec4 fragCoord)
+{
+    PpomFragment f;
+    f.covered = true;
+    f.depth = fragCoord.z;
+    PpomPrism p = ppomLoadPrism(hullPrism);
+    PpomMarchParams m = ppomMarchParams(ppomFade(hullObj));
+    f.color = vec4(dot(d, p.v[0] + p.n[1] + p.v[2] - o), p.t[0].x + p.t[2].y, p.whi - p.wlo + m.heightScale, 1.0f);
+#ifdef PPOM_COST_STOP_AT_EXIT
+    PpomPoint entry, exit;
+    bool inside = ppomPrismSegment(p, o, d, entry, exit);
+    f.color = vec4(exit.t - entry.t, exit.w, (inside ? 1.0f : 0.0f) + f.color.x, 1.0f);
+#endif
+    return f;
+}
+
 // Prism POM for the hull fragment at object-space point hullObj of prism hullPrism:
 // intersect the view ray with the true prism, march the height field between entry and exit, a
 // miss is discarded (the silhouette), a hit gets its true depth. fragCoord: window position.
@@ -238,6 +267,9 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
 #endif
     vec3 o = ppomCameraObj();
     vec3 d = normalize(hullObj - o);
+#if defined(PPOM_COST_STOP_AT_FETCH) || defined(PPOM_COST_STOP_AT_EXIT)
+    return ppomCostProbeFragment(hullPrism, o, d, hullObj, fragCoord);
+#endif
 #ifdef PPOM_USE_INSIDE_PASS
     // The camera is in the shell: the renderer draws the hulls' back faces too, and this pass
     // shades only the prism around the camera (its front faces lie behind the camera). The prisms
@@ -250,6 +282,12 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     int steps = 0;
     PpomTrace r = ppomTraceFromHull(o, d, hullPrism, m, steps);
     PPOM_COUNT(PPOM_COUNTER_MARCH_STEPS, uint(steps));
+#ifdef PPOM_COST_STOP_AT_TRACE
+    f.covered = true;
+    f.color = vec4(r.s, r.exit.t, r.inside ? 1.0f : 0.0f, 1.0f);
+    f.depth = fragCoord.z;
+    return f;
+#endif
     if (!r.inside || r.s < 0.0f) return f;
 #ifdef PPOM_USE_INSIDE_PASS
     // A camera below the surface sees it from behind, which a single-sided material does not show.
@@ -262,6 +300,10 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     f.covered = true;
     f.depth = clamp(PPOM_WINDOW_DEPTH(clip), 0.0f, 1.0f);
     PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
+#ifdef PPOM_COST_NO_SHADING
+    f.color = vec4(bary.xy, w, 1.0f);  // alpha 1: covered, as the shaded hit is
+    return f;
+#endif
     bool keep = true;
     f.color = ppomShade(r.prism, bary, mix(uv0, uv1, r.s), w, m, ppomPixelRotation(PPOM_XY(fragCoord)),
                         ppomPrismPoint(r.prism, bary, w), dPdx, dPdy, false, keep);
@@ -312,6 +354,11 @@ PPOM_INLINE PpomFragment ppomBaseFragment(vec3 pointObj, uint tri, vec3 bary, ve
     PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
     PpomFragment f;
     f.covered = true;
+#ifdef PPOM_COST_NO_SHADING
+    f.color = vec4(uv, h, 1.0f);
+    f.depth = fragCoord.z;
+    return f;
+#endif
     f.color = ppomShade(p, bary, uv, h, m, ppomPixelRotation(PPOM_XY(fragCoord)), pointObj, dPdx, dPdy, true, f.covered);
     f.depth = fragCoord.z;
     return f;

@@ -178,6 +178,11 @@ PPOM_INLINE float ppomFade(vec3 pointObj)
 // line, which distorts timings.
 #ifdef PPOM_USE_COUNTERS
 #define PPOM_COUNT(slot, n) PPOM_ATOMIC_ADD(bCounters, slot, n)
+void ppomCountWork(int cellTests, int patchSolves)
+{
+    PPOM_COUNT(PPOM_COUNTER_CELL_TESTS, uint(cellTests));
+    PPOM_COUNT(PPOM_COUNTER_PATCH_SOLVES, uint(patchSolves));
+}
 #else
 #define PPOM_COUNT(slot, n)
 #endif

@@ -87,6 +87,18 @@ PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
     return ppomHullFaceCorner(ppomLoadPrism(prism), prism, local / 3, local % 3, inner);
 }
 
+// The clip position of hull or base vertex `pointObj`. Under the cost probe PPOM_COST_VERTEX_ONLY
+// (ppom_fragment.h) every vertex is put outside the clip volume (w < 0 fails every clip plane),
+// through a value the compiler cannot fold: the vertex work is done, nothing is rasterized.
+PPOM_INLINE vec4 ppomVertexClip(vec3 pointObj)
+{
+    vec4 clip = ppomClipOf(pointObj);
+#ifdef PPOM_COST_VERTEX_ONLY
+    clip.w = -abs(clip.w) - 1.0f;
+#endif
+    return clip;
+}
+
 // Base vertex `vertexId` of a triangle-list draw: entry vertexId / 3 of the list names the
 // triangle (every triangle for the baselines, those without a prism for the prism method), so
 // the fragment stage can rebuild the triangle's frame from `tri` and `bary`.

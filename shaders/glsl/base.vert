@@ -10,5 +10,5 @@ layout(location = 2) out vec3 vBary;
 void main()
 {
     vObj = ppomBaseVertex(PPOM_VERTEX_INDEX, vTriangle, vBary);
-    gl_Position = ppomClipOf(vObj);
+    gl_Position = ppomVertexClip(vObj);
 }

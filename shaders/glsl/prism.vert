@@ -9,5 +9,5 @@ layout(location = 1) flat out uint vPrism;
 void main()
 {
     vObj = ppomHullVertex(PPOM_VERTEX_INDEX, vPrism);
-    gl_Position = ppomClipOf(vObj);
+    gl_Position = ppomVertexClip(vObj);
 }

@@ -7,6 +7,6 @@ BaseVaryings main(int vertexId : SV_VertexID)
 {
     BaseVaryings o;
     o.vObj = ppomBaseVertex(vertexId, o.vTriangle, o.vBary);
-    o.position = ppomClipOf(o.vObj);
+    o.position = ppomVertexClip(o.vObj);
     return o;
 }

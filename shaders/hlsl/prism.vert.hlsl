@@ -7,6 +7,6 @@ PrismVaryings main(int vertexId : SV_VertexID)
 {
     PrismVaryings o;
     o.vObj = ppomHullVertex(vertexId, o.vPrism);
-    o.position = ppomClipOf(o.vObj);
+    o.position = ppomVertexClip(o.vObj);
     return o;
 }

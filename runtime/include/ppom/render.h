@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 namespace ppom {
 
@@ -59,6 +60,10 @@ struct RenderSettings {
     bool reliefLod = true;
     float reliefLodPrismPixels = 0.5f;
     float reliefLodPomPixels = 0.1f;
+    // Measurement only (bench/cost_breakdown.cpp): one PPOM_COST_* switch compiled into every
+    // program, which takes one stage out of the frame (shaders/frame/ppom_fragment.h lists them).
+    // OpenGL with GLSL only; the other backends and HLSL refuse it. Empty: none.
+    std::string costProbe;
 };
 
 struct Camera {
@@ -82,6 +87,8 @@ struct FrameStats {
     uint64_t marchSteps = 0;           // height samples taken by the march, all fragments
     uint64_t shadedFragments = 0;      // fragments that hit the surface and were shaded
     uint64_t neighborHops = 0;         // prisms entered from a neighbour by the walk
+    uint64_t cellTests = 0;            // the exact hit's max-mip cell tests (one bound read each)
+    uint64_t patchSolves = 0;          // and its ray / bilinear patch intersections
     // Counted by the draw plan.
     uint64_t prismsDrawn = 0;
     uint64_t trianglesDrawn = 0;       // base triangles (Pom/Base) or hull triangles (Ppom)

@@ -25,6 +25,7 @@ struct ShaderVariant {
     std::string program;
     std::string feature;
     bool counters = true;
+    std::string probe;  // a cost probe (RenderSettings::costProbe), GLSL on OpenGL only; empty: none
 };
 bool operator==(const ShaderVariant& a, const ShaderVariant& b);
 // The build's name of a variant's stage ("vert" or "frag"):
