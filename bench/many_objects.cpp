@@ -4,7 +4,8 @@
 // on classic POM. Reports the median frame CPU time of each side by side (counters compiled out),
 // the instances per method, and the LOD image's error against all-prism-POM.
 // Usage: many_objects [--size WxH] [--frames N] [--spheres N] [--tiles N] [--images PREFIX]
-//   [--lod-prism-pixels P] [--lod-pom-pixels Q]: the relief LOD's thresholds (RenderSettings' defaults)
+//   [--lod-prism-pixels P] [--lod-pom-pixels Q] [--lod-fade-band B]: the relief LOD's thresholds and fade band
+//   (RenderSettings' defaults)
 //   --images: PREFIX-prism.png, PREFIX-lod.png, PREFIX-pom.png and PREFIX-lod-diff.png
 #include <algorithm>
 #include <cmath>
@@ -152,6 +153,7 @@ int main(int argc, char** argv)
         else if (flag == "--images") images = argv[i + 1];
         else if (flag == "--lod-prism-pixels") lod.reliefLodPrismPixels = float(std::atof(argv[i + 1]));
         else if (flag == "--lod-pom-pixels") lod.reliefLodPomPixels = float(std::atof(argv[i + 1]));
+        else if (flag == "--lod-fade-band") lod.reliefLodFadeBand = float(std::atof(argv[i + 1]));
         else failWith("unknown flag " + flag);
     }
     if (width <= 0 || height <= 0 || frames <= 0 || tiles <= 0 || spheres < 0) failWith("bad arguments");
@@ -191,11 +193,12 @@ int main(int argc, char** argv)
 
     std::printf("many objects: %d spheres + %d wall tiles (%zu instances), %dx%d, llvmpipe, median of %d frames, counters off\n", spheres,
                 tiles, scene.instances.size(), width, height, frames);
-    std::printf("%-22s %10s %8s %9s %8s %6s %6s %6s\n", "method", "CPU ms", "x POM", "covered", "prisms", "ppom", "pom", "base");
+    std::printf("%-22s %10s %8s %9s %8s %6s %6s %6s %6s\n", "method", "CPU ms", "x POM", "covered", "prisms", "ppom", "pom", "base", "fading");
     for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all classic POM", &pom}})
-        std::printf("%-22s %10.1f %8.2f %9zu %8llu %6llu %6llu %6llu\n", name, f->medianCpuMs, f->medianCpuMs / std::max(pom.medianCpuMs, 1e-3),
+        std::printf("%-22s %10.1f %8.2f %9zu %8llu %6llu %6llu %6llu %6llu\n", name, f->medianCpuMs, f->medianCpuMs / std::max(pom.medianCpuMs, 1e-3),
                     f->covered, (unsigned long long)f->stats.prismsDrawn, (unsigned long long)f->stats.instancesPrism,
-                    (unsigned long long)f->stats.instancesPom, (unsigned long long)f->stats.instancesBase);
+                    (unsigned long long)f->stats.instancesPom, (unsigned long long)f->stats.instancesBase,
+                    (unsigned long long)f->stats.instancesFading);
     std::printf("relief LOD against all prism POM: %.4f mismatched px per silhouette px, PSNR %.1f dB\n", m.mismatchPerSilhouette, m.psnr);
     if (!images.empty() &&
         !(tools::writeColorPng(images + "-prism.png", prism.render.rgba, width, height) &&

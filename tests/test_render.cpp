@@ -1,5 +1,7 @@
 // Renders of the built-in sample through the OpenGL backend on llvmpipe: determinism, silhouettes,
 // nothing outside the prism hull, zero height equal to the base mesh, the HLSL path against GLSL.
+#include <algorithm>
+
 #include "render_util.h"
 
 #include <ppom/render_plan.h>
@@ -240,6 +242,77 @@ TEST(Render, ReliefLodPicksTheMethodByProjectedReliefAndNeverRaisesIt)
     EXPECT_EQ(programs(planAt(0.05f, off)), "prism ");
     EXPECT_EQ(programs(planAt(4.0f, pom)), "base:PPOM_USE_CLASSIC_POM ");
     EXPECT_EQ(programs(planAt(0.05f, pom)), "base ");
+    // In a fade band (defaults: [0.5, 1) and [0.1, 0.2) pixels), two draws with complementary
+    // dither windows: the upper method keeps the thresholds below its share, the lower the rest.
+    auto fadeDraws = [&](float pixels) {
+        FramePlan plan = planAt(pixels, ppom);
+        EXPECT_EQ(plan.counts.instancesFading, 1u) << pixels;
+        EXPECT_EQ(plan.draws.size(), 2u) << pixels;
+        if (plan.draws.size() != 2) return std::string();
+        float upperKeeps = 1.0f - plan.draws[0].frame.uvScale.w, lowerFrom = plan.draws[1].frame.uvScale.z;
+        EXPECT_EQ(plan.draws[0].frame.uvScale.z, 0.0f);
+        EXPECT_EQ(plan.draws[1].frame.uvScale.w, 0.0f);
+        EXPECT_NEAR(upperKeeps, lowerFrom, 1e-6f);
+        EXPECT_GT(upperKeeps, 0.0f);
+        EXPECT_LT(upperKeeps, 1.0f);
+        std::string out;
+        for (const Draw& d : plan.draws)
+            for (const Pass& pass : d.passes) out += pass.variant.program + (pass.variant.feature.empty() ? "" : ":" + pass.variant.feature) + " ";
+        return out;
+    };
+    EXPECT_EQ(fadeDraws(0.75f), "prism base:PPOM_USE_CLASSIC_POM ");
+    EXPECT_EQ(fadeDraws(0.15f), "base:PPOM_USE_CLASSIC_POM base ");
+    RenderSettings hard = ppom;
+    hard.reliefLodFadeBand = 0.0f;
+    EXPECT_EQ(planAt(0.75f, hard).draws.size(), 1u);
+    EXPECT_EQ(planAt(0.75f, hard).counts.instancesFading, 0u);
+}
+
+// In a fade band the instance is drawn once per pixel, by one of the two methods: every pixel
+// that both methods cover is covered and has exactly one method's colour, and each method has
+// about its share of those pixels (the sample sphere at its usual distance, the prism threshold
+// set so its relief lies mid-band).
+TEST(Render, ReliefLodFadeDrawsEachPixelByOneMethodInItsShare)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    SceneResources resources = prepareScene(scene);
+    Camera camera = test::sampleCamera(scene, 20, 15);
+    const int size = 256;
+    // The relief's projected size: the largest prism threshold at which the instance still fades
+    // (band 1: it fades for thresholds in (pixels / 2, pixels]).
+    RenderSettings probe;
+    float pixels = 0.0f;
+    for (float t = 0.25f; t < 1024.0f; t *= 1.01f) {
+        probe.reliefLodPrismPixels = t;
+        if (planFrame(scene, resources, camera, DirectionalLight{}, probe, size, size, ClipDepth::MinusOneToOne).counts.instancesFading > 0)
+            pixels = t;
+    }
+    ASSERT_GT(pixels, 1.0f);
+    RenderSettings fade, prism, pom;
+    fade.reliefLodPrismPixels = pixels / 1.5f;  // share 0.5
+    prism.reliefLod = false;
+    pom.method = Method::Pom;
+    pom.reliefLod = false;
+    test::Image f = test::render(scene, camera, fade, size), p = test::render(scene, camera, prism, size),
+                q = test::render(scene, camera, pom, size);
+    EXPECT_EQ(f.stats.instancesFading, 1u);
+    size_t both = 0, fromPrism = 0, fromPom = 0, neither = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            if (!p.covered(x, y) || !q.covered(x, y)) continue;
+            both += 1;
+            size_t i = (size_t(y) * size + size_t(x)) * 4;
+            bool likeP = std::equal(&f.rgba[i], &f.rgba[i] + 4, &p.rgba[i]), likeQ = std::equal(&f.rgba[i], &f.rgba[i] + 4, &q.rgba[i]);
+            fromPrism += likeP && !likeQ;
+            fromPom += likeQ && !likeP;
+            neither += !likeP && !likeQ;
+        }
+    ASSERT_GT(both, 5000u);
+    EXPECT_EQ(neither, 0u) << "pixels covered by both methods that the fade leaves empty or mixes";
+    double prismShare = double(fromPrism) / double(fromPrism + fromPom);
+    std::printf("fade at %.2f px of relief: %zu pixels, %.3f of the distinguishable ones from prism POM\n", pixels, both, prismShare);
+    EXPECT_GT(prismShare, 0.3);
+    EXPECT_LT(prismShare, 0.7);
 }
 
 }  // namespace

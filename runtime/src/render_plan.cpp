@@ -262,13 +262,38 @@ float projectedReliefPixels(const PrimitiveResources& p, const glm::mat4& model,
     return p.reliefExtent * scale * focalPixels / std::max(distance, camera.nearPlane);
 }
 
-// The method the instance is drawn with under the relief LOD (RenderSettings::reliefLod).
-Method lodMethod(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, const RenderSettings& s, int height)
+// The methods an instance is drawn with under the relief LOD (RenderSettings::reliefLod): `upper`
+// in a share `upperShare` of the pixel blocks, `lower` in the rest (upperShare 1: upper alone).
+struct LodChoice {
+    Method upper, lower;
+    float upperShare = 1.0f;
+};
+
+// Where `pixels` lies against threshold t and its fade band [t, t * (1 + band)): 0 below, 1 above,
+// rising linearly in between.
+float shareOver(float pixels, float threshold, float band)
 {
-    if (!s.reliefLod || s.method == Method::Base || p.heightMap < 0 || p.prismCount == 0) return s.method;
+    if (pixels >= threshold * (1.0f + band)) return 1.0f;
+    if (pixels < threshold) return 0.0f;
+    return band > 0.0f ? (pixels / threshold - 1.0f) / band : 1.0f;
+}
+
+LodChoice lodChoice(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, const RenderSettings& s, int height)
+{
+    if (!s.reliefLod || s.method == Method::Base || p.heightMap < 0 || p.prismCount == 0) return {s.method, s.method};
     float pixels = projectedReliefPixels(p, model, camera, height);
-    if (s.method == Method::Ppom && pixels >= s.reliefLodPrismPixels) return Method::Ppom;
-    return pixels >= s.reliefLodPomPixels ? Method::Pom : Method::Base;
+    float band = std::max(s.reliefLodFadeBand, 0.0f);
+    float pomShare = shareOver(pixels, s.reliefLodPomPixels, band);
+    // Below prism POM's threshold: classic POM over the base mesh, by the lower band.
+    LodChoice belowPrism = pomShare >= 1.0f ? LodChoice{Method::Pom, Method::Pom} : LodChoice{Method::Pom, Method::Base, pomShare};
+    if (belowPrism.upperShare <= 0.0f) belowPrism = {Method::Base, Method::Base};
+    if (s.method != Method::Ppom) return belowPrism;
+    float prismShare = shareOver(pixels, s.reliefLodPrismPixels, band);
+    if (prismShare <= 0.0f) return belowPrism;
+    // In the upper band, prism POM over what the instance would be just below it (one method:
+    // where the two bands overlap, the larger share of the lower one).
+    Method lower = belowPrism.upperShare >= 0.5f ? belowPrism.upper : belowPrism.lower;
+    return prismShare >= 1.0f ? LodChoice{Method::Ppom, Method::Ppom} : LodChoice{Method::Ppom, lower, prismShare};
 }
 
 void countMethod(Method method, FrameStats& counts)
@@ -301,18 +326,28 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
         in.towardLight = glm::make_vec3(light.towardLight);
         in.material = primitive.material >= 0 ? &scene.materials[size_t(primitive.material)] : nullptr;
         in.map = p.heightMap >= 0 ? &shape : nullptr;
-        RenderSettings chosen = settings;
-        chosen.method = lodMethod(p, in.model, camera, settings, height);
-        countMethod(chosen.method, plan.counts);
-        in.settings = &chosen;
         in.targetHeight = height;
         in.innerHullPrisms = p.openShell ? p.prismCount : 0;
-        draw.frame = makeFrameBlock(in);
-        planPasses(p, in.model, camera, chosen, draw, plan.counts);
-        for (const Pass& pass : draw.passes)
-            if (std::find(plan.variants.begin(), plan.variants.end(), pass.variant) == plan.variants.end())
-                plan.variants.push_back(pass.variant);
-        plan.draws.push_back(std::move(draw));
+        LodChoice lod = lodChoice(p, in.model, camera, settings, height);
+        countMethod(lod.upper, plan.counts);
+        bool fading = lod.upperShare < 1.0f;
+        plan.counts.instancesFading += fading ? 1 : 0;
+        // A fade is two draws of the instance: the upper method in the blocks whose dither
+        // threshold lies below its share, the lower one in the others (ppomLodDropped).
+        for (int part = 0; part < (fading ? 2 : 1); ++part) {
+            RenderSettings chosen = settings;
+            chosen.method = part == 0 ? lod.upper : lod.lower;
+            in.settings = &chosen;
+            in.lodDropBelow = fading && part == 1 ? lod.upperShare : 0.0f;
+            in.lodDropAbove = fading && part == 0 ? 1.0f - lod.upperShare : 0.0f;
+            Draw d = draw;
+            d.frame = makeFrameBlock(in);
+            planPasses(p, in.model, camera, chosen, d, plan.counts);
+            for (const Pass& pass : d.passes)
+                if (std::find(plan.variants.begin(), plan.variants.end(), pass.variant) == plan.variants.end())
+                    plan.variants.push_back(pass.variant);
+            plan.draws.push_back(std::move(d));
+        }
     }
     return plan;
 }

@@ -160,6 +160,19 @@ PPOM_INLINE float ppomPixelRotation(vec2 fragCoord)
     return 6.2831853f * fract(52.9829189f * fract(dot(pixel, vec2(0.06711056f, 0.00583715f))));
 }
 
+// The relief LOD's fade band (runtime/src/render_plan.cpp): an instance between two methods is
+// drawn by both, each in its share of 4x4-pixel blocks. Whole blocks, so that a block of a
+// software rasterizer (or a GPU's wave) leaves the shader together instead of running the
+// dearer method for the pixels it then drops. A block's threshold in [0, 1) is interleaved
+// gradient noise of its position; this draw keeps the thresholds in [z, 1 - w) of uvScale.
+PPOM_INLINE bool ppomLodDropped(vec2 fragCoord)
+{
+    float below = ppomFrame.uvScale.z, above = ppomFrame.uvScale.w;
+    if (below <= 0.0f && above <= 0.0f) return false;
+    float threshold = fract(52.9829189f * fract(dot(floor(fragCoord * 0.25f), vec2(0.06711056f, 0.00583715f))));
+    return threshold < below || threshold >= 1.0f - above;
+}
+
 // clip = viewProj * model * point.
 PPOM_INLINE vec4 ppomClipOf(vec3 pointObj) { return PPOM_MUL(ppomFrame.viewProj, PPOM_MUL(ppomFrame.model, vec4(pointObj, 1.0f))); }
 

@@ -20,7 +20,7 @@ struct PpomFrame {
     vec4 baseColor;
     vec4 height;        // height scale, offset (object units per unit texel value); level-0 width, height
     vec4 uvOffsetRot;   // KHR_texture_transform offset.xy, rotation; unused
-    vec4 uvScale;       // KHR_texture_transform scale.xy; unused x2
+    vec4 uvScale;       // KHR_texture_transform scale.xy; the relief LOD's dither window: drop below z, drop above 1 - w (ppomLodDropped)
     ivec4 steps;        // min steps, max steps, refinement steps, mip levels
     ivec4 switches;     // shadows, AO, AO directions; the render target's height in pixels
     vec4 tuning;        // steps per texel, fade distance, shadow softness (radians), horizon samples

@@ -10,6 +10,7 @@ layout(location = 0) out vec4 oColor;
 
 void main()
 {
+    if (ppomLodDropped(gl_FragCoord.xy)) discard;
     PpomFragment f = ppomBaseFragment(vObj, vTriangle, vBary, gl_FragCoord);
     if (!f.covered) discard;  // alphaMode MASK
     oColor = f.color;

@@ -5,6 +5,7 @@
 
 [[vk::location(0)]] float4 main(BaseVaryings i) : SV_Target0
 {
+    if (ppomLodDropped(i.position.xy)) discard;
     PpomFragment f = ppomBaseFragment(i.vObj, i.vTriangle, i.vBary, i.position);
     if (!f.covered) discard;  // alphaMode MASK
     return f.color;

@@ -108,6 +108,9 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
         ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--lod-prism-pixels", s.reliefLodPrismPixels, "relief LOD: pixels of relief at an instance's nearest point from which prism POM draws it (default 0.5)");
     app.add_option("--lod-pom-pixels", s.reliefLodPomPixels, "relief LOD: pixels from which classic POM draws it; below, the base mesh (default 0.1)");
+    app.add_option("--lod-fade-band", s.reliefLodFadeBand,
+                   "relief LOD: over each threshold t, from t to t * (1 + band) pixels, the instance is drawn by both methods in "
+                   "dithered 4x4-pixel blocks, so the switch does not pop (default 1; 0: a hard switch)");
     app.add_option("--traverse", s.neighborTraversal, "hop cap of the walk into neighbouring prisms per fragment (default 64)");
     app.add_flag("--full-hulls", [&s](int64_t) { s.boundaryHull = false; },
                  "rasterize every prism's whole hull (the first version: a pixel shaded once per prism it crosses) instead of "
@@ -327,8 +330,9 @@ void printCounters(const Options& o, const std::string& renderer, const Scene& s
     std::printf("prisms drawn: %llu, triangles drawn: %llu\n", (unsigned long long)stats.prismsDrawn,
                 (unsigned long long)stats.trianglesDrawn);
     if (o.settings.reliefLod && !o.reference)
-        std::printf("relief LOD: %llu instances prism POM, %llu classic POM, %llu base mesh\n", (unsigned long long)stats.instancesPrism,
-                    (unsigned long long)stats.instancesPom, (unsigned long long)stats.instancesBase);
+        std::printf("relief LOD: %llu instances prism POM, %llu classic POM, %llu base mesh (%llu of them fading into the next method)\n",
+                    (unsigned long long)stats.instancesPrism, (unsigned long long)stats.instancesPom, (unsigned long long)stats.instancesBase,
+                    (unsigned long long)stats.instancesFading);
     if (o.reference) std::printf("micro-triangles: %zu (edges <= %.3g texels)\n", scene.microTriangles, o.texelsPerEdge);
     std::printf("fragment shader invocations: %llu (pipeline statistics query: %llu)\n",
                 (unsigned long long)stats.fragmentInvocations, (unsigned long long)stats.pipelineFragmentInvocations);

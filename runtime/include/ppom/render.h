@@ -57,9 +57,14 @@ struct RenderSettings {
     // classic POM from reliefLodPomPixels up, and as the base mesh (with the height map's shading
     // normal) below. Never raises the method: Pom drops to Base only, Base stays. Off: every
     // instance with `method`. FrameStats::instancesPrism/Pom/Base count the choice.
+    // The switch does not pop: over each threshold t, in [t, t * (1 + reliefLodFadeBand)), the
+    // instance is drawn by both methods, each in its share of 4x4-pixel blocks (a dither that
+    // moves from all-lower at t to all-higher at the band's top); FrameStats::instancesFading
+    // counts those. 0: a hard switch.
     bool reliefLod = true;
     float reliefLodPrismPixels = 0.5f;
     float reliefLodPomPixels = 0.1f;
+    float reliefLodFadeBand = 1.0f;
     // Measurement only (bench/cost_breakdown.cpp): one PPOM_COST_* switch compiled into every
     // program, which takes one stage out of the frame (shaders/frame/ppom_fragment.h lists them).
     // OpenGL with GLSL only; the other backends and HLSL refuse it. Empty: none.
@@ -93,7 +98,8 @@ struct FrameStats {
     uint64_t prismsDrawn = 0;
     uint64_t trianglesDrawn = 0;       // base triangles (Pom/Base) or hull triangles (Ppom)
     uint64_t insidePasses = 0;         // primitives also drawn by their back faces (camera in the shell box)
-    uint64_t instancesPrism = 0, instancesPom = 0, instancesBase = 0;  // draws per method after the relief LOD
+    uint64_t instancesPrism = 0, instancesPom = 0, instancesBase = 0;  // instances per method after the relief LOD (the higher one in a fade)
+    uint64_t instancesFading = 0;      // of those, instances in a fade band: drawn by two methods
     double gpuMilliseconds = 0.0;      // the API's timer query (llvmpipe: does not cover its deferred rasterization)
     double wallMilliseconds = 0.0;     // CPU wall time of the draws up to the finish: the figure for software drivers
     double cpuMilliseconds = 0.0;      // CPU time of this process (all threads) over the same span: a software
