@@ -77,6 +77,7 @@ std::vector<Config> configs()
         {"ppom no hops", noHops},
         {"ppom no cell walk", withProbe(ppom, "PPOM_COST_NO_CELL_WALK")},
         {"ppom no patch solve", withProbe(ppom, "PPOM_COST_NO_PATCH_SOLVE")},
+        {"ppom no emergence", withProbe(ppom, "PPOM_COST_NO_EMERGENCE")},
         {"ppom no shading", withProbe(ppom, "PPOM_COST_NO_SHADING")},
         {"ppom shadows", shadows},
         {"ppom ao4", ao},
@@ -111,6 +112,7 @@ const std::vector<Stage> kPrismStages = {
     {"of which walk hops (the prisms after the first: exits and hits)", "ppom", "ppom no hops", true},
     {"of which max-mip cell tests", "ppom no patch solve", "ppom no cell walk", true},
     {"of which bilinear patch solves (over a chord test)", "ppom", "ppom no patch solve", true},
+    {"of which the search from behind the surface (open shells)", "ppom", "ppom no emergence", true},
     {"the hit: depth, material textures, BRDF", "ppom", "ppom stop at trace"},
     {"of which shading (material textures, BRDF)", "ppom", "ppom no shading", true},
 };
@@ -280,7 +282,8 @@ int main(int argc, char** argv)
         }
         tables += std::string("### ") + spec.name + "\n\nPrism POM:\n\n" + stageTable(kPrismStages, kPrismExtras, "ppom", m, spec.scale) +
                   "\nClassic POM (1 step a texel):\n\n" + stageTable(kPomStages, {}, "pom", m, spec.scale) + "\n";
-        for (const char* c : {"ppom", "ppom no hops", "ppom no cell walk", "ppom no patch solve", "pom"}) counts += countsRow(spec.name, c, m);
+        for (const char* c : {"ppom", "ppom no hops", "ppom no cell walk", "ppom no patch solve", "ppom no emergence", "pom"})
+            counts += countsRow(spec.name, c, m);
         std::vector<std::pair<double, std::string>> largest;
         for (const Stage& s : kPrismStages)
             if (s.part) largest.push_back({stageMs(s, m), s.name + 8});  // the parts: what a cut would aim at

@@ -14,6 +14,7 @@
 //   PPOM_COST_STOP_AT_TRACE   ... and traces the ray to its hit (the walk too), then writes it
 //   PPOM_COST_NO_CELL_WALK    the first hit from the segment's two ends: no cells, no patches (ppom_core.h)
 //   PPOM_COST_NO_PATCH_SOLVE  the cells walked, each patch's crossing from the chord of its two ends
+//   PPOM_COST_NO_EMERGENCE    a ray behind the surface never comes out (no search from behind)
 //   PPOM_COST_NO_SHADING      the whole trace, the hit written without the material and BRDF
 #ifndef PPOM_FRAGMENT_H
 #define PPOM_FRAGMENT_H
@@ -140,7 +141,11 @@ PPOM_INLINE PpomTrace ppomTraceEntering(uint prism, vec3 o, vec3 d, PpomHop hop,
         r.behind = underneath || link >= PPOM_NEIGHBOR_SENTINELS || r.entry.w < ppomPrismRange(link >> 2).x;
     }
     r.behind = r.behind || (below && r.entry.face == 0);
+#ifdef PPOM_COST_NO_EMERGENCE
+    vec2 emergence = r.behind ? vec2(-1.0f, 0.0f) : PPOM_VEC2(0.0f);
+#else
     vec2 emergence = r.behind ? ppomEmergence(uv0, r.entry.w, uv1, r.exit.w, r.exit.face == 0, m) : PPOM_VEC2(0.0f);
+#endif
     float start = emergence.x;
     float s = ppomFirstHit(mix(uv0, uv1, max(start, 0.0f)), mix(r.entry.w, r.exit.w, max(start, 0.0f)), uv1, r.exit.w, m, steps);
     // Come out above the surface, a hit at the very start of the search is the ray's own way out
