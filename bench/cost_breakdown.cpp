@@ -286,7 +286,7 @@ int main(int argc, char** argv)
             counts += countsRow(spec.name, c, m);
         std::vector<std::pair<double, std::string>> largest;
         for (const Stage& s : kPrismStages)
-            if (s.part) largest.push_back({stageMs(s, m), s.name + 8});  // the parts: what a cut would aim at
+            if (s.part) largest.push_back({stageMs(s, m), s.name + 9});  // the parts, without "of which ": what a cut aims at
         std::sort(largest.rbegin(), largest.rend());
         char line[768];
         double ppomMs = m.at("ppom").medianCpuMs, pomMs = m.at("pom").medianCpuMs;

@@ -315,4 +315,45 @@ TEST(Render, ReliefLodFadeDrawsEachPixelByOneMethodInItsShare)
     EXPECT_LT(prismShare, 0.7);
 }
 
+// The switch does not pop: the instance's relief swept across the prism threshold in steps of 4 %
+// (the threshold moved, the view kept, so only the method changes), the largest change between two
+// steps is a few percent of the pixels with the fade band and nearly every distinguishable pixel
+// at once with a hard switch.
+TEST(Render, ReliefLodFadeSpreadsTheSwitchOverTheBand)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    SceneResources resources = prepareScene(scene);
+    Camera camera = test::sampleCamera(scene, 20, 15);
+    const int size = 128;
+    RenderSettings probe;
+    float pixels = 0.0f;  // the relief's projected size, as in the test above
+    for (float t = 0.25f; t < 1024.0f; t *= 1.01f) {
+        probe.reliefLodPrismPixels = t;
+        if (planFrame(scene, resources, camera, DirectionalLight{}, probe, size, size, ClipDepth::MinusOneToOne).counts.instancesFading > 0)
+            pixels = t;
+    }
+    ASSERT_GT(pixels, 1.0f);
+    auto largestStep = [&](float band) {
+        double largest = 0.0;
+        test::Image previous;
+        for (float ratio = 0.8f; ratio <= 2.3f; ratio *= 1.04f) {  // relief / threshold
+            RenderSettings s;
+            s.reliefLodPrismPixels = pixels / ratio;
+            s.reliefLodFadeBand = band;
+            test::Image image = test::render(scene, camera, s, size);
+            if (!previous.rgba.empty()) {
+                size_t changed = 0;
+                for (size_t i = 0; i < image.rgba.size(); i += 4) changed += !std::equal(&image.rgba[i], &image.rgba[i] + 4, &previous.rgba[i]);
+                largest = std::max(largest, double(changed) / double(std::max<size_t>(image.coverage(), 1)));
+            }
+            previous = image;
+        }
+        return largest;
+    };
+    double hard = largestStep(0.0f), fade = largestStep(1.0f);
+    std::printf("largest change between two 4 %% steps of relief: hard switch %.3f, fade band %.3f of the covered pixels\n", hard, fade);
+    EXPECT_GT(hard, 0.3) << "prism POM and classic POM look alike here: the test shows nothing";
+    EXPECT_LT(fade, 0.1);
+}
+
 }  // namespace

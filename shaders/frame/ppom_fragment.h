@@ -182,6 +182,8 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
     bool underneath = false;  // the ray entered the shell below the surface and is below it still
     PpomHop hop = ppomNoHop();
+    // (The trace, the prism's geometry in it, is carried from pass to pass: carrying only the
+    // segment and loading the last prism again after the loop was 3 to 8 % slower on llvmpipe.)
     PpomTrace r;
     for (int i = 0; i <= 3 + ppomHopCap(); ++i) {
         r = ppomTraceEntering(current, o, d, hop, underneath, m, steps);
@@ -210,6 +212,10 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
                 if (!underneath) r.s = 1.0f;
                 next = PPOM_NEIGHBOR_NONE;
             }
+            // (Leaving above the neighbour's range, the ray leaves the shell through the exposed
+            // strip, and its re-entry through the neighbour's top has a fragment of its own; the walk
+            // still goes on: stopping here cut the hops by 5 % and raised the pinhole sweep from 4
+            // to 64 on the sphere, as the re-entry's fragment is not always rasterized.)
             if (next < PPOM_NEIGHBOR_SENTINELS) {
                 hops += 1;
                 int k = r.exit.face - 2, k1 = k == 2 ? 0 : k + 1;
