@@ -152,9 +152,10 @@ size_t interiorPinholes(const test::Image& image)
 // is not reached: the boundary hull leaves 4 pinholes on the sphere and 3 to 4 on the wall (39 and 14
 // before a ray that only grazes the rasterized prism was handed to its neighbours:
 // Watertight.TheRasterizersChoiceAtAnEdgeDoesNotChangeTheHit), every prism's whole hull 2 and 0 to 1.
-// Of the 7, 2 are not rasterized at all (most likely a T-junction where prisms of different heights meet at a
-// vertex), 2 are rays the CPU's trace of every prism misses too, 3 are walks that fail on llvmpipe
-// and not on the CPU.
+// Of the 7, 2 are not rasterized at all: the hull view's holes, which tests/test_watertight.cpp
+// reproduces pixel for pixel on the CPU (a T-junction on the wall; on the sphere a sliver strip whose
+// facing llvmpipe decides before it snaps the vertices); 2 are rays the CPU's trace of every prism
+// misses too, 3 are walks that fail on llvmpipe and not on the CPU.
 TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
 {
     struct Case {

@@ -1,12 +1,18 @@
 // The rasterizer and the exact ray test round differently at shared edges: a pixel whose ray
 // meets the boundary hull on an edge between two prisms' faces may be rasterized on either side.
 // Whichever prism the fragment gets, the walk from it must find the same hit. Checked on the CPU
-// over the hull and fragment code itself (ppom_hull.h, ppom_fragment.h).
+// over the hull and fragment code itself (ppom_hull.h, ppom_fragment.h). And the boundary hull
+// rasterized on the CPU with exact edge functions has no cracks; llvmpipe's one is its own.
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include <ppom_hull.h>
 
+#include <ppom/gl_renderer.h>
+
 #include "cpu_trace.h"
+#include "offscreen.h"
 #include "render_util.h"
 
 using namespace ppom;
@@ -95,5 +101,174 @@ TEST(Watertight, TheRasterizersChoiceAtAnEdgeDoesNotChangeTheHit)
     }
 }
 
-}  // namespace
+// ---- the boundary hull rasterized on the CPU ------------------------------------------------------
 
+// A hull triangle as the vertex stage emits it (ppomHullVertex), in window coordinates of a size x
+// size view (origin bottom left, as OpenGL's).
+struct WindowTriangle {
+    glm::dvec2 v[3];
+};
+
+// The bound primitive's hull triangles (the inner side's too on an open shell), with w > 0.
+std::vector<WindowTriangle> hullTriangles(const PrimitiveResources& r, const glm::mat4& model, const Camera& camera, int size)
+{
+    glm::dmat4 clipOf = glm::dmat4(projectionMatrix(camera, 1.0f, ClipDepth::MinusOneToOne) * viewMatrix(camera) * model);
+    uint32_t vertices = r.prismCount * 24u * (r.openShell ? 2u : 1u);
+    std::vector<WindowTriangle> out;
+    for (uint32_t t = 0; t < vertices / 3; ++t) {
+        WindowTriangle w;
+        bool visible = true;
+        for (int k = 0; k < 3; ++k) {
+            uint32_t prism;
+            glm::vec3 obj = core::ppomHullVertex(int(t * 3 + uint32_t(k)), prism);
+            glm::dvec4 clip = clipOf * glm::dvec4(glm::dvec3(obj), 1.0);
+            visible = visible && clip.w > 0.0;
+            w.v[k] = (glm::dvec2(clip) / clip.w * 0.5 + 0.5) * double(size);
+        }
+        if (visible) out.push_back(w);
+    }
+    return out;
+}
+
+double signedArea(const glm::dvec2 v[3]) { return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x); }
+
+// Which vertices decide a triangle's facing (counter-clockwise is front; the prism pass culls back
+// faces): the snapped ones it is rasterized with, or the unsnapped ones, as llvmpipe decides it.
+enum class FacingFrom { Snapped, Unsnapped };
+
+// Coverage (rows bottom to top) of pixel centres by the front-facing triangles, a point on an edge
+// shared by two triangles owned by exactly one of them (by the edge's direction: a consistent tie
+// rule, as the APIs' top-left rule is). Vertices snapped to 1/256 of a pixel, as llvmpipe and GPUs
+// snap them (8 subpixel bits), the edge functions then exact in double; subpixelBits 0: unsnapped.
+std::vector<uint8_t> rasterize(const std::vector<WindowTriangle>& triangles, int size, int subpixelBits, FacingFrom facing)
+{
+    std::vector<uint8_t> covered(size_t(size) * size_t(size), 0);
+    const double scale = subpixelBits > 0 ? double(1 << subpixelBits) : 1.0;
+    for (const WindowTriangle& t : triangles) {
+        glm::dvec2 v[3];
+        for (int k = 0; k < 3; ++k) v[k] = subpixelBits > 0 ? glm::round(t.v[k] * scale) : t.v[k];
+        if (!(signedArea(v) > 0.0) || (facing == FacingFrom::Unsnapped && !(signedArea(t.v) > 0.0))) continue;
+        glm::dvec2 lo = glm::min(glm::min(v[0], v[1]), v[2]) / scale, hi = glm::max(glm::max(v[0], v[1]), v[2]) / scale;
+        int x0 = std::max(0, int(std::floor(lo.x))), x1 = std::min(size - 1, int(std::ceil(hi.x)));
+        int y0 = std::max(0, int(std::floor(lo.y))), y1 = std::min(size - 1, int(std::ceil(hi.y)));
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                glm::dvec2 p = glm::dvec2(x + 0.5, y + 0.5) * scale;
+                bool inside = true;
+                for (int k = 0; k < 3 && inside; ++k) {
+                    glm::dvec2 a = v[k], b = v[(k + 1) % 3];
+                    double e = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+                    bool owns = (b.y - a.y) > 0.0 || ((b.y - a.y) == 0.0 && (b.x - a.x) < 0.0);
+                    inside = e > 0.0 || (e == 0.0 && owns);
+                }
+                if (inside) covered[size_t(y) * size_t(size) + size_t(x)] = 1;
+            }
+    }
+    return covered;
+}
+
+// Uncovered pixels whose four neighbours are covered, as "x y" (rows bottom to top).
+std::vector<std::string> interiorHoles(const std::vector<uint8_t>& c, int size)
+{
+    auto at = [&](int i, int j) { return c[size_t(j) * size_t(size) + size_t(i)] != 0; };
+    std::vector<std::string> holes;
+    for (int y = 1; y + 1 < size; ++y)
+        for (int x = 1; x + 1 < size; ++x)
+            if (!at(x, y) && at(x - 1, y) && at(x + 1, y) && at(x, y - 1) && at(x, y + 1))
+                holes.push_back(std::to_string(x) + " " + std::to_string(y));
+    return holes;
+}
+
+// The pinhole sweep's 30 views (10 yaws x 3 pitches; the wall, single-sided and open, from above).
+std::vector<Camera> sweepViews(const CookedScene& scene, bool wall)
+{
+    std::vector<Camera> views;
+    for (int pitch : {wall ? 30 : -30, 10, 50})
+        for (int yaw = 0; yaw < 360; yaw += 36) views.push_back(test::sampleCamera(scene, float(yaw) + 7.0f, float(pitch)));
+    return views;
+}
+
+const int kSweepSize = 512;
+
+// The CPU probe's holes in every sweep view of the sample's `file`, one "view: x y" per hole.
+std::vector<std::string> cpuHullHoles(const char* file, int subpixelBits, FacingFrom facing)
+{
+    CookedScene scene = test::loadSample(file);
+    const Primitive& p = scene.primitives[0];
+    test::bindPrimitive(scene, p, RenderSettings{});
+    const test::BoundResources& bound = test::prepareForBinding(scene, p, scene.heightMaps[size_t(scene.materials[size_t(p.material)].heightMap)]);
+    test::bindPrimitive(scene, p, RenderSettings{});  // (prepareForBinding made the resources anew)
+    EXPECT_EQ(bound.primitive.flatCount, 0u) << file << ": flat triangles are another pass's, not probed here";
+    std::vector<std::string> holes;
+    std::vector<Camera> views = sweepViews(scene, std::string(file) == "textured.glb");
+    for (size_t v = 0; v < views.size(); ++v)
+        for (const std::string& h : interiorHoles(rasterize(hullTriangles(bound.primitive, test::firstInstanceModel(scene, p), views[v], kSweepSize),
+                                                            kSweepSize, subpixelBits, facing),
+                                                  kSweepSize))
+            holes.push_back("view " + std::to_string(v) + ": " + h);
+    return holes;
+}
+
+// The boundary hull rasterized on the CPU over the pinhole sweep's 30 views: a pixel inside the
+// outline that no hull triangle covers is a crack in the boundary itself, whatever the fragment
+// stage does. Snapped to 1/256 pixel (facing from the snapped vertices, as each triangle is
+// rasterized), the sphere and the cylinder have none, and none unsnapped. The textured wall has one
+// snapped: a T-junction on a vertex line, where four prisms of different tops meet at one base
+// vertex and one exposed strip's edge runs from the lowest top to the highest past the other two
+// corners, which the snap moves off it (stitch triangles along vertex lines would close it; not
+// built). With the facing decided from the unsnapped vertices, the sphere has one more: a
+// back-facing exposed strip a thousandth of a pixel wide, between two caps that overlap by as much,
+// that the snap turns to face the camera; culled, the caps' snapped edges leave a gap. The counts
+// are deterministic; the bounds are today's.
+TEST(Watertight, TheBoundaryHullHasNoCracksOnTheCpuButOneTJunction)
+{
+    struct Case {
+        const char* file;
+        size_t snappedBound;
+    };
+    for (const Case& c : {Case{"sphere.glb", 0}, Case{"cylinder.glb", 0}, Case{"textured.glb", 1}}) {
+        size_t snapped = cpuHullHoles(c.file, 8, FacingFrom::Snapped).size(), exact = cpuHullHoles(c.file, 0, FacingFrom::Snapped).size();
+        size_t cullFirst = cpuHullHoles(c.file, 8, FacingFrom::Unsnapped).size();
+        std::printf("%s: boundary hull on the CPU, 30 views at %d^2: %zu interior holes snapped to 1/256 px, %zu unsnapped, %zu snapped "
+                    "with the facing from the unsnapped vertices\n", c.file, kSweepSize, snapped, exact, cullFirst);
+        EXPECT_LE(snapped, c.snappedBound) << c.file;
+        EXPECT_EQ(exact, 0u) << c.file;
+    }
+}
+
+// llvmpipe's holes in the rasterized boundary hull itself (the hull view) over the pinhole sweep
+// are exactly the CPU probe's when that decides a triangle's facing from its unsnapped vertices and
+// rasterizes the snapped ones: on the sphere the sliver strip above, on the wall the T-junction.
+TEST(Watertight, LlvmpipesHullViewHolesAreThoseOfFacingDecidedBeforeTheSnap)
+{
+    for (const char* file : {"sphere.glb", "textured.glb"}) {
+        CookedScene scene = test::loadSample(file);
+        test::context();
+        std::string error;
+        auto renderer = GlRenderer::create(scene, error);
+        ASSERT_TRUE(renderer) << error;
+        tools::OffscreenTarget target(kSweepSize, kSweepSize);
+        target.bind();
+        RenderSettings settings;
+        settings.showHull = true;
+        std::vector<std::string> gpu;
+        std::vector<Camera> views = sweepViews(scene, std::string(file) == "textured.glb");
+        for (size_t v = 0; v < views.size(); ++v) {
+            FrameStats stats;
+            ASSERT_TRUE(renderer->render(views[v], DirectionalLight{}, settings, kSweepSize, kSweepSize, &stats, error)) << error;
+            std::vector<uint8_t> rgba = target.readColor(), covered(rgba.size() / 4);  // rows top to bottom, then bottom to top
+            for (int y = 0; y < kSweepSize; ++y)
+                for (int x = 0; x < kSweepSize; ++x)
+                    covered[size_t(y) * kSweepSize + size_t(x)] = rgba[(size_t(kSweepSize - 1 - y) * kSweepSize + size_t(x)) * 4 + 3] > 0;
+            for (const std::string& h : interiorHoles(covered, kSweepSize)) gpu.push_back("view " + std::to_string(v) + ": " + h);
+        }
+        std::vector<std::string> cpu = cpuHullHoles(file, 8, FacingFrom::Unsnapped);
+        std::string g, c;
+        for (const std::string& h : gpu) g += h + "; ";
+        for (const std::string& h : cpu) c += h + "; ";
+        std::printf("%s hull view holes: llvmpipe %s CPU probe %s\n", file, g.c_str(), c.c_str());
+        EXPECT_EQ(gpu, cpu) << file;
+    }
+}
+
+}  // namespace
