@@ -269,18 +269,11 @@ TEST(Render, ReliefLodPicksTheMethodByProjectedReliefAndNeverRaisesIt)
     EXPECT_EQ(planAt(0.75f, hard).counts.instancesFading, 0u);
 }
 
-// In a fade band the instance is drawn once per pixel, by one of the two methods: every pixel
-// that both methods cover is covered and has exactly one method's colour, and each method has
-// about its share of those pixels (the sample sphere at its usual distance, the prism threshold
-// set so its relief lies mid-band).
-TEST(Render, ReliefLodFadeDrawsEachPixelByOneMethodInItsShare)
+// The first instance's relief projected to pixels (to 1 %), as the plan measures it: the largest
+// prism threshold at which it still fades (band 1: it fades for thresholds in (pixels / 2, pixels]).
+float projectedRelief(const CookedScene& scene, const Camera& camera, int size)
 {
-    CookedScene scene = test::loadSample("sphere.glb");
     SceneResources resources = prepareScene(scene);
-    Camera camera = test::sampleCamera(scene, 20, 15);
-    const int size = 256;
-    // The relief's projected size: the largest prism threshold at which the instance still fades
-    // (band 1: it fades for thresholds in (pixels / 2, pixels]).
     RenderSettings probe;
     float pixels = 0.0f;
     for (float t = 0.25f; t < 1024.0f; t *= 1.01f) {
@@ -288,6 +281,19 @@ TEST(Render, ReliefLodFadeDrawsEachPixelByOneMethodInItsShare)
         if (planFrame(scene, resources, camera, DirectionalLight{}, probe, size, size, ClipDepth::MinusOneToOne).counts.instancesFading > 0)
             pixels = t;
     }
+    return pixels;
+}
+
+// In a fade band the instance is drawn once per pixel, by one of the two methods: every pixel
+// that both methods cover is covered and has exactly one method's colour, and each method has
+// about its share of those pixels (the sample sphere at its usual distance, the prism threshold
+// set so its relief lies mid-band).
+TEST(Render, ReliefLodFadeDrawsEachPixelByOneMethodInItsShare)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    Camera camera = test::sampleCamera(scene, 20, 15);
+    const int size = 256;
+    float pixels = projectedRelief(scene, camera, size);
     ASSERT_GT(pixels, 1.0f);
     RenderSettings fade, prism, pom;
     fade.reliefLodPrismPixels = pixels / 1.5f;  // share 0.5
@@ -323,16 +329,9 @@ TEST(Render, ReliefLodFadeDrawsEachPixelByOneMethodInItsShare)
 TEST(Render, ReliefLodFadeSpreadsTheSwitchOverTheBand)
 {
     CookedScene scene = test::loadSample("sphere.glb");
-    SceneResources resources = prepareScene(scene);
     Camera camera = test::sampleCamera(scene, 20, 15);
     const int size = 128;
-    RenderSettings probe;
-    float pixels = 0.0f;  // the relief's projected size, as in the test above
-    for (float t = 0.25f; t < 1024.0f; t *= 1.01f) {
-        probe.reliefLodPrismPixels = t;
-        if (planFrame(scene, resources, camera, DirectionalLight{}, probe, size, size, ClipDepth::MinusOneToOne).counts.instancesFading > 0)
-            pixels = t;
-    }
+    float pixels = projectedRelief(scene, camera, size);
     ASSERT_GT(pixels, 1.0f);
     auto largestStep = [&](float band) {
         double largest = 0.0;
