@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -141,6 +143,18 @@ inline Image renderVulkan(const CookedScene& scene, const Camera& camera, const 
 inline std::vector<float> viewDepthOf(const Image& image, const Camera& camera)
 {
     return tools::viewDepth(image.depth, camera.nearPlane, camera.farPlane, image.zeroToOneDepth);
+}
+
+// Interior pinholes: uncovered pixels whose four neighbours are covered, as (x, y); `covered(x, y)`
+// tells a pixel's coverage. On a closed shell each is the background showing through the surface.
+template <typename Covered>
+std::vector<std::pair<int, int>> interiorPinholes(int width, int height, Covered covered)
+{
+    std::vector<std::pair<int, int>> holes;
+    for (int y = 1; y + 1 < height; ++y)
+        for (int x = 1; x + 1 < width; ++x)
+            if (!covered(x, y) && covered(x - 1, y) && covered(x + 1, y) && covered(x, y - 1) && covered(x, y + 1)) holes.push_back({x, y});
+    return holes;
 }
 
 inline Image render(const CookedScene& scene, const Camera& camera, const RenderSettings& settings, int size = 256, Api api = Api::Gl)

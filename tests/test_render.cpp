@@ -132,16 +132,10 @@ TEST(Render, BoundaryHullShadesAboutOncePerPixelAndDrawsWhatEveryHullDraws)
 
 namespace {
 
-// Interior pinholes: uncovered pixels whose four neighbours are covered. On a closed shell each is
-// the background showing through the surface, which sparkles in motion.
+// Interior pinholes of a render (they sparkle in motion).
 size_t interiorPinholes(const test::Image& image)
 {
-    size_t holes = 0;
-    for (int y = 1; y + 1 < image.height; ++y)
-        for (int x = 1; x + 1 < image.width; ++x)
-            holes += !image.covered(x, y) && image.covered(x - 1, y) && image.covered(x + 1, y) && image.covered(x, y - 1) &&
-                     image.covered(x, y + 1);
-    return holes;
+    return test::interiorPinholes(image.width, image.height, [&](int x, int y) { return image.covered(x, y); }).size();
 }
 
 // The orbit sweep of the watertightness work: 10 yaws x 3 pitches at 512x512 on the sample sphere

@@ -167,15 +167,12 @@ std::vector<uint8_t> rasterize(const std::vector<WindowTriangle>& triangles, int
     return covered;
 }
 
-// Uncovered pixels whose four neighbours are covered, as "x y" (rows bottom to top).
+// The interior pinholes of a coverage (rows bottom to top), as "x y".
 std::vector<std::string> interiorHoles(const std::vector<uint8_t>& c, int size)
 {
-    auto at = [&](int i, int j) { return c[size_t(j) * size_t(size) + size_t(i)] != 0; };
     std::vector<std::string> holes;
-    for (int y = 1; y + 1 < size; ++y)
-        for (int x = 1; x + 1 < size; ++x)
-            if (!at(x, y) && at(x - 1, y) && at(x + 1, y) && at(x, y - 1) && at(x, y + 1))
-                holes.push_back(std::to_string(x) + " " + std::to_string(y));
+    for (auto [x, y] : test::interiorPinholes(size, size, [&](int i, int j) { return c[size_t(j) * size_t(size) + size_t(i)] != 0; }))
+        holes.push_back(std::to_string(x) + " " + std::to_string(y));
     return holes;
 }
 

@@ -283,17 +283,17 @@ LodChoice lodChoice(const PrimitiveResources& p, const glm::mat4& model, const C
     if (!s.reliefLod || s.method == Method::Base || p.heightMap < 0 || p.prismCount == 0) return {s.method, s.method};
     float pixels = projectedReliefPixels(p, model, camera, height);
     float band = std::max(s.reliefLodFadeBand, 0.0f);
-    float pomShare = shareOver(pixels, s.reliefLodPomPixels, band);
+    // `upper` over `lower` in a share of the blocks; one method where the share is 0 or 1.
+    auto fade = [](Method upper, Method lower, float share) {
+        return share >= 1.0f ? LodChoice{upper, upper} : share <= 0.0f ? LodChoice{lower, lower} : LodChoice{upper, lower, share};
+    };
     // Below prism POM's threshold: classic POM over the base mesh, by the lower band.
-    LodChoice belowPrism = pomShare >= 1.0f ? LodChoice{Method::Pom, Method::Pom} : LodChoice{Method::Pom, Method::Base, pomShare};
-    if (belowPrism.upperShare <= 0.0f) belowPrism = {Method::Base, Method::Base};
-    if (s.method != Method::Ppom) return belowPrism;
+    LodChoice belowPrism = fade(Method::Pom, Method::Base, shareOver(pixels, s.reliefLodPomPixels, band));
     float prismShare = shareOver(pixels, s.reliefLodPrismPixels, band);
-    if (prismShare <= 0.0f) return belowPrism;
+    if (s.method != Method::Ppom || prismShare <= 0.0f) return belowPrism;
     // In the upper band, prism POM over what the instance would be just below it (one method:
     // where the two bands overlap, the larger share of the lower one).
-    Method lower = belowPrism.upperShare >= 0.5f ? belowPrism.upper : belowPrism.lower;
-    return prismShare >= 1.0f ? LodChoice{Method::Ppom, Method::Ppom} : LodChoice{Method::Ppom, lower, prismShare};
+    return fade(Method::Ppom, belowPrism.upperShare >= 0.5f ? belowPrism.upper : belowPrism.lower, prismShare);
 }
 
 void countMethod(Method method, FrameStats& counts)

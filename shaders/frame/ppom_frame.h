@@ -147,29 +147,34 @@ PPOM_INLINE PpomMarchParams ppomMarchParams(float fade)
     return m;
 }
 
-// Per-pixel rotation for the AO directions: a hash of the pixel position, with y counted from the
-// bottom row as OpenGL's gl_FragCoord counts it (Vulkan's and Direct3D's count from the top), so
-// every API rotates a pixel's directions alike.
-PPOM_INLINE float ppomPixelRotation(vec2 fragCoord)
+// The fragment's window position with y counted from the bottom row as OpenGL's gl_FragCoord counts
+// it (Vulkan's and Direct3D's count from the top), so that every API hashes a pixel alike.
+PPOM_INLINE vec2 ppomPixelFromBottom(vec2 fragCoord)
 {
 #if defined(PPOM_API_VULKAN) || defined(PPOM_API_D3D12)
-    vec2 pixel = vec2(fragCoord.x, ppomTargetHeight() - fragCoord.y);
+    return vec2(fragCoord.x, ppomTargetHeight() - fragCoord.y);
 #else
-    vec2 pixel = fragCoord;
+    return fragCoord;
 #endif
-    return 6.2831853f * fract(52.9829189f * fract(dot(pixel, vec2(0.06711056f, 0.00583715f))));
 }
+
+// Interleaved gradient noise of a position, in [0, 1).
+PPOM_INLINE float ppomGradientNoise(vec2 p) { return fract(52.9829189f * fract(dot(p, vec2(0.06711056f, 0.00583715f)))); }
+
+// Per-pixel rotation for the AO directions.
+PPOM_INLINE float ppomPixelRotation(vec2 fragCoord) { return 6.2831853f * ppomGradientNoise(ppomPixelFromBottom(fragCoord)); }
 
 // The relief LOD's fade band (runtime/src/render_plan.cpp): an instance between two methods is
 // drawn by both, each in its share of 4x4-pixel blocks. Whole blocks, so that a block of a
 // software rasterizer (or a GPU's wave) leaves the shader together instead of running the
 // dearer method for the pixels it then drops. A block's threshold in [0, 1) is interleaved
-// gradient noise of its position; this draw keeps the thresholds in [z, 1 - w) of uvScale.
+// gradient noise of its position (blocks counted from the bottom row in every API); this draw
+// keeps the thresholds in [z, 1 - w) of uvScale.
 PPOM_INLINE bool ppomLodDropped(vec2 fragCoord)
 {
     float below = ppomFrame.uvScale.z, above = ppomFrame.uvScale.w;
     if (below <= 0.0f && above <= 0.0f) return false;
-    float threshold = fract(52.9829189f * fract(dot(floor(fragCoord * 0.25f), vec2(0.06711056f, 0.00583715f))));
+    float threshold = ppomGradientNoise(floor(ppomPixelFromBottom(fragCoord) * 0.25f));
     return threshold < below || threshold >= 1.0f - above;
 }
 
