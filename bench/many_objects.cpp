@@ -7,6 +7,8 @@
 //   [--lod-prism-pixels P] [--lod-pom-pixels Q] [--lod-fade-band B]: the relief LOD's thresholds and fade band
 //   (RenderSettings' defaults)
 //   --images: PREFIX-prism.png, PREFIX-lod.png, PREFIX-pom.png and PREFIX-lod-diff.png
+//   --cost-probe NAME: every setting drawn with that PPOM_COST_* probe (shaders/frame/ppom_fragment.h),
+//   e.g. PPOM_COST_VERTEX_ONLY for the vertex stage's share; the pictures then are the probe's
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -154,6 +156,7 @@ int main(int argc, char** argv)
         else if (flag == "--lod-prism-pixels") lod.reliefLodPrismPixels = float(std::atof(argv[i + 1]));
         else if (flag == "--lod-pom-pixels") lod.reliefLodPomPixels = float(std::atof(argv[i + 1]));
         else if (flag == "--lod-fade-band") lod.reliefLodFadeBand = float(std::atof(argv[i + 1]));
+        else if (flag == "--cost-probe") lod.costProbe = argv[i + 1];
         else failWith("unknown flag " + flag);
     }
     if (width <= 0 || height <= 0 || frames <= 0 || tiles <= 0 || spheres < 0) failWith("bad arguments");
@@ -183,6 +186,7 @@ int main(int argc, char** argv)
     camera.farPlane = 200.0f;
 
     RenderSettings allPrism, allPom;
+    allPrism.costProbe = allPom.costProbe = lod.costProbe;
     allPrism.reliefLod = false;
     allPom.method = Method::Pom;
     allPom.reliefLod = false;
@@ -193,10 +197,13 @@ int main(int argc, char** argv)
 
     std::printf("many objects: %d spheres + %d wall tiles (%zu instances), %dx%d, llvmpipe, median of %d frames, counters off\n", spheres,
                 tiles, scene.instances.size(), width, height, frames);
-    std::printf("%-22s %10s %8s %9s %8s %6s %6s %6s %6s\n", "method", "CPU ms", "x POM", "covered", "prisms", "ppom", "pom", "base", "fading");
+    if (!lod.costProbe.empty()) std::printf("cost probe %s in every setting\n", lod.costProbe.c_str());
+    std::printf("%-22s %10s %8s %9s %8s %10s %6s %6s %6s %6s\n", "method", "CPU ms", "x POM", "covered", "prisms", "triangles", "ppom", "pom", "base",
+                "fading");
     for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all classic POM", &pom}})
-        std::printf("%-22s %10.1f %8.2f %9zu %8llu %6llu %6llu %6llu %6llu\n", name, f->medianCpuMs, f->medianCpuMs / std::max(pom.medianCpuMs, 1e-3),
-                    f->covered, (unsigned long long)f->stats.prismsDrawn, (unsigned long long)f->stats.instancesPrism,
+        std::printf("%-22s %10.1f %8.2f %9zu %8llu %10llu %6llu %6llu %6llu %6llu\n", name, f->medianCpuMs,
+                    f->medianCpuMs / std::max(pom.medianCpuMs, 1e-3), f->covered, (unsigned long long)f->stats.prismsDrawn,
+                    (unsigned long long)f->stats.trianglesDrawn, (unsigned long long)f->stats.instancesPrism,
                     (unsigned long long)f->stats.instancesPom, (unsigned long long)f->stats.instancesBase,
                     (unsigned long long)f->stats.instancesFading);
     std::printf("relief LOD against all prism POM: %.4f mismatched px per silhouette px, PSNR %.1f dB\n", m.mismatchPerSilhouette, m.psnr);

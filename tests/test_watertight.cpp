@@ -5,6 +5,8 @@
 // rasterized on the CPU with exact edge functions has no cracks; llvmpipe's one is its own.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <set>
 #include <vector>
 
 #include <ppom_hull.h>
@@ -101,6 +103,71 @@ TEST(Watertight, TheRasterizersChoiceAtAnEdgeDoesNotChangeTheHit)
     }
 }
 
+// ---- the boundary hull's indexed draw -------------------------------------------------------------
+
+// A hull triangle in object space and its prism, the floats as the vertex stage computes them.
+struct ObjectTriangle {
+    uint32_t prism[3];
+    glm::vec3 v[3];
+    bool operator==(const ObjectTriangle& o) const
+    {
+        return std::memcmp(prism, o.prism, sizeof prism) == 0 && std::memcmp(v, o.v, sizeof v) == 0;
+    }
+};
+
+// The 24-vertex draw (every prism's outer side, then an open shell's inner side) without the
+// faces it collapses onto one point (the outer bottom, the inner top, empty strips).
+std::vector<ObjectTriangle> nonEmptyFacesOf24VertexDraw(const PrimitiveResources& r)
+{
+    std::vector<ObjectTriangle> out;
+    for (uint32_t t = 0; t < r.prismCount * 8u * (r.openShell ? 2u : 1u); ++t) {
+        ObjectTriangle o;
+        for (int k = 0; k < 3; ++k) o.v[k] = core::ppomHullVertex(int(t * 3 + uint32_t(k)), o.prism[k]);
+        if (!(o.v[0] == o.v[1] && o.v[1] == o.v[2])) out.push_back(o);
+    }
+    return out;
+}
+
+std::vector<ObjectTriangle> indexedHull(const PrimitiveResources& r)
+{
+    std::vector<ObjectTriangle> out(r.lists.hullIndices.size() / 3);
+    for (size_t t = 0; t < out.size(); ++t)
+        for (int k = 0; k < 3; ++k) out[t].v[k] = core::ppomHullSlotVertex(int(r.lists.hullIndices[t * 3 + size_t(k)]), out[t].prism[k]);
+    return out;
+}
+
+// The boundary hull's indexed draw (DrawLists::hullIndices, ppomHullSlotVertex) is the 24-vertex
+// draw's triangles that are not empty, in the same order, every float bit for bit: the same
+// picture with a third of the vertices and half the triangles. On the closed sphere, the open
+// cylinder and wall (inner side), and the wall with its height scale negated (bounds swapped).
+TEST(Watertight, TheIndexedBoundaryHullIsThe24VertexDrawWithoutItsEmptyFaces)
+{
+    struct Case {
+        const char* file;
+        bool negate;
+    };
+    for (const Case& c : {Case{"sphere.glb", false}, Case{"cylinder.glb", false}, Case{"textured.glb", false}, Case{"textured.glb", true}}) {
+        CookedScene scene = test::loadSample(c.file);
+        const Primitive& p = scene.primitives[0];
+        Material& m = scene.materials[size_t(p.material)];
+        if (c.negate) {
+            m.heightOffset += m.heightScale;
+            m.heightScale = -m.heightScale;
+        }
+        test::bindPrimitive(scene, p, RenderSettings{});  // the frame block of the 24-vertex draw
+        const PrimitiveResources& r = test::prepareForBinding(scene, p, scene.heightMaps[size_t(m.heightMap)]).primitive;
+        test::bindPrimitive(scene, p, RenderSettings{});
+        std::vector<ObjectTriangle> all = nonEmptyFacesOf24VertexDraw(r), indexed = indexedHull(r);
+        std::set<uint32_t> vertices(r.lists.hullIndices.begin(), r.lists.hullIndices.end());
+        std::printf("%s%s: %u prisms, 24-vertex draw %u triangles, %zu not empty; indexed %zu triangles over %zu vertices\n", c.file,
+                    c.negate ? " (height scale negated)" : "", r.prismCount, r.prismCount * 8u * (r.openShell ? 2u : 1u), all.size(),
+                    indexed.size(), vertices.size());
+        ASSERT_EQ(all.size(), indexed.size()) << c.file;
+        for (size_t t = 0; t < all.size(); ++t) ASSERT_TRUE(all[t] == indexed[t]) << c.file << ": triangle " << t;
+        EXPECT_EQ(r.openShell, std::string(c.file) != "sphere.glb");
+    }
+}
+
 // ---- the boundary hull rasterized on the CPU ------------------------------------------------------
 
 // A hull triangle as the vertex stage emits it (ppomHullVertex), in window coordinates of a size x
@@ -109,18 +176,19 @@ struct WindowTriangle {
     glm::dvec2 v[3];
 };
 
-// The bound primitive's hull triangles (the inner side's too on an open shell), with w > 0.
+// The bound primitive's boundary hull as the prism pass draws it (DrawLists::hullIndices, the
+// inner side's too on an open shell), the triangles with w > 0.
 std::vector<WindowTriangle> hullTriangles(const PrimitiveResources& r, const glm::mat4& model, const Camera& camera, int size)
 {
     glm::dmat4 clipOf = glm::dmat4(projectionMatrix(camera, 1.0f, ClipDepth::MinusOneToOne) * viewMatrix(camera) * model);
-    uint32_t vertices = r.prismCount * 24u * (r.openShell ? 2u : 1u);
+    const std::vector<uint32_t>& indices = r.lists.hullIndices;
     std::vector<WindowTriangle> out;
-    for (uint32_t t = 0; t < vertices / 3; ++t) {
+    for (size_t t = 0; t < indices.size() / 3; ++t) {
         WindowTriangle w;
         bool visible = true;
         for (int k = 0; k < 3; ++k) {
             uint32_t prism;
-            glm::vec3 obj = core::ppomHullVertex(int(t * 3 + uint32_t(k)), prism);
+            glm::vec3 obj = core::ppomHullSlotVertex(int(indices[t * 3 + size_t(k)]), prism);
             glm::dvec4 clip = clipOf * glm::dvec4(glm::dvec3(obj), 1.0);
             visible = visible && clip.w > 0.0;
             w.v[k] = (glm::dvec2(clip) / clip.w * 0.5 + 0.5) * double(size);

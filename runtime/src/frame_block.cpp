@@ -31,7 +31,7 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
     f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
     f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, in.targetHeight};
     f.tuning = {s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, float(s.horizonSamples)};
-    f.walk = {s.neighborTraversal, s.boundaryHull ? 1 : 0, s.linearMarch ? 1 : 0, s.boundaryHull ? int(in.innerHullPrisms) : 0};
+    f.walk = {s.neighborTraversal, s.boundaryHull ? (in.hullIndexed ? 2 : 1) : 0, s.linearMarch ? 1 : 0, s.boundaryHull ? int(in.innerHullPrisms) : 0};
     return f;
 }
 

@@ -60,6 +60,7 @@ GLuint makeBuffer(const std::vector<T>& v)
 struct GpuPrimitive {
     GLuint buffers[kPrimitiveBufferCount] = {};
     GLuint materialBlock = 0;
+    GLuint hullIndices = 0;  // element buffer: DrawLists::hullIndices
 };
 
 GLenum glWrap(Wrap w)
@@ -208,6 +209,7 @@ public:
             GpuPrimitive g;
             for (int b = 0; b < kPrimitiveBufferCount; ++b) g.buffers[b] = makeBuffer(p.buffers[b].data, p.buffers[b].size);
             g.materialBlock = makeBuffer(&p.materialBlock, sizeof p.materialBlock);
+            g.hullIndices = makeBuffer(p.lists.hullIndices);
             primitives_.push_back(g);
         }
         glCreateBuffers(1, &frame_);
@@ -226,6 +228,7 @@ public:
         for (GpuPrimitive& p : primitives_) {
             glDeleteBuffers(kPrimitiveBufferCount, p.buffers);
             glDeleteBuffers(1, &p.materialBlock);
+            glDeleteBuffers(1, &p.hullIndices);
         }
         glDeleteTextures(GLsizei(heightMaps_.size()), heightMaps_.data());
         glDeleteBuffers(GLsizei(maxMips_.size()), maxMips_.data());
@@ -325,7 +328,12 @@ private:
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_GL_TRIANGLE_LIST, primitives_[draw.primitive].buffers[int(list)]);
         }
         glUseProgram(programs_.at(programKey(pass.variant, language)));
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(pass.vertexCount));
+        if (pass.hullIndexed) {
+            glVertexArrayElementBuffer(vao_, primitives_[draw.primitive].hullIndices);
+            glDrawElements(GL_TRIANGLES, GLsizei(pass.vertexCount), GL_UNSIGNED_INT, nullptr);
+        } else {
+            glDrawArrays(GL_TRIANGLES, 0, GLsizei(pass.vertexCount));
+        }
     }
 
     void readCounters(FrameStats& frame)

@@ -94,8 +94,7 @@ void preparePrimitiveInto(const CookedScene& scene, const Primitive& p, Primitiv
     r.shellMin = glm::make_vec3(r.lists.shellMin);
     r.shellMax = glm::make_vec3(r.lists.shellMax);
     r.reliefExtent = r.lists.reliefExtent;
-    r.openShell = std::any_of(p.neighbors.begin(), p.neighbors.end(),
-                              [](uint32_t link) { return link == format::kNeighborBoundary || link == format::kNeighborNonManifold; });
+    r.openShell = r.lists.openShell;
     boxOfVertices(p, r.boxMin, r.boxMax);
     addMaterialMaps(scene, m, r, textures, made);
 }
@@ -223,11 +222,16 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     BlendMode blend = p.alphaMode == AlphaMode::Blend ? BlendMode::Over : BlendMode::Opaque;
     bool prismPass = s.method == Method::Ppom && p.prismCount > 0;
     if (prismPass) {
-        // An open shell's boundary hull: the outer side, then the inner side (ppom_hull.h).
-        uint32_t sides = p.openShell && s.boundaryHull ? 2 : 1;
-        draw.passes.push_back({{"prism", prismFeature(s, false), s.counters, s.costProbe}, CullMode::Back, blend, p.prismCount * 24 * sides, TriangleList::None});
+        // The boundary hull: its faces that are not empty, indexed (DrawLists::hullIndices, the
+        // inner side's too on an open shell). Every prism's hull: 24 vertices a prism.
+        Pass pass{{"prism", prismFeature(s, false), s.counters, s.costProbe}, CullMode::Back, blend, p.prismCount * 24, TriangleList::None};
+        if (s.boundaryHull && !p.lists.hullIndices.empty()) {
+            pass.vertexCount = uint32_t(p.lists.hullIndices.size());
+            pass.hullIndexed = true;
+        }
+        draw.passes.push_back(pass);
         counts.prismsDrawn += p.prismCount;
-        counts.trianglesDrawn += uint64_t(p.prismCount) * 8 * sides;
+        counts.trianglesDrawn += pass.vertexCount / 3;
     }
     if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
         draw.passes.push_back({{"prism", prismFeature(s, true), s.counters, s.costProbe}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
@@ -328,6 +332,7 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
         in.map = p.heightMap >= 0 ? &shape : nullptr;
         in.targetHeight = height;
         in.innerHullPrisms = p.openShell ? p.prismCount : 0;
+        in.hullIndexed = !p.lists.hullIndices.empty();
         LodChoice lod = lodChoice(p, in.model, camera, settings, height);
         countMethod(lod.upper, plan.counts);
         bool fading = lod.upperShare < 1.0f;

@@ -79,6 +79,7 @@ struct Texture2D {
 struct GpuPrimitive {
     Buffer buffers[kPrimitiveBufferCount];
     Buffer materialBlock;
+    Buffer hullIndices;  // index buffer: DrawLists::hullIndices
     VkDescriptorSet primitiveSet = VK_NULL_HANDLE;  // set 1
 };
 
@@ -106,6 +107,7 @@ public:
         for (GpuPrimitive& p : primitives_) {
             for (Buffer& b : p.buffers) context_.destroy(b);
             context_.destroy(p.materialBlock);
+            context_.destroy(p.hullIndices);
         }
         for (Texture2D& t : heightMaps_) context_.destroy(t.image);
         for (Texture2D& t : materialMaps_) context_.destroy(t.image);
@@ -458,6 +460,7 @@ private:
             for (int b = 0; b < kPrimitiveBufferCount; ++b)
                 g.buffers[b] = context_.createBuffer(p.buffers[b].size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, p.buffers[b].data);
             g.materialBlock = context_.createBuffer(sizeof p.materialBlock, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &p.materialBlock);
+            g.hullIndices = context_.createBuffer(p.lists.hullIndices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, p.lists.hullIndices.data());
             g.primitiveSet = allocateSet(primitivePool_, PPOM_SET_PRIMITIVE);
             DescriptorWrites w(g.primitiveSet);
             const int bindings[] = {PPOM_BINDING_POSITIONS, PPOM_BINDING_EXTRUSION, PPOM_BINDING_UVS,       PPOM_BINDING_INDICES,
@@ -643,7 +646,12 @@ private:
                 VkDescriptorSet sets[2] = {drawSet(i, draw, pass), primitives_[draw.primitive].primitiveSet};
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(pass, language));
                 vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 2, sets, 0, nullptr);
-                vkCmdDraw(cmd, pass.vertexCount, 1, 0, 0);
+                if (pass.hullIndexed) {
+                    vkCmdBindIndexBuffer(cmd, primitives_[draw.primitive].hullIndices.buffer, 0, VK_INDEX_TYPE_UINT32);
+                    vkCmdDrawIndexed(cmd, pass.vertexCount, 1, 0, 0, 0);
+                } else {
+                    vkCmdDraw(cmd, pass.vertexCount, 1, 0, 0);
+                }
             }
         }
         vkCmdEndRenderPass(cmd);

@@ -72,10 +72,36 @@ PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corne
     return ppomSlabCorner(p, k, c, range.x, range.y);
 }
 
+// The boundary hull's indexed draw (ppomBoundaryHullIndexed): ppom::DrawLists::hullIndices lists
+// the triangles of ppomHullFaceCorner that are not empty, by hull vertex `prism * 24 + slot`, so the
+// corners that a prism's faces share are one vertex, shaded once. Slot 3 * height + corner: corner
+// `corner` of the base triangle at one of the heights those faces use, which are (with slab k's
+// neighbour m) 0 the top wlo, 1 the bottom wlo, 2 + k the exposed strip's foot max(whi of m, wlo),
+// 5 + k the inner strip's head min(wlo of m, whi); the same expressions as ppomDrawnSlabRange's,
+// so the same bits as the 24-vertex draw (a test compares the two). Loads one corner, not three.
+PPOM_INLINE vec3 ppomHullSlotVertex(int vertexId, PPOM_OUT(uint) prism)
+{
+    prism = uint(vertexId) / 24u;
+    int slot = vertexId % 24;
+    int corner = slot % 3, height = slot / 3;
+    vec2 range = ppomPrismRange(prism);
+    float w = height == 0 ? range.y : range.x;
+    if (height >= 2) {
+        vec2 neighbor = ppomPrismRange(ppomNeighbor(prism, (height - 2) % 3) >> 2);
+        w = height < 5 ? max(neighbor.y, range.x) : min(neighbor.x, range.y);
+    }
+    uint vtx = PPOM_LOAD(bIndices, PPOM_LOAD(bPrismTriangles, prism) * 3u + uint(corner));
+    return ppomFetch3(vtx * 3u, false) + w * ppomFetch3(vtx * 3u, true);
+}
+
 // Hull vertex `vertexId` of the prism draw (24 per prism, then on an open shell 24 per prism of
-// its inner side): its object-space position and prism.
+// its inner side; the boundary hull's indexed draw: ppomHullSlotVertex): its object-space
+// position and prism.
 PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
 {
+#ifndef PPOM_USE_INSIDE_PASS
+    if (ppomBoundaryHullIndexed()) return ppomHullSlotVertex(vertexId, prism);
+#endif
     prism = uint(vertexId) / 24u;
     bool inner = false;
 #ifndef PPOM_USE_INSIDE_PASS

@@ -25,7 +25,7 @@ struct PpomFrame {
     ivec4 switches;     // shadows, AO, AO directions; the render target's height in pixels
     vec4 tuning;        // steps per texel, fade distance, shadow softness (radians), horizon samples
     ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror), as the height map's sampler wraps; unused x2
-    ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only; 1: linear march (the C++ tracer; shaders: PPOM_USE_LINEAR_MARCH); an open shell's prism count, whose inner side the boundary hull draws too (0: a closed shell)
+    ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only (2: drawn indexed, ppom_hull.h); 1: linear march (the C++ tracer; shaders: PPOM_USE_LINEAR_MARCH); an open shell's prism count, whose inner side the boundary hull draws too (0: a closed shell)
 };
 
 // The glTF metallic-roughness material of the drawn primitive, filled once per primitive
@@ -90,6 +90,7 @@ PPOM_INLINE int ppomWrapS() { return ppomFrame.wrap.x; }
 PPOM_INLINE int ppomWrapT() { return ppomFrame.wrap.y; }
 PPOM_INLINE int ppomHopCap() { return ppomFrame.walk.x; }
 PPOM_INLINE bool ppomBoundaryHullOnly() { return ppomFrame.walk.y != 0; }
+PPOM_INLINE bool ppomBoundaryHullIndexed() { return ppomFrame.walk.y == 2; }  // ppomHullSlotVertex
 PPOM_INLINE int ppomLinearMarchOn() { return ppomFrame.walk.z; }
 PPOM_INLINE uint ppomInnerHullPrisms() { return uint(ppomFrame.walk.w); }
 

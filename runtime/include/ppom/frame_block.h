@@ -38,6 +38,7 @@ struct FrameInputs {
     const RenderSettings* settings = nullptr;  // required
     int targetHeight = 0;                      // pixels: the per-pixel AO rotation counts rows from the bottom
     uint32_t innerHullPrisms = 0;              // prisms of an open shell (PrimitiveResources::openShell) whose inner side the boundary hull draws; 0: none
+    bool hullIndexed = false;                  // the boundary hull is drawn from DrawLists::hullIndices (ppomHullSlotVertex)
     // The relief LOD's fade (RenderSettings::reliefLodFadeBand): this draw keeps the 4x4-pixel
     // blocks whose dither threshold lies in [lodDropBelow, 1 - lodDropAbove); 0, 0: every block.
     float lodDropBelow = 0.0f, lodDropAbove = 0.0f;

@@ -114,13 +114,15 @@ enum class BlendMode { Opaque, Over };
 enum class TriangleList { None, All, Flat };  // what a pass binds at TRIANGLE_LIST
 
 // One draw call: a variant, its state (depth test LESS, depth writes on, always) and a
-// non-indexed triangle-list draw of vertexCount vertices with no vertex attributes.
+// triangle-list draw of vertexCount vertices with no vertex attributes: non-indexed, or (the
+// boundary hull) indexed by the primitive's DrawLists::hullIndices, 32-bit, from the first.
 struct Pass {
     ShaderVariant variant;
     CullMode cull = CullMode::Back;
     BlendMode blend = BlendMode::Opaque;
     uint32_t vertexCount = 0;
     TriangleList triangles = TriangleList::None;
+    bool hullIndexed = false;
 };
 
 // An instance of a primitive: its set 0 (the frame block, the height map, its MAX_MIP buffer, the

@@ -173,6 +173,15 @@ struct DrawLists {
     // extrusion directions, max |height| over every prism's bounds (0 without prisms). The draw
     // plan's relief LOD projects it to pixels.
     float reliefExtent = 0.0f;
+    // The boundary hull as an indexed triangle list: the faces of the 24-vertex draw that are not
+    // empty (ppomHullFaceCorner, shaders/frame/ppom_hull.h), every prism's outer side, then (an
+    // open shell) every prism's inner side, by hull vertex prism * 24 + slot (ppomHullSlotVertex).
+    // A prism's corners are shared by its faces: about 7 vertices and 4 triangles a prism on a
+    // closed shell instead of 24 and 8. Empty without prisms, or beyond 2^32 / 24 prisms.
+    std::vector<uint32_t> hullIndices;
+    // Some prism has an edge without a neighbour (a boundary, or non-manifold): the space under
+    // the surface is open to the camera, and the boundary hull draws the shell's inner side too.
+    bool openShell = false;
 };
 DrawLists drawLists(const CookedScene& scene, const Primitive& p);
 
