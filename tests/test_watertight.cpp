@@ -1,9 +1,12 @@
 // The rasterizer and the exact ray test round differently at shared edges: a pixel whose ray
 // meets the boundary hull on an edge between two prisms' faces may be rasterized on either side.
 // Whichever prism the fragment gets, the walk from it must find the same hit. Checked on the CPU
-// over the hull and fragment code itself (ppom_hull.h, ppom_fragment.h). And the boundary hull
-// rasterized on the CPU with exact edge functions has no cracks; llvmpipe's one is its own.
+// over the hull and fragment code itself (ppom_hull.h, ppom_fragment.h). And the boundary hull is
+// closed and edge-matched, and rasterized on the CPU with exact edge functions it has no cracks;
+// llvmpipe's one is its own.
+#include <array>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <cstring>
 #include <set>
@@ -136,10 +139,39 @@ std::vector<ObjectTriangle> indexedHull(const PrimitiveResources& r)
     return out;
 }
 
+// Whether point x lies inside segment a b (all three v + w n on one vertex line, up to the floats'
+// rounding of v + w n, relative to |v|).
+bool onLineOf(glm::vec3 x, glm::vec3 a, glm::vec3 b)
+{
+    glm::dvec3 ab = glm::dvec3(b) - glm::dvec3(a), ax = glm::dvec3(x) - glm::dvec3(a);
+    double along = glm::dot(ax, ab) / glm::dot(ab, ab);
+    return along > 0.0 && along < 1.0 && glm::length(ax - along * ab) <= 1e-6 * (glm::length(glm::dvec3(a)) + glm::length(ab));
+}
+
+// Matches the indexed triangles from `at` against one triangle `face` of the 24-vertex draw: the
+// same triangle, or (one edge along a vertex line split at points on it) a fan from the opposite
+// corner over the split edge, first vertex the apex, same prism. Returns the triangles used, 0: no match.
+size_t matchFan(const std::vector<ObjectTriangle>& indexed, size_t at, const ObjectTriangle& face)
+{
+    if (at < indexed.size() && indexed[at] == face) return 1;
+    for (int apex = 0; apex < 3; ++apex) {
+        glm::vec3 from = face.v[(apex + 1) % 3], to = face.v[(apex + 2) % 3], previous = from;
+        for (size_t t = at; t < indexed.size(); ++t) {
+            const ObjectTriangle& s = indexed[t];
+            if (s.prism[0] != face.prism[0] || s.v[0] != face.v[apex] || s.v[1] != previous) break;
+            if (s.v[2] == to) return t - at + 1 >= 2 ? t - at + 1 : 0;
+            if (!onLineOf(s.v[2], from, to)) break;
+            previous = s.v[2];
+        }
+    }
+    return 0;
+}
+
 // The boundary hull's indexed draw (DrawLists::hullIndices, ppomHullSlotVertex) is the 24-vertex
-// draw's triangles that are not empty, in the same order, every float bit for bit: the same
-// picture with a third of the vertices and half the triangles. On the closed sphere, the open
-// cylinder and wall (inner side), and the wall with its height scale negated (bounds swapped).
+// draw's triangles that are not empty, in the same order, every float bit for bit, but for the
+// faces split along vertex lines: each of those is a fan in its own plane over its split edge. So
+// the same picture, with a quarter of the vertices. On the closed sphere, the open cylinder and
+// wall (inner side), and the wall with its height scale negated (bounds swapped).
 TEST(Watertight, TheIndexedBoundaryHullIsThe24VertexDrawWithoutItsEmptyFaces)
 {
     struct Case {
@@ -162,9 +194,58 @@ TEST(Watertight, TheIndexedBoundaryHullIsThe24VertexDrawWithoutItsEmptyFaces)
         std::printf("%s%s: %u prisms, 24-vertex draw %u triangles, %zu not empty; indexed %zu triangles over %zu vertices\n", c.file,
                     c.negate ? " (height scale negated)" : "", r.prismCount, r.prismCount * 8u * (r.openShell ? 2u : 1u), all.size(),
                     indexed.size(), vertices.size());
-        ASSERT_EQ(all.size(), indexed.size()) << c.file;
-        for (size_t t = 0; t < all.size(); ++t) ASSERT_TRUE(all[t] == indexed[t]) << c.file << ": triangle " << t;
+        size_t at = 0, split = 0;
+        for (size_t t = 0; t < all.size(); ++t) {
+            size_t used = matchFan(indexed, at, all[t]);
+            ASSERT_GT(used, 0u) << c.file << ": triangle " << t << " of the 24-vertex draw, indexed triangle " << at;
+            split += used > 1;
+            at += used;
+        }
+        EXPECT_EQ(at, indexed.size()) << c.file;
+        std::printf("  %zu faces split along vertex lines\n", split);
         EXPECT_EQ(r.openShell, std::string(c.file) != "sphere.glb");
+    }
+}
+
+// Directed edges of `triangles` (endpoints bit for bit) that no triangle runs the other way: 0 on a
+// closed, edge-matched mesh, which any rasterizer that obeys its tie rule covers without a crack.
+size_t unmatchedEdges(const std::vector<ObjectTriangle>& triangles)
+{
+    using Point = std::array<uint32_t, 3>;
+    auto bits = [](glm::vec3 v) {
+        Point p;
+        std::memcpy(p.data(), &v, sizeof p);
+        return p;
+    };
+    std::map<std::pair<Point, Point>, int> balance;  // a -> b counts +1 under (a, b) for a < b, -1 as b -> a
+    for (const ObjectTriangle& t : triangles) {
+        if (t.v[0] == t.v[1] || t.v[1] == t.v[2] || t.v[2] == t.v[0]) continue;  // no area
+        for (int k = 0; k < 3; ++k) {
+            Point a = bits(t.v[k]), b = bits(t.v[(k + 1) % 3]);
+            balance[a < b ? std::make_pair(a, b) : std::make_pair(b, a)] += a < b ? 1 : -1;
+        }
+    }
+    size_t unmatched = 0;
+    for (const auto& [edge, count] : balance) unmatched += size_t(std::abs(count));
+    return unmatched;
+}
+
+// The boundary hull is closed and edge-matched: every directed edge meets its reverse with the same
+// endpoint bits. Without the split along vertex lines the sphere's hull has 1,082 unmatched directed edges
+// and the wall 864 (T-junctions where prisms of different tops meet at a vertex); with it, none on
+// the closed sphere and none on the open cylinder and wall, whose inner side closes the hull at
+// the open edges.
+TEST(Watertight, EveryEdgeOfTheBoundaryHullMeetsItsReverse)
+{
+    for (const char* file : {"sphere.glb", "cylinder.glb", "textured.glb"}) {
+        CookedScene scene = test::loadSample(file);
+        const Primitive& p = scene.primitives[0];
+        const PrimitiveResources& r =
+            test::prepareForBinding(scene, p, scene.heightMaps[size_t(scene.materials[size_t(p.material)].heightMap)]).primitive;
+        test::bindPrimitive(scene, p, RenderSettings{});
+        size_t before = unmatchedEdges(nonEmptyFacesOf24VertexDraw(r)), after = unmatchedEdges(indexedHull(r));
+        std::printf("%s: unmatched directed edges of the boundary hull: %zu unsplit, %zu drawn\n", file, before, after);
+        EXPECT_EQ(after, 0u) << file;
     }
 }
 
@@ -277,21 +358,20 @@ std::vector<std::string> cpuHullHoles(const char* file, int subpixelBits, Facing
 // The boundary hull rasterized on the CPU over the pinhole sweep's 30 views: a pixel inside the
 // outline that no hull triangle covers is a crack in the boundary itself, whatever the fragment
 // stage does. Snapped to 1/256 pixel (facing from the snapped vertices, as each triangle is
-// rasterized), the sphere and the cylinder have none, and none unsnapped. The textured wall has one
-// snapped: a T-junction on a vertex line, where four prisms of different tops meet at one base
-// vertex and one exposed strip's edge runs from the lowest top to the highest past the other two
-// corners, which the snap moves off it (stitch triangles along vertex lines would close it; not
-// built). With the facing decided from the unsnapped vertices, the sphere has one more: a
-// back-facing exposed strip a thousandth of a pixel wide, between two caps that overlap by as much,
-// that the snap turns to face the camera; culled, the caps' snapped edges leave a gap. The counts
-// are deterministic; the bounds are today's.
-TEST(Watertight, TheBoundaryHullHasNoCracksOnTheCpuButOneTJunction)
+// rasterized), the sphere, the cylinder and the textured wall have none, and none unsnapped.
+// (Before the faces were split along vertex lines, the wall had one snapped: a T-junction where
+// four prisms of different tops meet at one base vertex, one exposed strip's edge running from the
+// lowest top to the highest past the other two corners, which the snap moved off it.) With the
+// facing decided from the unsnapped vertices, the sphere has one: a back-facing exposed strip a
+// thousandth of a pixel wide, between two caps that overlap by as much, that the snap turns to
+// face the camera; culled, the caps' snapped edges leave a gap. The counts are deterministic.
+TEST(Watertight, TheBoundaryHullHasNoCracksOnTheCpu)
 {
     struct Case {
         const char* file;
         size_t snappedBound;
     };
-    for (const Case& c : {Case{"sphere.glb", 0}, Case{"cylinder.glb", 0}, Case{"textured.glb", 1}}) {
+    for (const Case& c : {Case{"sphere.glb", 0}, Case{"cylinder.glb", 0}, Case{"textured.glb", 0}}) {
         size_t snapped = cpuHullHoles(c.file, 8, FacingFrom::Snapped).size(), exact = cpuHullHoles(c.file, 0, FacingFrom::Snapped).size();
         size_t cullFirst = cpuHullHoles(c.file, 8, FacingFrom::Unsnapped).size();
         std::printf("%s: boundary hull on the CPU, 30 views at %d^2: %zu interior holes snapped to 1/256 px, %zu unsnapped, %zu snapped "
@@ -303,7 +383,9 @@ TEST(Watertight, TheBoundaryHullHasNoCracksOnTheCpuButOneTJunction)
 
 // llvmpipe's holes in the rasterized boundary hull itself (the hull view) over the pinhole sweep
 // are exactly the CPU probe's when that decides a triangle's facing from its unsnapped vertices and
-// rasterizes the snapped ones: on the sphere the sliver strip above, on the wall the T-junction.
+// rasterizes the snapped ones: on the sphere the sliver strip above (one pixel in 30 views), none
+// on the wall. llvmpipe keeps a triangle only where both facings agree, so no winding or cull mode
+// draws that strip; a rasterizer that takes the facing from the snapped vertices has no hole.
 TEST(Watertight, LlvmpipesHullViewHolesAreThoseOfFacingDecidedBeforeTheSnap)
 {
     for (const char* file : {"sphere.glb", "textured.glb"}) {

@@ -1,8 +1,11 @@
 // draw_lists.cpp - the arrays a GPU backend derives from a primitive at upload (runtime.h): GL-free,
 // so that the loader's fuzz target checks them along with what it loads.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <map>
 
 #include <ppom/format.h>
 #include <ppom/runtime.h>
@@ -42,6 +45,18 @@ public:
         }
     }
 
+    // The height of hull vertex `s` (prism * 24 + slot), as ppomHullSlotVertex computes it.
+    double heightOfSlot(uint32_t s) const
+    {
+        const uint32_t prism = s / 24u;
+        const int code = int(s % 24u) / 3;
+        if (code == kTop || code == kBottom) return code == kTop ? high(prism) : low(prism);
+        const uint32_t other = neighbor(prism, (code - kStripFoot) % 3) >> 2;
+        return code < kInnerHead ? std::max(high(other), low(prism)) : std::min(low(other), high(prism));
+    }
+    // The base vertex under hull vertex `s`.
+    uint32_t baseVertexOfSlot(uint32_t s) const { return p_.indices[size_t(p_.prismTriangles[s / 24u]) * 3 + (s % 24u) % 3u]; }
+
 private:
     // ppomHullSlotVertex's heights: slot = 3 * height + corner.
     enum : int { kTop = 0, kBottom = 1, kStripFoot = 2, kInnerHead = 5 };
@@ -72,6 +87,69 @@ private:
     const Primitive& p_;
     float scale_, offset_;
 };
+
+// The base vertices' vertex lines: one id per distinct (position, extrusion direction), bit for
+// bit, so that a seam's split vertices share their line (the hull's points on it are the same floats).
+std::vector<uint32_t> vertexLines(const Primitive& p)
+{
+    std::map<std::array<uint32_t, 6>, uint32_t> ids;
+    std::vector<uint32_t> line(p.vertexCount());
+    for (size_t v = 0; v < line.size(); ++v) {
+        std::array<uint32_t, 6> key;
+        std::memcpy(key.data(), &p.positions[v * 3], 12);
+        std::memcpy(key.data() + 3, &p.extrusion[v * 3], 12);
+        line[v] = ids.emplace(key, uint32_t(ids.size())).first->second;
+    }
+    return line;
+}
+
+// Splits every hull edge that runs along a vertex line at the heights of the other hull vertices
+// on that line, so no corner lies inside another face's edge (a T-junction: where prisms of
+// different tops meet at a vertex, a strip's edge from the lowest top to the highest passes the
+// other tops' corners, and the rasterizer's snap can open a crack between them). Each such triangle
+// becomes a fan from its opposite corner over the split edge, in its own plane (the same area; the
+// hull stays conservative), first vertex its own prism's, the one the flat prism varying takes
+// (the backends set the first vertex as provoking). A point on a line is one vertex whichever
+// prism names it: the same floats.
+std::vector<uint32_t> splitVertexLineEdges(const HullIndexer& hull, const Primitive& p, const std::vector<uint32_t>& triangles)
+{
+    const std::vector<uint32_t> lineOfVertex = vertexLines(p);
+    auto lineOf = [&](uint32_t s) { return lineOfVertex[hull.baseVertexOfSlot(s)]; };
+    // Per line, its hull vertices by height, one per height (the lowest slot).
+    std::map<uint32_t, std::map<double, uint32_t>> onLine;
+    for (uint32_t s : triangles) {
+        auto [at, added] = onLine[lineOf(s)].emplace(hull.heightOfSlot(s), s);
+        if (!added && s < at->second) at->second = s;
+    }
+    std::vector<uint32_t> out;
+    out.reserve(triangles.size() * 2);
+    for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        const uint32_t* v = &triangles[t];
+        int edge = -1;  // the edge v[edge] -> v[edge + 1] along one line, if any
+        for (int e = 0; e < 3 && edge < 0; ++e)
+            if (lineOf(v[e]) == lineOf(v[(e + 1) % 3]) && hull.heightOfSlot(v[e]) != hull.heightOfSlot(v[(e + 1) % 3])) edge = e;
+        if (edge < 0) {
+            out.insert(out.end(), v, v + 3);
+            continue;
+        }
+        const uint32_t from = v[edge], to = v[(edge + 1) % 3], apex = v[(edge + 2) % 3];
+        const double h0 = hull.heightOfSlot(from), h1 = hull.heightOfSlot(to);
+        const std::map<double, uint32_t>& heights = onLine[lineOf(from)];
+        std::vector<uint32_t> chain = {from};
+        if (h0 < h1)
+            for (auto it = heights.upper_bound(h0); it != heights.end() && it->first < h1; ++it) chain.push_back(it->second);
+        else
+            for (auto it = std::make_reverse_iterator(heights.lower_bound(h0)); it != heights.rend() && it->first > h1; ++it)
+                chain.push_back(it->second);
+        chain.push_back(to);
+        if (chain.size() == 2) {
+            out.insert(out.end(), v, v + 3);
+            continue;
+        }
+        for (size_t k = 0; k + 1 < chain.size(); ++k) out.insert(out.end(), {apex, chain[k], chain[k + 1]});
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -111,8 +189,10 @@ DrawLists drawLists(const CookedScene& scene, const Primitive& p)
     });
     if (p.prismCount() > 0 && p.prismCount() < size_t(UINT32_MAX / 24u)) {
         HullIndexer hull(p, scale, offset);
-        for (uint32_t k = 0; k < p.prismCount(); ++k) hull.addOuterSide(k, out.hullIndices);
-        for (uint32_t k = 0; out.openShell && k < p.prismCount(); ++k) hull.addInnerSide(k, out.hullIndices);
+        std::vector<uint32_t> faces;
+        for (uint32_t k = 0; k < p.prismCount(); ++k) hull.addOuterSide(k, faces);
+        for (uint32_t k = 0; out.openShell && k < p.prismCount(); ++k) hull.addInnerSide(k, faces);
+        out.hullIndices = splitVertexLineEdges(hull, p, faces);
     }
     return out;
 }

@@ -329,8 +329,12 @@ private:
         }
         glUseProgram(programs_.at(programKey(pass.variant, language)));
         if (pass.hullIndexed) {
+            // The flat prism varying from a triangle's first vertex, as Vulkan and Direct3D take
+            // it: the hull's split faces name vertices of other prisms after it (DrawLists::hullIndices).
+            glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
             glVertexArrayElementBuffer(vao_, primitives_[draw.primitive].hullIndices);
             glDrawElements(GL_TRIANGLES, GLsizei(pass.vertexCount), GL_UNSIGNED_INT, nullptr);
+            glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
         } else {
             glDrawArrays(GL_TRIANGLES, 0, GLsizei(pass.vertexCount));
         }

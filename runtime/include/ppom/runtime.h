@@ -176,8 +176,10 @@ struct DrawLists {
     // The boundary hull as an indexed triangle list: the faces of the 24-vertex draw that are not
     // empty (ppomHullFaceCorner, shaders/frame/ppom_hull.h), every prism's outer side, then (an
     // open shell) every prism's inner side, by hull vertex prism * 24 + slot (ppomHullSlotVertex).
-    // A prism's corners are shared by its faces: about 7 vertices and 4 triangles a prism on a
-    // closed shell instead of 24 and 8. Empty without prisms, or beyond 2^32 / 24 prisms.
+    // A prism's corners are shared by its faces: about 5 to 6 vertices a prism instead of 24. A
+    // face with an edge along a vertex line is split where other hull vertices lie on that edge (a
+    // fan in its own plane), so the hull has no T-junctions; a triangle's first vertex is its
+    // prism's. Empty without prisms, or beyond 2^32 / 24 prisms.
     std::vector<uint32_t> hullIndices;
     // Some prism has an edge without a neighbour (a boundary, or non-manifold): the space under
     // the surface is open to the camera, and the boundary hull draws the shell's inner side too.
