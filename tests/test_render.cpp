@@ -2,6 +2,7 @@
 // nothing outside the prism hull, zero height equal to the base mesh, the HLSL path against GLSL.
 #include <algorithm>
 
+#include "cpu_trace.h"
 #include "render_util.h"
 
 #include <ppom/render_plan.h>
@@ -132,24 +133,40 @@ TEST(Render, BoundaryHullShadesAboutOncePerPixelAndDrawsWhatEveryHullDraws)
 
 namespace {
 
-// Interior pinholes of a render (they sparkle in motion).
-size_t interiorPinholes(const test::Image& image)
+// Interior pinholes of a render (they sparkle in motion), and of them those where the surface is:
+// the pixel's ray, traced on the CPU through every prism of the scene's first primitive, hits it.
+// The others are true gaps: a ray between two bricks near the limb (the reference renderer at a
+// quarter texel agrees on the two the sweep meets on the sphere, views 13 and 16).
+struct Pinholes {
+    size_t all = 0, onTheSurface = 0;
+};
+
+Pinholes interiorPinholes(const test::Image& image, const CookedScene& scene, const Camera& camera)
 {
-    return test::interiorPinholes(image.width, image.height, [&](int x, int y) { return image.covered(x, y); }).size();
+    const Primitive& p = scene.primitives[0];
+    glm::mat4 toObject = glm::inverse(test::firstInstanceModel(scene, p));
+    glm::vec3 o = glm::vec3(toObject * glm::vec4(glm::make_vec3(camera.eye), 1.0f));
+    Pinholes n;
+    for (auto [x, y] : test::interiorPinholes(image.width, image.height, [&](int i, int j) { return image.covered(i, j); })) {
+        glm::vec3 d = glm::normalize(glm::vec3(toObject * glm::vec4(test::pixelRay(camera, image.width, x, y), 0.0f)));
+        n.all += 1;
+        n.onTheSurface += test::traceCpu(scene, p, o, d, RenderSettings{}).hit ? 1 : 0;
+    }
+    return n;
 }
 
 // The orbit sweep of the watertightness work: 10 yaws x 3 pitches at 512x512 on the sample sphere
 // (closed) and the textured wall (from above, its front), in both shader languages, boundary hull and
-// every prism's hull. It prints the count per configuration; each bound is what llvmpipe measures
-// plus two (the counts move by one between builds: the sanitizer build's CPU code rounds the camera
-// a little differently), so a change that opens more holes fails here. The target, 0 in every view,
-// is not reached: the boundary hull leaves 4 pinholes on the sphere and 3 to 4 on the wall (39 and 14
-// before a ray that only grazes the rasterized prism was handed to its neighbours:
-// Watertight.TheRasterizersChoiceAtAnEdgeDoesNotChangeTheHit), every prism's whole hull 2 and 0 to 1.
-// Of the 7, 2 are not rasterized at all: the hull view's holes, which tests/test_watertight.cpp
-// reproduces pixel for pixel on the CPU (a T-junction on the wall; on the sphere a sliver strip whose
-// facing llvmpipe decides before it snaps the vertices); 2 are rays the CPU's trace of every prism
-// misses too, 3 are walks that fail on llvmpipe and not on the CPU.
+// every prism's hull. It counts the interior pinholes where the surface is (the CPU's trace of every
+// prism hits there) and prints them per configuration; each bound is what llvmpipe measures plus one
+// (the counts move by one between builds: the sanitizer build's CPU code rounds the camera a little
+// differently), so a change that opens more holes fails here. The target, 0 in every view, is not
+// reached: 1 on the sphere and 1 on the wall (4 and 3 before the hull was split along vertex lines
+// and the walk went on to the rasterized prism's other neighbours; 39 and 14 before a graze was
+// handed to the neighbours). The sphere's is not rasterized at all: a sliver strip whose facing
+// llvmpipe decides before it snaps the vertices (tests/test_watertight.cpp reproduces it pixel for
+// pixel). The wall's is rasterized by a prism whose hull triangle the ray crosses while it passes
+// outside the prism's bilinear slab, and the prism it then enters is not among the neighbours tried.
 TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
 {
     struct Case {
@@ -159,9 +176,9 @@ TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
         size_t bound;
     };
     const Case cases[] = {
-        {"sphere.glb", ShaderLanguage::Glsl, true, 6},   {"sphere.glb", ShaderLanguage::Hlsl, true, 6},
-        {"textured.glb", ShaderLanguage::Glsl, true, 6}, {"textured.glb", ShaderLanguage::Hlsl, true, 6},
-        {"sphere.glb", ShaderLanguage::Glsl, false, 4},  {"textured.glb", ShaderLanguage::Glsl, false, 2},
+        {"sphere.glb", ShaderLanguage::Glsl, true, 2},   {"sphere.glb", ShaderLanguage::Hlsl, true, 2},
+        {"textured.glb", ShaderLanguage::Glsl, true, 2}, {"textured.glb", ShaderLanguage::Hlsl, true, 2},
+        {"sphere.glb", ShaderLanguage::Glsl, false, 1},  {"textured.glb", ShaderLanguage::Glsl, false, 2},
     };
     const int size = 512;
     for (const Case& c : cases) {
@@ -175,25 +192,25 @@ TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
         RenderSettings settings;
         settings.shaders = c.language;
         settings.boundaryHull = c.boundaryHull;  // false: ppom-render --full-hulls (the walk stays on)
-        size_t holes = 0, viewsWithHoles = 0;
+        size_t holes = 0, viewsWithHoles = 0, onTheSurface = 0;
         // The wall lies in the xz plane facing up, single-sided and open: its views stay above it.
         const bool wall = std::string(c.file) == "textured.glb";
         for (int pitch : {wall ? 30 : -30, 10, 50})
             for (int yaw = 0; yaw < 360; yaw += 36) {
                 test::Image image;
-                ASSERT_TRUE(renderer->render(test::sampleCamera(scene, float(yaw) + 7.0f, float(pitch)), DirectionalLight{}, settings,
-                                             size, size, &image.stats, error))
-                    << error;
+                Camera camera = test::sampleCamera(scene, float(yaw) + 7.0f, float(pitch));
+                ASSERT_TRUE(renderer->render(camera, DirectionalLight{}, settings, size, size, &image.stats, error)) << error;
                 image.width = image.height = size;
                 image.rgba = target.readColor();
-                size_t n = interiorPinholes(image);
-                holes += n;
-                viewsWithHoles += n > 0;
+                Pinholes n = interiorPinholes(image, scene, camera);
+                holes += n.all;
+                onTheSurface += n.onTheSurface;
+                viewsWithHoles += n.onTheSurface > 0;
             }
-        std::printf("%s %s %s: %zu interior pinholes in %zu of 30 views\n", c.file,
-                    c.language == ShaderLanguage::Glsl ? "GLSL" : "HLSL", c.boundaryHull ? "boundary hull" : "every hull", holes,
-                    viewsWithHoles);
-        EXPECT_LE(holes, c.bound) << c.file;
+        std::printf("%s %s %s: %zu interior pinholes where the surface is, in %zu of 30 views (%zu with the true gaps)\n", c.file,
+                    c.language == ShaderLanguage::Glsl ? "GLSL" : "HLSL", c.boundaryHull ? "boundary hull" : "every hull", onTheSurface,
+                    viewsWithHoles, holes);
+        EXPECT_LE(onTheSurface, c.bound) << c.file;
     }
 }
 

@@ -227,6 +227,17 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
                 hop.from1 = ppomCorner(r.prism, k1);
             }
         }
+        // The walk from a neighbour tried in the rasterized prism's place ended without a hit: the
+        // next neighbour. (A ray that passes a few ulps above the rasterized prism's top, over its
+        // shared edge, enters the neighbour there through its exposed strip; the rasterizer gave the
+        // pixel to the lower top, and the first neighbour tried may be another one: the ray
+        // crosses it first and leaves the shell above the rasterized prism.)
+        if (next >= PPOM_NEIGHBOR_SENTINELS && retries > 0 && crossed && !(r.inside && r.s >= 0.0f)) {
+            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
+            crossed = false;
+            underneath = false;
+            hop = ppomNoHop();
+        }
         if (next >= PPOM_NEIGHBOR_SENTINELS) break;
         current = next >> 2;
     }
