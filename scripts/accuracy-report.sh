@@ -102,7 +102,8 @@ for line in sys.stdin:
   cat <<'EOF'
 
 Interior pinholes on closed shells (`Render.PinholeSweepOnClosedShellsDoesNotGrow`: 30 orbit views at 512x512,
-uncovered pixels whose four neighbours are covered):
+uncovered pixels whose four neighbours are covered, counted where the CPU's trace of every prism hits the surface;
+in brackets all of them, with the true gaps: rays between two bricks near the limb):
 
 EOF
   "$root/build/bin/ppom_render_tests" --gtest_filter='Render.PinholeSweepOnClosedShellsDoesNotGrow' 2>/dev/null |
