@@ -23,8 +23,11 @@ export function planPasses(r, method, settings) {
   const linear = settings.linearMarch ? ['PPOM_USE_LINEAR_MARCH'] : [];
   const passes = [];
   if (prismPass) {
-    // An open shell's boundary hull: the outer side, then the inner side (ppom_hull.h).
-    passes.push({ program: 'prism', features: linear, cull: 'back', blend, vertexCount: r.prismCount * 24 * (r.openShell ? 2 : 1) });
+    // The boundary hull, indexed (resources.js hullIndices: its faces that are not empty, the inner
+    // side's too on an open shell); without the list, 24 vertices a prism and side (ppom_hull.h).
+    const indexed = r.hullIndexCount > 0;
+    passes.push({ program: 'prism', features: linear, cull: 'back', blend, indexed,
+      vertexCount: indexed ? r.hullIndexCount : r.prismCount * 24 * (r.openShell ? 2 : 1) });
     passes.push({ program: 'prism', features: ['PPOM_USE_INSIDE_PASS', ...linear], cull: 'front', blend, vertexCount: r.prismCount * 24, inside: true });
   }
   const count = prismPass ? r.flatCount : r.triangleCount;
@@ -55,7 +58,7 @@ export function cameraInShellBox(shellMin, shellMax, model, eyeWorld) {
 }
 
 /** A PpomFrame uniform value with its per-primitive fields filled (makeFrameBlock); per draw: updateFrame. */
-export function frameBlock(shellMaterial, map, settings, innerHullPrisms = 0) {
+export function frameBlock(shellMaterial, map, settings, innerHullPrisms = 0, hullIndexed = false) {
   const s = settings;
   return {
     model: new Matrix4(), viewProj: new Matrix4(), cameraObj: new Vector4(), lightObj: new Vector4(0, 1, 0, 0),
@@ -67,7 +70,7 @@ export function frameBlock(shellMaterial, map, settings, innerHullPrisms = 0) {
     switches: new Vector4(s.shadows ? 1 : 0, s.ambientOcclusion ? 1 : 0, s.aoDirections, 0),
     tuning: new Vector4(s.stepsPerTexel, s.fadeDistance, s.shadowSoftness, s.horizonSamples),
     wrap: new Vector4(map.wrapS, map.wrapT, 0, 0),
-    walk: new Vector4(s.neighborTraversal, 1, s.linearMarch ? 1 : 0, innerHullPrisms),
+    walk: new Vector4(s.neighborTraversal, hullIndexed ? 2 : 1, s.linearMarch ? 1 : 0, innerHullPrisms),
   };
 }
 

@@ -9,7 +9,7 @@
 // count). The base geometry and material stay in mesh.userData.ppom. Files without the extension
 // are left exactly as loaded; a shell that fails a check (extension.js) leaves its primitive as
 // three loaded it, with one console warning per file naming the first problem. It never throws.
-import { BufferGeometry, Mesh, Sphere, Box3, Vector3 } from 'three';
+import { BufferAttribute, BufferGeometry, Mesh, Sphere, Box3, Vector3 } from 'three';
 import { EXTENSION, FORMAT_VERSION, OLDEST_FORMAT_VERSION, ShellProblem, loadHeightMap, loadShell, readShellMaterial } from './extension.js';
 import { SLOTS, dataTexture, drawLists, heightTexture, materialBlock, packMaterialStreams, packMaxMip, whiteTexture } from './resources.js';
 import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, openShell, planPasses, updateFrame } from './plan.js';
@@ -118,6 +118,7 @@ export class PPOMPrismShellPlugin {
       where, shellMaterial, map, uniforms, triangleLists, lists,
       box: geometry.boundingBox.clone(),
       counts: { prismCount: shell.prismTriangles.length, triangleCount, flatCount: lists.flat.length, openShell: openShell(shell.neighbors),
+        hullIndexCount: lists.hull.length,
         alphaMode: materialBlock(materialDef, streams).flags.x, doubleSided: !!materialDef.doubleSided },
     };
   }
@@ -126,7 +127,7 @@ export class PPOMPrismShellPlugin {
   _attach(mesh, r) {
     const passes = planPasses(r.counts, this.settings.method, this.settings);
     if (!passes.length) return;
-    const frame = frameBlock(r.shellMaterial, r.map, this.settings, r.counts.openShell ? r.counts.prismCount : 0);
+    const frame = frameBlock(r.shellMaterial, r.map, this.settings, r.counts.openShell ? r.counts.prismCount : 0, r.counts.hullIndexCount > 0);
     // The bounding sphere: the shell's box and the base box (culling), centred on the base box
     // (three sorts BLEND objects by this centre, the plan by the base box centre).
     const box = r.box.clone();
@@ -139,6 +140,7 @@ export class PPOMPrismShellPlugin {
       const uniforms = { ...r.uniforms, ppomFrame: { value: frame } };
       if (pass.triangles) uniforms.bTriangleList = { value: r.triangleLists[pass.triangles] };
       const geometry = new BufferGeometry();
+      if (pass.indexed) geometry.setIndex(new BufferAttribute(r.lists.hull, 1));
       geometry.setDrawRange(0, pass.vertexCount);
       geometry.boundingSphere = sphere;
       geometry.boundingBox = box;

@@ -178,5 +178,97 @@ export function drawLists(indices, triangleCount, positions, shell, heightScale,
         }
     }
   });
-  return { all, flat, shellMin: min, shellMax: max };
+  const open = shell.neighbors.some((link) => link === 0xffffffff || link === 0xfffffffe);
+  const hull = hullIndices(indices, positions, shell, heightScale, heightOffset, open);
+  return { all, flat, shellMin: min, shellMax: max, hull };
+}
+
+/**
+ * DrawLists::hullIndices (runtime/src/draw_lists.cpp): the boundary hull as an index list, the
+ * faces of the 24-vertex draw that are not empty, by hull vertex prism * 24 + slot
+ * (ppomHullSlotVertex in shaders/frame/ppom_hull.h), every face with an edge along a vertex line
+ * split at the other hull vertices on that line (no T-junctions). WebGL 2 takes a flat varying from
+ * a triangle's last vertex, so a split triangle ends with its own prism's vertex (the C++ list
+ * starts with it, for Vulkan and Direct3D). `open`: the inner side too.
+ */
+export function hullIndices(indices, positions, shell, heightScale, heightOffset, open) {
+  const prisms = shell.prismTriangles.length;
+  if (prisms === 0 || prisms >= Math.floor(0xffffffff / 24)) return new Uint32Array(0);
+  const height = (texel) => heightScale * texel / 65535 + heightOffset; // doubles, as the C++ list
+  const low = (p) => Math.min(height(shell.bounds[p] & 0xffff), height(shell.bounds[p] >>> 16));
+  const high = (p) => Math.max(height(shell.bounds[p] & 0xffff), height(shell.bounds[p] >>> 16));
+  const shared = (link) => link < 0xfffffffc;
+  const TOP = 0, BOTTOM = 1, FOOT = 2, HEAD = 5;
+  const slot = (p, h, c) => p * 24 + 3 * h + c;
+  const faces = [];
+  const slab = (p, k, bottom, top) => {
+    if (!(bottom.w < top.w)) return;
+    const k1 = k === 2 ? 0 : k + 1, startToEnd = ((shell.diagonals[p] >>> k) & 1) !== 0;
+    const corner = (c) => slot(p, c < 2 ? bottom.h : top.h, c === 0 || c === 3 ? k : k1);
+    for (const c of [0, 1, startToEnd ? 2 : 3]) faces.push(corner(c));
+    for (const c of [startToEnd ? 0 : 1, 2, 3]) faces.push(corner(c));
+  };
+  for (let p = 0; p < prisms; ++p) {
+    for (let c = 0; c < 3; ++c) faces.push(slot(p, TOP, c));
+    for (let k = 0; k < 3; ++k) {
+      let foot = { h: BOTTOM, w: low(p) };
+      const link = shell.neighbors[p * 3 + k];
+      if (shared(link) && high(link >>> 2) > foot.w) foot = { h: FOOT + k, w: high(link >>> 2) };
+      slab(p, k, foot, { h: TOP, w: high(p) });
+    }
+  }
+  for (let p = 0; open && p < prisms; ++p) {
+    for (const c of [0, 2, 1]) faces.push(slot(p, BOTTOM, c));
+    for (let k = 0; k < 3; ++k) {
+      const link = shell.neighbors[p * 3 + k];
+      if (!shared(link)) continue;
+      let head = { h: TOP, w: high(p) };
+      if (low(link >>> 2) < head.w) head = { h: HEAD + k, w: low(link >>> 2) };
+      slab(p, k, { h: BOTTOM, w: low(p) }, head);
+    }
+  }
+  // The hull vertex's height, and its vertex line (position and direction, bit for bit).
+  const heightOf = (s) => {
+    const p = Math.floor(s / 24), code = Math.floor((s % 24) / 3);
+    if (code === TOP || code === BOTTOM) return code === TOP ? high(p) : low(p);
+    const other = shell.neighbors[p * 3 + ((code - FOOT) % 3)] >>> 2;
+    return code < HEAD ? Math.max(high(other), low(p)) : Math.min(low(other), high(p));
+  };
+  const lineIds = new Map(), lineOfVertex = [];
+  const lineOf = (s) => {
+    const v = indices[shell.prismTriangles[Math.floor(s / 24)] * 3 + ((s % 24) % 3)];
+    if (lineOfVertex[v] === undefined) {
+      const key = [0, 1, 2].map((i) => Math.fround(positions[v * 3 + i])).concat([0, 1, 2].map((i) => Math.fround(shell.extrusion[v * 3 + i]))).join(',');
+      if (!lineIds.has(key)) lineIds.set(key, lineIds.size);
+      lineOfVertex[v] = lineIds.get(key);
+    }
+    return lineOfVertex[v];
+  };
+  const onLine = new Map(); // line -> Map(height -> lowest slot)
+  for (const s of faces) {
+    const line = lineOf(s), h = heightOf(s);
+    if (!onLine.has(line)) onLine.set(line, new Map());
+    const m = onLine.get(line);
+    if (!m.has(h) || s < m.get(h)) m.set(h, s);
+  }
+  const sorted = new Map();
+  const heightsOn = (line) => {
+    if (!sorted.has(line)) sorted.set(line, [...onLine.get(line).entries()].sort((a, b) => a[0] - b[0]));
+    return sorted.get(line);
+  };
+  const out = [];
+  for (let t = 0; t + 2 < faces.length; t += 3) {
+    const v = faces.slice(t, t + 3);
+    let edge = -1;
+    for (let e = 0; e < 3 && edge < 0; ++e)
+      if (lineOf(v[e]) === lineOf(v[(e + 1) % 3]) && heightOf(v[e]) !== heightOf(v[(e + 1) % 3])) edge = e;
+    if (edge < 0) { out.push(...v); continue; }
+    const from = v[edge], to = v[(edge + 1) % 3], apex = v[(edge + 2) % 3];
+    const h0 = heightOf(from), h1 = heightOf(to), lo = Math.min(h0, h1), hi = Math.max(h0, h1);
+    const between = heightsOn(lineOf(from)).filter(([h]) => h > lo && h < hi).map(([, s]) => s);
+    if (!between.length) { out.push(...v); continue; }
+    const chain = [from, ...(h0 < h1 ? between : between.reverse()), to];
+    for (let k = 0; k + 1 < chain.length; ++k) out.push(chain[k], chain[k + 1], apex);
+  }
+  return new Uint32Array(out);
 }
