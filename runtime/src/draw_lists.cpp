@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
 
 #include <ppom/format.h>
 #include <ppom/runtime.h>
@@ -90,18 +89,69 @@ private:
 
 // The base vertices' vertex lines: one id per distinct (position, extrusion direction), bit for
 // bit, so that a seam's split vertices share their line (the hull's points on it are the same floats).
-std::vector<uint32_t> vertexLines(const Primitive& p)
+// (Sorted, not hashed or mapped: a million-triangle mesh takes a fraction of a second.)
+std::vector<uint32_t> vertexLines(const Primitive& p, uint32_t& lineCount)
 {
-    std::map<std::array<uint32_t, 6>, uint32_t> ids;
-    std::vector<uint32_t> line(p.vertexCount());
-    for (size_t v = 0; v < line.size(); ++v) {
-        std::array<uint32_t, 6> key;
-        std::memcpy(key.data(), &p.positions[v * 3], 12);
-        std::memcpy(key.data() + 3, &p.extrusion[v * 3], 12);
-        line[v] = ids.emplace(key, uint32_t(ids.size())).first->second;
+    using Key = std::array<uint32_t, 6>;
+    std::vector<std::pair<Key, uint32_t>> keys(p.vertexCount());
+    for (size_t v = 0; v < keys.size(); ++v) {
+        std::memcpy(keys[v].first.data(), &p.positions[v * 3], 12);
+        std::memcpy(keys[v].first.data() + 3, &p.extrusion[v * 3], 12);
+        keys[v].second = uint32_t(v);
     }
+    std::sort(keys.begin(), keys.end());
+    std::vector<uint32_t> line(keys.size());
+    lineCount = 0;
+    for (size_t k = 0; k < keys.size(); ++k) {
+        if (k > 0 && keys[k].first != keys[k - 1].first) ++lineCount;
+        line[keys[k].second] = lineCount;
+    }
+    lineCount += keys.empty() ? 0 : 1;
     return line;
 }
+
+// The hull vertices on each vertex line by height (ties by slot): line L's are
+// byLine[start[L] .. start[L + 1]). Bucketed by line in slot order, each bucket (a vertex's ring,
+// a few points) then sorted: linear in the hull's size.
+struct LinePoints {
+    struct Point {
+        double height;
+        uint32_t slot;
+        bool operator<(const Point& o) const { return height != o.height ? height < o.height : slot < o.slot; }
+    };
+    std::vector<Point> byLine;
+    std::vector<uint32_t> start;
+
+    LinePoints(const HullIndexer& hull, const std::vector<uint32_t>& lineOfVertex, uint32_t lineCount, uint32_t slotCount,
+               const std::vector<uint32_t>& triangles)
+    {
+        std::vector<uint8_t> used(slotCount, 0);
+        for (uint32_t s : triangles) used[s] = 1;
+        start.assign(size_t(lineCount) + 1, 0);
+        for (uint32_t s = 0; s < slotCount; ++s)
+            if (used[s]) ++start[lineOfVertex[hull.baseVertexOfSlot(s)] + 1];
+        for (size_t l = 1; l < start.size(); ++l) start[l] += start[l - 1];
+        byLine.resize(start.back());
+        std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+        for (uint32_t s = 0; s < slotCount; ++s)
+            if (used[s]) byLine[fill[lineOfVertex[hull.baseVertexOfSlot(s)]]++] = {hull.heightOfSlot(s), s};
+        for (uint32_t l = 0; l < lineCount; ++l) std::sort(byLine.begin() + start[l], byLine.begin() + start[l + 1]);
+    }
+
+    // The hull vertices strictly between heights h0 and h1 on `line`, one per height (its lowest
+    // slot: a point is one vertex whichever prism names it), in order from h0 to h1.
+    void between(uint32_t line, double h0, double h1, std::vector<uint32_t>& out) const
+    {
+        const double lo = std::min(h0, h1), hi = std::max(h0, h1);
+        size_t begin = out.size();
+        for (uint32_t k = start[line]; k < start[size_t(line) + 1]; ++k) {
+            const Point& p = byLine[k];
+            bool first = k == start[line] || byLine[k - 1].height != p.height;
+            if (first && p.height > lo && p.height < hi) out.push_back(p.slot);
+        }
+        if (h0 > h1) std::reverse(out.begin() + long(begin), out.end());
+    }
+};
 
 // Splits every hull edge that runs along a vertex line at the heights of the other hull vertices
 // on that line, so no corner lies inside another face's edge (a T-junction: where prisms of
@@ -113,15 +163,11 @@ std::vector<uint32_t> vertexLines(const Primitive& p)
 // prism names it: the same floats.
 std::vector<uint32_t> splitVertexLineEdges(const HullIndexer& hull, const Primitive& p, const std::vector<uint32_t>& triangles)
 {
-    const std::vector<uint32_t> lineOfVertex = vertexLines(p);
+    uint32_t lineCount = 0;
+    const std::vector<uint32_t> lineOfVertex = vertexLines(p, lineCount);
     auto lineOf = [&](uint32_t s) { return lineOfVertex[hull.baseVertexOfSlot(s)]; };
-    // Per line, its hull vertices by height, one per height (the lowest slot).
-    std::map<uint32_t, std::map<double, uint32_t>> onLine;
-    for (uint32_t s : triangles) {
-        auto [at, added] = onLine[lineOf(s)].emplace(hull.heightOfSlot(s), s);
-        if (!added && s < at->second) at->second = s;
-    }
-    std::vector<uint32_t> out;
+    const LinePoints points(hull, lineOfVertex, lineCount, uint32_t(p.prismCount() * 24), triangles);
+    std::vector<uint32_t> out, chain;
     out.reserve(triangles.size() * 2);
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const uint32_t* v = &triangles[t];
@@ -133,14 +179,8 @@ std::vector<uint32_t> splitVertexLineEdges(const HullIndexer& hull, const Primit
             continue;
         }
         const uint32_t from = v[edge], to = v[(edge + 1) % 3], apex = v[(edge + 2) % 3];
-        const double h0 = hull.heightOfSlot(from), h1 = hull.heightOfSlot(to);
-        const std::map<double, uint32_t>& heights = onLine[lineOf(from)];
-        std::vector<uint32_t> chain = {from};
-        if (h0 < h1)
-            for (auto it = heights.upper_bound(h0); it != heights.end() && it->first < h1; ++it) chain.push_back(it->second);
-        else
-            for (auto it = std::make_reverse_iterator(heights.lower_bound(h0)); it != heights.rend() && it->first > h1; ++it)
-                chain.push_back(it->second);
+        chain.assign(1, from);
+        points.between(lineOf(from), hull.heightOfSlot(from), hull.heightOfSlot(to), chain);
         chain.push_back(to);
         if (chain.size() == 2) {
             out.insert(out.end(), v, v + 3);
