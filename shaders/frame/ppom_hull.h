@@ -76,7 +76,7 @@ PPOM_INLINE vec3 ppomHullFaceCorner(PpomPrism p, uint prism, int face, int corne
 // the triangles of ppomHullFaceCorner that are not empty, by hull vertex `prism * 24 + slot`, so the
 // corners that a prism's faces share are one vertex, shaded once. Slot 3 * height + corner: corner
 // `corner` of the base triangle at one of the heights those faces use, which are (with slab k's
-// neighbour m) 0 the top wlo, 1 the bottom wlo, 2 + k the exposed strip's foot max(whi of m, wlo),
+// neighbour m) 0 the top whi, 1 the bottom wlo, 2 + k the exposed strip's foot max(whi of m, wlo),
 // 5 + k the inner strip's head min(wlo of m, whi); the same expressions as ppomDrawnSlabRange's,
 // so the same bits as the 24-vertex draw (a test compares the two). Loads one corner, not three.
 PPOM_INLINE vec3 ppomHullSlotVertex(int vertexId, PPOM_OUT(uint) prism)
