@@ -165,8 +165,9 @@ Pinholes interiorPinholes(const test::Image& image, const CookedScene& scene, co
 // and the walk went on to the rasterized prism's other neighbours; 39 and 14 before a graze was
 // handed to the neighbours). The sphere's is not rasterized at all: a sliver strip whose facing
 // llvmpipe decides before it snaps the vertices (tests/test_watertight.cpp reproduces it pixel for
-// pixel). The wall's is rasterized by a prism whose hull triangle the ray crosses while it passes
-// outside the prism's bilinear slab, and the prism it then enters is not among the neighbours tried.
+// pixel). The wall's lies 0.0007 px from a vertex line where the strips of two prisms that share only
+// that vertex meet; the snap gives it to the one the ray misses, and the walk tries only that prism's
+// edge neighbours, not the one across the vertex line.
 TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
 {
     struct Case {
