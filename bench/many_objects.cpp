@@ -112,6 +112,7 @@ CookedScene buildScene(const CookedScene& sphere, const CookedScene& wall, int t
 struct Frame {
     double medianCpuMs = 0.0, medianWallMs = 0.0;
     FrameStats stats;
+    uint64_t timedInvocations = 0;  // the API's fragment shader invocations in a timed frame (counters off)
     compare::Render render;
     size_t covered = 0;
 };
@@ -131,6 +132,7 @@ Frame renderFrames(GlRenderer& renderer, tools::OffscreenTarget& target, const C
     std::sort(cpu.begin(), cpu.end());
     std::sort(wall.begin(), wall.end());
     Frame f;
+    f.timedInvocations = stats.pipelineFragmentInvocations;
     f.medianCpuMs = cpu[cpu.size() / 2];
     f.medianWallMs = wall[wall.size() / 2];
     if (!renderer.render(camera, DirectionalLight{}, s, w, h, &f.stats, error)) failWith(error);
@@ -206,6 +208,15 @@ int main(int argc, char** argv)
                     (unsigned long long)f->stats.trianglesDrawn, (unsigned long long)f->stats.instancesPrism,
                     (unsigned long long)f->stats.instancesPom, (unsigned long long)f->stats.instancesBase,
                     (unsigned long long)f->stats.instancesFading);
+    // Deterministic counts of the counted frame (per covered pixel): what the time goes into.
+    std::printf("%-22s %12s %12s %12s %12s %12s %12s\n", "per covered px", "invocations", "timed (API)", "shaded", "height reads", "hops", "cell tests");
+    for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all classic POM", &pom}}) {
+        double px = double(std::max<size_t>(f->covered, 1));
+        std::printf("%-22s %12.2f %12.2f %12.2f %12.2f %12.2f %12.2f\n", name, double(f->stats.fragmentInvocations) / px,
+                    double(f->timedInvocations) / px,
+                    double(f->stats.shadedFragments) / px, double(f->stats.marchSteps) / px, double(f->stats.neighborHops) / px,
+                    double(f->stats.cellTests) / px);
+    }
     std::printf("relief LOD against all prism POM: %.4f mismatched px per silhouette px, PSNR %.1f dB\n", m.mismatchPerSilhouette, m.psnr);
     if (!images.empty() &&
         !(tools::writeColorPng(images + "-prism.png", prism.render.rgba, width, height) &&

@@ -16,18 +16,22 @@ trap 'rm -f "$log"' EXIT
   echo "units of the scene's height scale, over pixels both cover. The test asserts per-scene bounds on ppom's three"
   echo "figures and that classic POM mismatches at least 5x as many pixels on every curved scene."
   echo
-  echo "| scene | view | ppom mismatch | ppom /silhouette px | ppom depth mean | ppom depth p95 | ppom PSNR | POM mismatch | POM /silhouette px | POM depth p95 | POM PSNR | POM / ppom mismatch |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| API | scene | view | ppom mismatch | ppom /silhouette px | ppom depth mean | ppom depth p95 | ppom PSNR | POM mismatch | POM /silhouette px | POM depth p95 | POM PSNR | POM / ppom mismatch |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   python3 - "$log" <<'PY'
 import re, sys
-row = re.compile(r"^(\S+)\s+(\S+)\s+ppom: mismatch\s+(\d+) \(([\d.]+)/silhouette px\) depth mean ([\d.]+) p95 ([\d.]+) PSNR\s+([\d.]+) \| "
+row = re.compile(r"^(\S+)\s+(\S+)\s+(\S+)\s+ppom: mismatch\s+(\d+) \(([\d.]+)/silhouette px\) depth mean ([\d.]+) p95 ([\d.]+) PSNR\s+([\d.]+) \| "
                  r"pom: mismatch\s+(\d+) \(([\d.]+)\) depth p95 ([\d.]+) PSNR\s+([\d.]+)$")
+rows = 0
 for line in open(sys.argv[1]):
     m = row.match(line.strip())
     if m:
         g = m.groups()
-        ratio = "%.1f" % (int(g[7]) / int(g[2])) if int(g[2]) else "inf"
+        ratio = "%.1f" % (int(g[8]) / int(g[3])) if int(g[3]) else "inf"
         print("| " + " | ".join(g) + " | " + ratio + " |")
+        rows += 1
+if rows == 0:
+    sys.exit("accuracy-report: no scene rows in the test output (has its printed format changed?)")
 PY
   echo
   echo "Reference convergence (halving the micro-triangles; asserted below a third of each bound):"

@@ -1,6 +1,10 @@
 // Renders of the built-in sample through the OpenGL backend on llvmpipe: determinism, silhouettes,
 // nothing outside the prism hull, zero height equal to the base mesh, the HLSL path against GLSL.
 #include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "cpu_trace.h"
 #include "render_util.h"
@@ -216,6 +220,41 @@ TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
 }
 
 }  // namespace
+
+// Opaque instances are drawn front to back (a depth test before the fragment stage then rejects
+// what they hide), BLEND ones after them, back to front: the sample sphere five times along the
+// view axis, in scene order at distances 8, 2, 5 (opaque) and 3, 9 (a BLEND copy of its material).
+TEST(Render, DrawOrderIsOpaqueFrontToBackThenBlendBackToFront)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    ASSERT_EQ(scene.primitives.size(), 1u);
+    ASSERT_GE(scene.primitives[0].material, 0);
+    Primitive blended = scene.primitives[0];
+    scene.materials.push_back(scene.materials[size_t(blended.material)]);
+    scene.materials.back().alphaMode = AlphaMode::Blend;
+    blended.material = int(scene.materials.size()) - 1;
+    scene.primitives.push_back(blended);
+    const float distances[5] = {8.0f, 2.0f, 5.0f, 3.0f, 9.0f};
+    scene.instances.clear();
+    for (int i = 0; i < 5; ++i) {
+        Instance instance;
+        glm::mat4 model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, -distances[i]));
+        std::memcpy(instance.model, glm::value_ptr(model), sizeof instance.model);
+        instance.primitive = i < 3 ? 0u : 1u;
+        scene.instances.push_back(instance);
+    }
+    SceneResources resources = prepareScene(scene);
+    Camera camera;
+    camera.eye[0] = camera.eye[1] = camera.eye[2] = 0.0f;
+    camera.target[0] = camera.target[1] = 0.0f;
+    camera.target[2] = -1.0f;
+    camera.farPlane = 100.0f;
+    FramePlan plan = planFrame(scene, resources, camera, DirectionalLight{}, RenderSettings{}, 64, 64, ClipDepth::MinusOneToOne);
+    std::vector<uint32_t> order;
+    for (const Draw& draw : plan.draws)
+        if (order.empty() || order.back() != draw.instance) order.push_back(draw.instance);
+    EXPECT_EQ(order, (std::vector<uint32_t>{1, 2, 0, 4, 3}));
+}
 
 namespace {
 

@@ -169,24 +169,24 @@ void readShaderCounters(const uint32_t counters[PPOM_COUNTER_SLOTS], FrameStats&
 
 namespace {
 
-// Opaque and masked instances first, in scene order; then the BLEND ones back to front by the
-// view depth of their base box centre (glTF 2.0 section 3.9.4 leaves the order to the renderer).
-// Per instance only: the triangles of one blended primitive are not sorted, and its prism hulls
-// blend each visible hit once (the depth test keeps the nearest).
+// Opaque and masked instances first, front to back by the view depth of their base box centre, so
+// a depth test before the fragment stage rejects what they hide (classic POM and the base mesh
+// everywhere; prism POM where the API honours its conservative depth: llvmpipe tests a fragment that
+// writes depth after the shader, so only the baselines gain there); then the BLEND ones back to
+// front (glTF 2.0 section 3.9.4 leaves the order to the renderer). Per instance only: the
+// triangles of one primitive are not sorted, and a blended primitive's prism hulls blend each
+// visible hit once (the depth test keeps the nearest).
 std::vector<uint32_t> drawOrder(const CookedScene& scene, const SceneResources& resources, const glm::mat4& viewProj)
 {
     std::vector<uint32_t> order, blended;
     std::vector<float> depth(scene.instances.size(), 0.0f);
     for (uint32_t i = 0; i < scene.instances.size(); ++i) {
         const PrimitiveResources& p = resources.primitives[scene.instances[i].primitive];
-        if (p.alphaMode != AlphaMode::Blend) {
-            order.push_back(i);
-            continue;
-        }
         glm::vec4 clip = viewProj * glm::make_mat4(scene.instances[i].model) * glm::vec4(0.5f * (p.boxMin + p.boxMax), 1.0f);
         depth[i] = clip.w;
-        blended.push_back(i);
+        (p.alphaMode == AlphaMode::Blend ? blended : order).push_back(i);
     }
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return depth[a] < depth[b]; });
     std::stable_sort(blended.begin(), blended.end(), [&](uint32_t a, uint32_t b) { return depth[a] > depth[b]; });
     order.insert(order.end(), blended.begin(), blended.end());
     return order;

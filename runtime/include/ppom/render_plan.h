@@ -135,7 +135,7 @@ struct Draw {
 };
 
 // A frame: clear colour to (0, 0, 0, 0) and depth to 1, then the draws in order (opaque and
-// masked first in scene order, then BLEND back to front).
+// masked first, front to back, then BLEND back to front).
 struct FramePlan {
     glm::mat4 view{1.0f}, projection{1.0f};
     std::vector<Draw> draws;

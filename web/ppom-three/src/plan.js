@@ -1,8 +1,9 @@
 // The draw plan's rules (runtime/src/render_plan.cpp), kept in the same shape so the two stay
 // comparable: which passes a primitive draws with which variant, cull mode and blending; the
 // camera-in-shell test for the inside pass; the frame block (frame_block.cpp makeFrameBlock).
-// Draw order is three's: opaque objects first, BLEND objects back to front by their bounding
-// sphere's centre (the plan sorts by the base box centre, which the plugin makes that centre).
+// Draw order is three's: opaque objects first (grouped by material, then front to back), BLEND
+// objects back to front by their bounding sphere's centre (the plan sorts both by the base box
+// centre, which the plugin makes that centre).
 import { Matrix4, Vector3, Vector4 } from 'three';
 
 /** RenderSettings' defaults (runtime/include/ppom/render.h), for the fields the frame block reads. */
