@@ -1,7 +1,8 @@
 // many_objects.cpp - the many-object scene: the built-in sample sphere and textured wall as hundreds
 // of instances on a floor of wall tiles receding to the horizon, drawn with every instance on
 // prism POM (relief LOD off), with the relief LOD (the screen-size choice), and with every instance
-// on classic POM. Reports the median frame CPU time of each side by side (counters compiled out),
+// on classic POM; the first two again with hidden-fragment culling (RenderSettings::cullHiddenFragments).
+// Reports the median frame CPU time of each side by side (counters compiled out),
 // the instances per method, and the LOD image's error against all-prism-POM.
 // Usage: many_objects [--size WxH] [--frames N] [--spheres N] [--tiles N] [--images PREFIX]
 //   [--lod-prism-pixels P] [--lod-pom-pixels Q] [--lod-fade-band B]: the relief LOD's thresholds and fade band
@@ -192,17 +193,24 @@ int main(int argc, char** argv)
     allPrism.reliefLod = false;
     allPom.method = Method::Pom;
     allPom.reliefLod = false;
+    RenderSettings allPrismCulled = allPrism, lodCulled = lod;
+    allPrismCulled.cullHiddenFragments = lodCulled.cullHiddenFragments = true;
     Frame prism = renderFrames(*renderer, target, camera, allPrism, width, height, frames);
     Frame chosen = renderFrames(*renderer, target, camera, lod, width, height, frames);
+    Frame prismCulled = renderFrames(*renderer, target, camera, allPrismCulled, width, height, frames);
+    Frame chosenCulled = renderFrames(*renderer, target, camera, lodCulled, width, height, frames);
     Frame pom = renderFrames(*renderer, target, camera, allPom, width, height, frames);
     compare::Metrics m = compare::compareRenders(prism.render, chosen.render, 0.08);
+    compare::Metrics mc = compare::compareRenders(prism.render, chosenCulled.render, 0.08);
+    compare::Metrics culledPrism = compare::compareRenders(prism.render, prismCulled.render, 0.08);
 
     std::printf("many objects: %d spheres + %d wall tiles (%zu instances), %dx%d, llvmpipe, median of %d frames, counters off\n", spheres,
                 tiles, scene.instances.size(), width, height, frames);
     if (!lod.costProbe.empty()) std::printf("cost probe %s in every setting\n", lod.costProbe.c_str());
     std::printf("%-22s %10s %8s %9s %8s %10s %6s %6s %6s %6s\n", "method", "CPU ms", "x POM", "covered", "prisms", "triangles", "ppom", "pom", "base",
                 "fading");
-    for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all classic POM", &pom}})
+    for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all prism POM, culled", &prismCulled},
+                           {"relief LOD, culled", &chosenCulled}, {"all classic POM", &pom}})
         std::printf("%-22s %10.1f %8.2f %9zu %8llu %10llu %6llu %6llu %6llu %6llu\n", name, f->medianCpuMs,
                     f->medianCpuMs / std::max(pom.medianCpuMs, 1e-3), f->covered, (unsigned long long)f->stats.prismsDrawn,
                     (unsigned long long)f->stats.trianglesDrawn, (unsigned long long)f->stats.instancesPrism,
@@ -210,7 +218,8 @@ int main(int argc, char** argv)
                     (unsigned long long)f->stats.instancesFading);
     // Deterministic counts of the counted frame (per covered pixel): what the time goes into.
     std::printf("%-22s %12s %12s %12s %12s %12s %12s\n", "per covered px", "invocations", "timed (API)", "shaded", "height reads", "hops", "cell tests");
-    for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all classic POM", &pom}}) {
+    for (auto [name, f] : {std::pair<const char*, const Frame*>{"all prism POM", &prism}, {"relief LOD", &chosen}, {"all prism POM, culled", &prismCulled},
+                           {"relief LOD, culled", &chosenCulled}, {"all classic POM", &pom}}) {
         double px = double(std::max<size_t>(f->covered, 1));
         std::printf("%-22s %12.2f %12.2f %12.2f %12.2f %12.2f %12.2f\n", name, double(f->stats.fragmentInvocations) / px,
                     double(f->timedInvocations) / px,
@@ -218,6 +227,10 @@ int main(int argc, char** argv)
                     double(f->stats.cellTests) / px);
     }
     std::printf("relief LOD against all prism POM: %.4f mismatched px per silhouette px, PSNR %.1f dB\n", m.mismatchPerSilhouette, m.psnr);
+    std::printf("relief LOD, culled, against all prism POM: %.4f mismatched px per silhouette px, PSNR %.1f dB\n", mc.mismatchPerSilhouette,
+                mc.psnr);
+    std::printf("all prism POM, culled, against all prism POM: %zu pixels differ in coverage, colour RMS %.6f\n", culledPrism.coverageMismatch,
+                culledPrism.colorRms);
     if (!images.empty() &&
         !(tools::writeColorPng(images + "-prism.png", prism.render.rgba, width, height) &&
           tools::writeColorPng(images + "-lod.png", chosen.render.rgba, width, height) &&

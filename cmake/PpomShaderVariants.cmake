@@ -8,6 +8,8 @@
 # ppom_shader_variant_defines(<out_var> <entry>): the -D flags of one entry.
 function(ppom_shader_variants out_var)
   file(STRINGS ${PROJECT_SOURCE_DIR}/shaders/ppom_variants.txt lines REGEX "^[a-z]")
+  # A variant added to the list reconfigures the build (the cross-compiled files are listed here).
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/ppom_variants.txt)
   set(entries "")
   foreach(line IN LISTS lines)
     string(REGEX REPLACE "[ \t]+" ";" fields "${line}")

@@ -256,6 +256,54 @@ TEST(Render, DrawOrderIsOpaqueFrontToBackThenBlendBackToFront)
     EXPECT_EQ(order, (std::vector<uint32_t>{1, 2, 0, 4, 3}));
 }
 
+// Hidden-fragment culling draws the same image with fewer hits shaded: the sample sphere three
+// times, each partly behind the one before (hull fragments behind hits, silhouettes over other
+// instances), at 256^2. Coverage and depth are those of the one-pass frame; colour differs only
+// where two fragments find the same hit (which one the depth test keeps). GLSL and HLSL alike.
+TEST(Render, HiddenFragmentCullingKeepsTheImageAndShadesFewerHits)
+{
+    CookedScene scene = test::loadSample("sphere.glb");
+    const glm::mat4 base = glm::make_mat4(scene.instances.at(0).model);
+    scene.instances.clear();
+    for (glm::vec3 offset : {glm::vec3(0.0f), glm::vec3(0.9f, 0.2f, -1.6f), glm::vec3(-0.8f, -0.3f, -3.2f)}) {
+        Instance instance;
+        glm::mat4 model = glm::translate(glm::mat4(1.0f), offset) * base;
+        std::memcpy(instance.model, glm::value_ptr(model), sizeof instance.model);
+        scene.instances.push_back(instance);
+    }
+    Camera camera = test::sampleCamera(scene, 15.0f, 10.0f);
+    camera.farPlane = 100.0f;
+    RenderSettings plain, culled;
+    culled.cullHiddenFragments = true;
+    SceneResources resources = prepareScene(scene);
+    EXPECT_TRUE(planFrame(scene, resources, camera, DirectionalLight{}, culled, 256, 256, ClipDepth::MinusOneToOne).cullHiddenFragments);
+    test::Image a = test::render(scene, camera, plain), b = test::render(scene, camera, culled);
+    size_t covered = 0, coverage = 0, depth = 0, colour = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            size_t i = size_t(y) * 256 + size_t(x);
+            covered += a.covered(x, y);
+            coverage += a.covered(x, y) != b.covered(x, y);
+            depth += a.covered(x, y) && std::abs(a.depth[i] - b.depth[i]) > 1e-6f;
+            for (int c = 0; c < 3; ++c) colour += std::abs(int(a.rgba[i * 4 + c]) - int(b.rgba[i * 4 + c])) > 2 ? 1 : 0;
+        }
+    EXPECT_GT(covered, 10000u);
+    EXPECT_EQ(coverage, 0u);
+    EXPECT_EQ(depth, 0u);
+    EXPECT_LE(colour, covered / 1000);
+    EXPECT_LT(b.stats.shadedFragments, a.stats.shadedFragments);
+    // The HLSL shaders' culling variants (cross-compiled) cover what the GLSL ones do.
+    RenderSettings culledHlsl = culled;
+    culledHlsl.shaders = ShaderLanguage::Hlsl;
+    test::Image h = test::render(scene, camera, culledHlsl);
+    size_t hlslCoverage = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) hlslCoverage += h.covered(x, y) != b.covered(x, y);
+    EXPECT_EQ(hlslCoverage, 0u);
+    std::printf("hidden-fragment culling: %zu covered px, %zu colour channels off by more than 2; shaded %llu -> %llu\n", covered, colour,
+                (unsigned long long)a.stats.shadedFragments, (unsigned long long)b.stats.shadedFragments);
+}
+
 namespace {
 
 // The relief LOD picks each instance's method from its relief's size on screen, and only lowers

@@ -236,6 +236,8 @@ public:
         glDeleteBuffers(1, &flatMaxMip_);
         glDeleteTextures(1, &flatTexture_);
         glDeleteTextures(1, &whiteTexture_);
+        glDeleteTextures(1, &nearestHullDepth_);  // (0 is ignored)
+        glDeleteTextures(1, &firstPassDepth_);
         glDeleteBuffers(1, &frame_);
         glDeleteBuffers(1, &counters_);
         glDeleteVertexArrays(1, &vao_);
@@ -246,7 +248,12 @@ public:
     bool render(const Camera& camera, const DirectionalLight& light, const RenderSettings& settings, int width, int height,
                 FrameStats* stats, std::string& error) override
     {
-        FramePlan plan = planFrame(scene_, resources_, camera, light, settings, width, height, ClipDepth::MinusOneToOne);
+        RenderSettings planned = settings;
+        // Culling copies the depth buffer into textures: not from a multisampled framebuffer.
+        GLint sampleBuffers = 0;
+        glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+        planned.cullHiddenFragments = settings.cullHiddenFragments && sampleBuffers == 0;
+        FramePlan plan = planFrame(scene_, resources_, camera, light, planned, width, height, ClipDepth::MinusOneToOne);
         for (const ShaderVariant& v : plan.variants)
             if (!program(v, settings.shaders, error)) return false;
         beginFrame(width, height);
@@ -256,10 +263,21 @@ public:
         double cpuStart = processCpuMilliseconds();
         glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
         glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
-        for (const Draw& draw : plan.draws) {
-            bindDraw(draw);
-            for (const Pass& pass : draw.passes) drawPass(draw, pass, settings.shaders);
+        if (plan.cullHiddenFragments) cullTargets(width, height);
+        for (Phase phase : {Phase::HullDepth, Phase::Main, Phase::Behind, Phase::Blend}) {
+            drawPhase(plan, phase, settings.shaders);
+            if (!plan.cullHiddenFragments) continue;
+            // The depth each culling phase reads (ppomCullKeeps); the hulls' own depth is cleared.
+            if (phase == Phase::HullDepth) {
+                glCopyTextureSubImage2D(nearestHullDepth_, 0, 0, 0, 0, 0, width, height);
+                glClear(GL_DEPTH_BUFFER_BIT);
+                glBindTextureUnit(PPOM_GL_NEAREST_HULL_DEPTH, nearestHullDepth_);
+            } else if (phase == Phase::Main) {
+                glCopyTextureSubImage2D(firstPassDepth_, 0, 0, 0, 0, 0, width, height);
+                glBindTextureUnit(PPOM_GL_FIRST_PASS_DEPTH, firstPassDepth_);
+            }
         }
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDisable(GL_BLEND);
         glCullFace(GL_BACK);
         glEnable(GL_CULL_FACE);
@@ -309,8 +327,39 @@ private:
             glBindTextureUnit(kMaterialMapUnit[k], p.maps[k] >= 0 ? materialTextures_[size_t(p.maps[k])] : whiteTexture_);
     }
 
+    // The passes of one phase, draw by draw (each draw's resources bound once per phase).
+    void drawPhase(const FramePlan& plan, Phase phase, ShaderLanguage language)
+    {
+        for (const Draw& draw : plan.draws) {
+            bool any = false;
+            for (const Pass& pass : draw.passes) any = any || pass.phase == phase;
+            if (!any) continue;
+            bindDraw(draw);
+            for (const Pass& pass : draw.passes)
+                if (pass.phase == phase) drawPass(draw, pass, language);
+        }
+    }
+
+    // The two depth textures of hidden-fragment culling, at the target's size: 32-bit float depth,
+    // read texel by texel.
+    void cullTargets(int width, int height)
+    {
+        if (width == cullWidth_ && height == cullHeight_) return;
+        for (GLuint* texture : {&nearestHullDepth_, &firstPassDepth_}) {
+            if (*texture) glDeleteTextures(1, texture);
+            glCreateTextures(GL_TEXTURE_2D, 1, texture);
+            glTextureStorage2D(*texture, 1, GL_DEPTH_COMPONENT32F, width, height);
+            glTextureParameteri(*texture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTextureParameteri(*texture, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glTextureParameteri(*texture, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+        }
+        cullWidth_ = width, cullHeight_ = height;
+    }
+
     void drawPass(const Draw& draw, const Pass& pass, ShaderLanguage language)
     {
+        GLboolean color = pass.colorWrites ? GL_TRUE : GL_FALSE;
+        glColorMask(color, color, color, color);
         if (pass.cull == CullMode::None) {
             glDisable(GL_CULL_FACE);
         } else {
@@ -380,6 +429,8 @@ private:
     std::vector<GpuPrimitive> primitives_;
     std::map<std::string, GLuint> programs_;
     GLuint whiteTexture_ = 0;
+    GLuint nearestHullDepth_ = 0, firstPassDepth_ = 0;  // hidden-fragment culling (cullTargets)
+    int cullWidth_ = 0, cullHeight_ = 0;
     GLuint flatTexture_ = 0, flatMaxMip_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
 };
 

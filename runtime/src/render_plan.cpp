@@ -201,6 +201,13 @@ bool cameraInShellBox(const PrimitiveResources& p, const glm::mat4& model, const
     return glm::all(glm::greaterThanEqual(eye, p.shellMin - pad)) && glm::all(glm::lessThanEqual(eye, p.shellMax + pad));
 }
 
+// Whether an instance's prism pass is split for hidden-fragment culling: opaque and masked ones,
+// with the variants that have culling counterparts (not the linear march, the hull view or a cost probe).
+bool culled(const RenderSettings& s, BlendMode blend)
+{
+    return s.cullHiddenFragments && blend == BlendMode::Opaque && !s.showHull && !s.linearMarch && s.costProbe.empty();
+}
+
 std::string prismFeature(const RenderSettings& s, bool inside)
 {
     if (s.showHull) return "PPOM_USE_HULL_VIEW";
@@ -220,21 +227,33 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
                 Draw& draw, FrameStats& counts)
 {
     BlendMode blend = p.alphaMode == AlphaMode::Blend ? BlendMode::Over : BlendMode::Opaque;
+    const Phase phase = blend == BlendMode::Over ? Phase::Blend : Phase::Main;
     bool prismPass = s.method == Method::Ppom && p.prismCount > 0;
     if (prismPass) {
         // The boundary hull: its faces that are not empty, indexed (DrawLists::hullIndices, the
         // inner side's too on an open shell). Every prism's hull: 24 vertices a prism.
         Pass pass{{"prism", prismFeature(s, false), s.counters, s.costProbe}, CullMode::Back, blend, p.prismCount * 24, TriangleList::None};
+        pass.phase = phase;
         if (s.boundaryHull && !p.lists.hullIndices.empty()) {
             pass.vertexCount = uint32_t(p.lists.hullIndices.size());
             pass.hullIndexed = true;
         }
-        draw.passes.push_back(pass);
+        if (culled(s, blend)) {
+            // The same hull three times (RenderSettings::cullHiddenFragments, ppomCullKeeps).
+            Pass depthOnly = pass, nearest = pass, behind = pass;
+            depthOnly.variant.feature = "PPOM_USE_HULL_VIEW", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
+            nearest.variant.feature = "PPOM_USE_CULL_NEAREST";
+            behind.variant.feature = "PPOM_USE_CULL_BEHIND", behind.phase = Phase::Behind;
+            draw.passes.insert(draw.passes.end(), {depthOnly, nearest, behind});
+        } else {
+            draw.passes.push_back(pass);
+        }
         counts.prismsDrawn += p.prismCount;
         counts.trianglesDrawn += pass.vertexCount / 3;
     }
     if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
         draw.passes.push_back({{"prism", prismFeature(s, true), s.counters, s.costProbe}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
+        draw.passes.back().phase = phase;
         counts.insidePasses += 1;
     }
     uint32_t count = prismPass ? p.flatCount : p.triangleCount;
@@ -242,6 +261,7 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
         std::string feature = s.method == Method::Pom ? "PPOM_USE_CLASSIC_POM" : "";
         draw.passes.push_back({{"base", feature, s.counters, s.costProbe}, p.doubleSided ? CullMode::None : CullMode::Back, blend, count * 3,
                                prismPass ? TriangleList::Flat : TriangleList::All});
+        draw.passes.back().phase = phase;
         counts.trianglesDrawn += count;
     }
 }
@@ -348,9 +368,11 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
             Draw d = draw;
             d.frame = makeFrameBlock(in);
             planPasses(p, in.model, camera, chosen, d, plan.counts);
-            for (const Pass& pass : d.passes)
+            for (const Pass& pass : d.passes) {
                 if (std::find(plan.variants.begin(), plan.variants.end(), pass.variant) == plan.variants.end())
                     plan.variants.push_back(pass.variant);
+                plan.cullHiddenFragments = plan.cullHiddenFragments || pass.phase == Phase::HullDepth;
+            }
             plan.draws.push_back(std::move(d));
         }
     }

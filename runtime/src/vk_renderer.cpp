@@ -134,7 +134,10 @@ public:
         }
         try {
             size_t messagesBefore = context_.validationMessageCount();
-            FramePlan plan = planFrame(scene_, resources_, camera, light, settings, width, height, ClipDepth::ZeroToOne);
+            // Without hidden-fragment culling (OpenGL only): every pass in Phase::Main or, last, Blend.
+            RenderSettings planned = settings;
+            planned.cullHiddenFragments = false;
+            FramePlan plan = planFrame(scene_, resources_, camera, light, planned, width, height, ClipDepth::ZeroToOne);
             ensureTarget(uint32_t(width), uint32_t(height));
             for (const Draw& draw : plan.draws)
                 for (const Pass& pass : draw.passes) pipeline(pass, settings.shaders);  // built before the clock starts
@@ -598,7 +601,7 @@ private:
         framePoolCapacity_ = std::max(passes, 2 * framePoolCapacity_);
         VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, framePoolCapacity_},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, framePoolCapacity_ * 3},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framePoolCapacity_}};
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framePoolCapacity_ * 3}};
         VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         info.maxSets = framePoolCapacity_;
         info.poolSizeCount = 3;

@@ -33,6 +33,7 @@
 //   PPOM_GATHER_RED(tex, uv)          the red channel of the 2x2 level-0 texels a bilinear sample at uv
 //                                     reads, unfiltered: (0,1) (1,1) (1,0) (0,0), as GLSL and HLSL order them
 //   PPOM_SAMPLE_GRAD(tex, uv, dx, dy) filtered, mipmapped sample with explicit UV derivatives
+//   PPOM_TEXEL_FETCH(tex, p)          texel p (an ivec2) of level 0, unfiltered (shaders only)
 //   PPOM_DDX(v), PPOM_DDY(v)          screen-space derivatives of a fragment value (0 in C++: one
 //                                     point has no neighbours, so C++ samples level 0)
 //
@@ -157,6 +158,7 @@ using uint = unsigned int;
 #define PPOM_SAMPLE_LOD(tex, uv, lod) tex.SampleLevel(tex##Sampler, (uv), (lod))
 #define PPOM_GATHER_RED(tex, uv) tex.GatherRed(tex##Sampler, (uv))
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) tex.SampleGrad(tex##Sampler, (uv), (dx), (dy))
+#define PPOM_TEXEL_FETCH(tex, p) tex.Load(int3((p), 0))
 #define PPOM_DDX(v) ddx(v)
 #define PPOM_DDY(v) ddy(v)
 #elif defined(PPOM_GLSL_ES)
@@ -261,6 +263,7 @@ PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
 #define PPOM_GATHER_RED(tex, uv) ppomHeightGather(tex, (uv))
 #endif
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
+#define PPOM_TEXEL_FETCH(tex, p) texelFetch(tex, (p), 0)
 #define PPOM_DDX(v) dFdx(v)
 #define PPOM_DDY(v) dFdy(v)
 #else  // GLSL
@@ -297,6 +300,7 @@ PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
 #define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
 #define PPOM_GATHER_RED(tex, uv) textureGather(tex, (uv), 0)
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))
+#define PPOM_TEXEL_FETCH(tex, p) texelFetch(tex, (p), 0)
 #define PPOM_DDX(v) dFdx(v)
 #define PPOM_DDY(v) dFdy(v)
 #endif

@@ -37,6 +37,16 @@
 #define PPOM_SET_TRIANGLE_LIST 0
 #define PPOM_BINDING_TRIANGLE_LIST 4
 #define PPOM_GL_TRIANGLE_LIST 9
+// Hidden-fragment culling (RenderSettings::cullHiddenFragments; read by the prism variants
+// PPOM_USE_CULL_NEAREST and PPOM_USE_CULL_BEHIND only): window depth in R, one texel per pixel.
+// The nearest boundary-hull depth of the frame's culled prisms (the hull-depth phase)
+#define PPOM_SET_NEAREST_HULL_DEPTH 0
+#define PPOM_BINDING_NEAREST_HULL_DEPTH 5
+#define PPOM_GL_NEAREST_HULL_DEPTH 6
+// The depth after the nearest-fragment phase
+#define PPOM_SET_FIRST_PASS_DEPTH 0
+#define PPOM_BINDING_FIRST_PASS_DEPTH 6
+#define PPOM_GL_FIRST_PASS_DEPTH 7
 
 // -- set 1: per primitive ------------------------------------------------------------------------
 // float x3 per vertex: base positions, object space

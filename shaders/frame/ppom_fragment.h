@@ -3,7 +3,8 @@
 // and the base-mesh baselines (plain, and classic POM under PPOM_USE_CLASSIC_POM).
 //
 // Switches (ppom_variants.txt): PPOM_USE_INSIDE_PASS, PPOM_USE_HULL_VIEW, PPOM_USE_CLASSIC_POM,
-// PPOM_USE_COUNTERS.
+// PPOM_USE_COUNTERS, and the hidden-fragment culling's PPOM_USE_CULL_NEAREST, PPOM_USE_CULL_BEHIND
+// (ppomCullLimit).
 //
 // Cost probes (RenderSettings::costProbe; bench/cost_breakdown.cpp, OpenGL's GLSL only): each
 // takes one stage out of the frame, so the frame time it saves is that stage's cost. They change
@@ -245,6 +246,29 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     return r;
 }
 
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+// Hidden-fragment culling (FramePlan::cullHiddenFragments), for a rasterizer that tests a
+// depth-writing fragment only after it ran (llvmpipe, WebGL): the hit is never in front of its hull
+// fragment (the hull contains the prism), so a fragment whose hull lies behind a depth already drawn
+// cannot be seen. The frame first draws the hulls' depth alone; then the nearest hull fragment of
+// each pixel is traced (CULL_NEAREST: a hull depth within 2^-20 of the nearest); then the others,
+// only where their hull lies in front of what that drew (CULL_BEHIND). The two phases split the
+// fragments by the same test, so each is traced in exactly one of them or known hidden.
+// Returns the depth a hit must lie in front of to be seen (above 1: none known), or 0 where the
+// fragment is not this phase's.
+PPOM_INLINE float ppomCullLimit(vec4 fragCoord)
+{
+    ivec2 pixel = ivec2(PPOM_XY(fragCoord));
+    bool nearest = fragCoord.z <= PPOM_TEXEL_FETCH(uNearestHullDepth, pixel).x + 1.0f / 1048576.0f;
+#if defined(PPOM_USE_CULL_NEAREST)
+    return nearest ? 2.0f : 0.0f;
+#else
+    float drawn = PPOM_TEXEL_FETCH(uFirstPassDepth, pixel).x;
+    return !nearest && fragCoord.z < drawn ? drawn : 0.0f;
+#endif
+}
+#endif
+
 PPOM_INLINE PpomFragment ppomDiscard()
 {
     PpomFragment f;
@@ -281,6 +305,10 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     PpomFragment f = ppomDiscard();
     // Texture footprints from the rasterized hull (smooth), in uniform control flow.
     vec3 dPdx = PPOM_DDX(hullObj), dPdy = PPOM_DDY(hullObj);
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+    float cullLimit = ppomCullLimit(fragCoord);
+    if (cullLimit == 0.0f) return f;
+#endif
 #ifdef PPOM_USE_HULL_VIEW
     f.covered = true;  // debug: the rasterized hull itself, at its own depth
     f.color = vec4(1.0f, 0.0f, 1.0f, 1.0f);
@@ -321,6 +349,9 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     vec4 clip = ppomClipOf(ppomPrismPoint(r.prism, bary, w));
     f.covered = true;
     f.depth = clamp(PPOM_WINDOW_DEPTH(clip), 0.0f, 1.0f);
+#if defined(PPOM_USE_CULL_BEHIND)
+    if (f.depth >= cullLimit) return ppomDiscard();  // behind what the nearest fragments drew: not shaded
+#endif
     PPOM_COUNT(PPOM_COUNTER_SHADED_FRAGMENTS, 1u);
 #ifdef PPOM_COST_NO_SHADING
     f.color = vec4(bary.xy, w, 1.0f);  // alpha 1: covered, as the shaded hit is

@@ -63,6 +63,10 @@ PPOM_TEXTURE2D(uMetallicRoughnessMap, METALLIC_ROUGHNESS_MAP)
 PPOM_TEXTURE2D(uNormalMap, NORMAL_MAP)
 PPOM_TEXTURE2D(uOcclusionMap, OCCLUSION_MAP)
 PPOM_TEXTURE2D(uEmissiveMap, EMISSIVE_MAP)
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+PPOM_TEXTURE2D(uNearestHullDepth, NEAREST_HULL_DEPTH)
+PPOM_TEXTURE2D(uFirstPassDepth, FIRST_PASS_DEPTH)
+#endif
 
 // Named reads of the blocks' packed components: the frame layer reads the blocks only through
 // these (and the whole matrices and vectors), so a member's meaning is written once, here.

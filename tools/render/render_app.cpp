@@ -42,6 +42,7 @@ struct Options {
     bool reference = false;  // ppom-reference: render the displaced micro-mesh instead of the shell
     std::string input, colorPath, depthPath, coveragePath, method = "ppom", size = "512x512", eye, target, light, api = "gl";
     std::string reliefLod = "on";
+    std::string cullHidden = "off";
     bool validation = false;  // --validation: the Vulkan validation layer, every message an error
     float yaw = 30.0f, pitch = 20.0f, distance = 1.0f, fov = 40.0f, nearPlane = 0.0f, farPlane = 0.0f;
     int frames = 1;
@@ -111,6 +112,11 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
     app.add_option("--lod-fade-band", s.reliefLodFadeBand,
                    "relief LOD: over each threshold t, from t to t * (1 + band) pixels, the instance is drawn by both methods in "
                    "dithered 4x4-pixel blocks, so the switch does not pop (default 1; 0: a hard switch)");
+    app.add_option("--cull-hidden", o.cullHidden,
+                   "on: hidden-fragment culling (OpenGL): the prism hulls' depth first, then each pixel's nearest hull "
+                   "fragment traced, then only the hull fragments in front of what that drew; the same image, for rasterizers "
+                   "that test a depth-writing fragment after it ran (llvmpipe); off: one pass (default)")
+        ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--traverse", s.neighborTraversal, "hop cap of the walk into neighbouring prisms per fragment (default 64)");
     app.add_flag("--full-hulls", [&s](int64_t) { s.boundaryHull = false; },
                  "rasterize every prism's whole hull (the first version: a pixel shaded once per prism it crosses) instead of "
@@ -163,6 +169,7 @@ void checkOptions(Options& o)
     if (!o.reference) s.method = o.method == "pom" ? ppom::Method::Pom : o.method == "base" ? ppom::Method::Base : ppom::Method::Ppom;
     s.shaders = o.hlsl ? ppom::ShaderLanguage::Hlsl : ppom::ShaderLanguage::Glsl;
     s.reliefLod = o.reliefLod == "on";
+    s.cullHiddenFragments = o.cullHidden == "on";
     if (o.validation && o.api != "vulkan") fail(Exit::Usage, "--validation goes with --api vulkan");
 }
 

@@ -30,6 +30,8 @@ inline constexpr ResourceBinding kResourceBindings[] = {
     PPOM_RESOURCE("bMaxMip", MAX_MIP, ReadOnlyBuffer, "SceneResources::maxMip[Draw::heightMap] (packMaxMip)"),
     PPOM_RESOURCE("bCounters", COUNTERS, ReadWriteBuffer, "4 zeroed uints per frame; readShaderCounters"),
     PPOM_RESOURCE("bTriangleList", TRIANGLE_LIST, ReadOnlyBuffer, "PrimitiveBuffer::AllTriangles or FlatTriangles (Pass::triangles)"),
+    PPOM_RESOURCE("uNearestHullDepth", NEAREST_HULL_DEPTH, Texture, "the depth after Phase::HullDepth (Pass::phase; FramePlan::cullHiddenFragments)"),
+    PPOM_RESOURCE("uFirstPassDepth", FIRST_PASS_DEPTH, Texture, "the depth after Phase::Nearest (Pass::phase; FramePlan::cullHiddenFragments)"),
     PPOM_RESOURCE("bPositions", POSITIONS, ReadOnlyBuffer, "PrimitiveBuffer::Positions"),
     PPOM_RESOURCE("bExtrusion", EXTRUSION, ReadOnlyBuffer, "PrimitiveBuffer::Extrusion"),
     PPOM_RESOURCE("bUvs", UVS, ReadOnlyBuffer, "PrimitiveBuffer::Uvs"),

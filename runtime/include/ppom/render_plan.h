@@ -116,6 +116,17 @@ enum class TriangleList { None, All, Flat };  // what a pass binds at TRIANGLE_L
 // One draw call: a variant, its state (depth test LESS, depth writes on, always) and a
 // triangle-list draw of vertexCount vertices with no vertex attributes: non-indexed, or (the
 // boundary hull) indexed by the primitive's DrawLists::hullIndices, 32-bit, from the first.
+// The frame's phases, drawn in this order, each over all draws. Only a plan with
+// FramePlan::cullHiddenFragments has passes in phases other than Main and Blend; between phases the
+// backend copies the depth buffer (after HullDepth into NEAREST_HULL_DEPTH, then clears depth to 1;
+// after Main into FIRST_PASS_DEPTH; ppom_bindings.h).
+enum class Phase {
+    HullDepth,  // the prism hulls' depth, colour writes off (PPOM_USE_HULL_VIEW)
+    Main,       // everything opaque: with culling, the prisms' nearest hull fragments (PPOM_USE_CULL_NEAREST)
+    Behind,     // the other hull fragments in front of Main's depth (PPOM_USE_CULL_BEHIND)
+    Blend       // BLEND instances, back to front
+};
+
 struct Pass {
     ShaderVariant variant;
     CullMode cull = CullMode::Back;
@@ -123,6 +134,8 @@ struct Pass {
     uint32_t vertexCount = 0;
     TriangleList triangles = TriangleList::None;
     bool hullIndexed = false;
+    Phase phase = Phase::Main;
+    bool colorWrites = true;
 };
 
 // An instance of a primitive: its set 0 (the frame block, the height map, its MAX_MIP buffer, the
@@ -134,13 +147,15 @@ struct Draw {
     std::vector<Pass> passes;
 };
 
-// A frame: clear colour to (0, 0, 0, 0) and depth to 1, then the draws in order (opaque and
-// masked first, front to back, then BLEND back to front).
+// A frame: clear colour to (0, 0, 0, 0) and depth to 1, then phase by phase (Phase) the draws'
+// passes of that phase, the draws in order (opaque and masked first, front to back, then BLEND
+// back to front).
 struct FramePlan {
     glm::mat4 view{1.0f}, projection{1.0f};
     std::vector<Draw> draws;
     std::vector<ShaderVariant> variants;  // every variant the passes use, once each
     FrameStats counts;                    // prismsDrawn, trianglesDrawn, insidePasses
+    bool cullHiddenFragments = false;     // some pass is in Phase::HullDepth (RenderSettings::cullHiddenFragments)
 };
 
 FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, const Camera& camera,
