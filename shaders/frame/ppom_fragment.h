@@ -269,6 +269,18 @@ PPOM_INLINE float ppomCullLimit(vec4 fragCoord)
 }
 #endif
 
+// True where hidden-fragment culling drops the fragment (never in the other variants). The entry
+// points skip ppomPrismFragment for it. (A culled pixel's neighbours in its quad take their
+// derivatives from its interpolated inputs, which a software rasterizer keeps.)
+PPOM_INLINE bool ppomCulled(vec4 fragCoord)
+{
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+    return ppomCullLimit(fragCoord) == 0.0f;
+#else
+    return false;
+#endif
+}
+
 PPOM_INLINE PpomFragment ppomDiscard()
 {
     PpomFragment f;
@@ -305,9 +317,8 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     PpomFragment f = ppomDiscard();
     // Texture footprints from the rasterized hull (smooth), in uniform control flow.
     vec3 dPdx = PPOM_DDX(hullObj), dPdy = PPOM_DDY(hullObj);
-#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
-    float cullLimit = ppomCullLimit(fragCoord);
-    if (cullLimit == 0.0f) return f;
+#if defined(PPOM_USE_CULL_BEHIND)
+    float cullLimit = ppomCullLimit(fragCoord);  // (ppomCulled kept the fragment: > 0)
 #endif
 #ifdef PPOM_USE_HULL_VIEW
     f.covered = true;  // debug: the rasterized hull itself, at its own depth

@@ -15,7 +15,7 @@ layout(depth_greater) out float gl_FragDepth;
 
 void main()
 {
-    if (ppomLodDropped(gl_FragCoord.xy)) discard;  // first: a dropped block skips the rest
+    if (ppomLodDropped(gl_FragCoord.xy) || ppomCulled(gl_FragCoord)) discard;  // first: a dropped block skips the rest
     PpomFragment f = ppomPrismFragment(vObj, vPrism, gl_FragCoord);
     if (!f.covered) discard;
     oColor = f.color;

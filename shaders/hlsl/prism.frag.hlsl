@@ -16,7 +16,7 @@ struct PrismOutput {
 
 PrismOutput main(PrismVaryings i)
 {
-    if (ppomLodDropped(i.position.xy)) discard;  // first: a dropped block skips the rest
+    if (ppomLodDropped(i.position.xy) || ppomCulled(i.position)) discard;  // first: a dropped block skips the rest
     PpomFragment f = ppomPrismFragment(i.vObj, i.vPrism, i.position);
     if (!f.covered) discard;
     PrismOutput o;
