@@ -106,6 +106,13 @@ TEST(Accuracy, ReferenceConvergesFarBelowTheBounds)
                                                      toRender(test::render(coarse, camera, base), camera), scene.scale);
         std::printf("reference %-20s %zu -> %zu micro-triangles: mismatch %zu (%.4f/silhouette px), depth p95 %.5f, PSNR %.2f\n",
                     scene.name, coarseTriangles, fineTriangles, m.coverageMismatch, m.mismatchPerSilhouette, m.depthP95, m.psnr);
+        // How much of prism POM's mismatch against the reference is the reference's own: the same
+        // view against both.
+        compare::Render prism = toRender(test::render(loaded.scene, camera, RenderSettings{}), camera);
+        compare::Metrics toCoarse = compare::compareRenders(toRender(test::render(coarse, camera, base), camera), prism, scene.scale);
+        compare::Metrics toFine = compare::compareRenders(toRender(test::render(fine, camera, base), camera), prism, scene.scale);
+        std::printf("reference %-20s ppom %s against it: mismatch %.4f/silhouette px, PSNR %.2f; against the finer: %.4f, PSNR %.2f\n",
+                    scene.name, view.name, toCoarse.mismatchPerSilhouette, toCoarse.psnr, toFine.mismatchPerSilhouette, toFine.psnr);
         SCOPED_TRACE(scene.name);
         EXPECT_GT(fineTriangles, 3 * coarseTriangles);
         const Bounds bounds = boundsFor(scene.name);

@@ -620,6 +620,10 @@ private:
         w.buffer(PPOM_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counters_);
         PrimitiveBuffer list = pass.triangles == TriangleList::Flat ? PrimitiveBuffer::FlatTriangles : PrimitiveBuffer::AllTriangles;
         w.buffer(PPOM_BINDING_TRIANGLE_LIST, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, primitives_[draw.primitive].buffers[int(list)]);
+        // Hidden-fragment culling's depth copies: read by no variant this backend draws (it plans
+        // without culling), but every binding of the layout holds a valid descriptor.
+        w.texture(PPOM_BINDING_NEAREST_HULL_DEPTH, flatMap_);
+        w.texture(PPOM_BINDING_FIRST_PASS_DEPTH, flatMap_);
         w.apply(context_.device());
         return set;
     }
