@@ -34,7 +34,8 @@ if rows == 0:
     sys.exit("accuracy-report: no scene rows in the test output (has its printed format changed?)")
 PY
   echo
-  echo "Reference convergence (halving the micro-triangles; asserted below a third of each bound):"
+  echo "Reference convergence (halving the micro-triangles; asserted below a third of each bound), and prism POM's"
+  echo "figures in the same view against the reference and against the finer one (what of its error is the reference's):"
   echo
   grep '^reference ' "$log" | sed 's/^/    /'
   echo
