@@ -239,7 +239,7 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
             pass.hullIndexed = true;
         }
         if (culled(s, blend)) {
-            // The same hull three times (RenderSettings::cullHiddenFragments, ppomCullKeeps).
+            // The same hull three times (RenderSettings::cullHiddenFragments, ppomCullLimit).
             Pass depthOnly = pass, nearest = pass, behind = pass;
             depthOnly.variant.feature = "PPOM_USE_HULL_VIEW", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
             nearest.variant.feature = "PPOM_USE_CULL_NEAREST";
