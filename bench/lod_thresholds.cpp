@@ -34,43 +34,30 @@ namespace {
     std::exit(3);
 }
 
-// The shell's box in world space and the model's largest axis scale, as the draw plan takes them.
-void worldShellBox(const PrimitiveResources& p, const glm::mat4& model, glm::vec3& lo, glm::vec3& hi, float& scale)
+// The camera looking at the shell's centre from direction (yaw, pitch), at the distance where the
+// draw plan measures the relief at `pixels` (projectedReliefPixels; bisection on the distance).
+Camera cameraForRelief(const PrimitiveResources& p, const glm::mat4& model, float yawDegrees, float pitchDegrees, float pixels, int size)
 {
-    scale = std::max({glm::length(glm::vec3(model[0])), glm::length(glm::vec3(model[1])), glm::length(glm::vec3(model[2]))});
-    lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
-    for (int corner = 0; corner < 8; ++corner) {
-        glm::vec3 c((corner & 1) ? p.shellMax.x : p.shellMin.x, (corner & 2) ? p.shellMax.y : p.shellMin.y,
-                    (corner & 4) ? p.shellMax.z : p.shellMin.z);
-        glm::vec3 w = glm::vec3(model * glm::vec4(c, 1.0f));
-        lo = glm::min(lo, w), hi = glm::max(hi, w);
-    }
-}
-
-// The camera looking at the box centre from direction (yaw, pitch), at the distance where the
-// relief spans `pixels` at the box's nearest point (bisection on the distance to the box).
-Camera cameraForRelief(const glm::vec3& lo, const glm::vec3& hi, float reliefWorld, float yawDegrees, float pitchDegrees, float pixels,
-                       int size)
-{
-    const float fov = 45.0f, focal = float(size) / (2.0f * std::tan(glm::radians(fov) * 0.5f));
     const float yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
-    glm::vec3 centre = 0.5f * (lo + hi), dir(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-    auto reliefAt = [&](float d) {
-        glm::vec3 eye = centre + d * dir, gap = glm::max(glm::max(lo - eye, eye - hi), glm::vec3(0.0f));
-        return reliefWorld * focal / std::max(glm::length(gap), 1e-6f);
+    glm::vec3 centre = glm::vec3(model * glm::vec4(0.5f * (p.shellMin + p.shellMax), 1.0f));
+    glm::vec3 dir(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    Camera camera;
+    camera.fovYDegrees = 45.0f;
+    auto place = [&](float distance) {
+        glm::vec3 eye = centre + distance * dir;
+        std::memcpy(camera.eye, glm::value_ptr(eye), sizeof camera.eye);
+        std::memcpy(camera.target, glm::value_ptr(centre), sizeof camera.target);
+        camera.nearPlane = 1e-3f * distance;
     };
     float near = 0.0f, far = 1e6f;
     for (int i = 0; i < 200; ++i) {
         float mid = 0.5f * (near + far);
-        (reliefAt(mid) > pixels ? near : far) = mid;
+        place(mid);
+        (projectedReliefPixels(p, model, camera, size) > pixels ? near : far) = mid;
     }
-    Camera camera;
-    glm::vec3 eye = centre + far * dir;
-    std::memcpy(camera.eye, glm::value_ptr(eye), sizeof camera.eye);
-    std::memcpy(camera.target, glm::value_ptr(centre), sizeof camera.target);
-    camera.fovYDegrees = fov;
+    place(far);
     camera.nearPlane = 0.01f * far;
-    camera.farPlane = 4.0f * far + 4.0f * glm::length(hi - lo);
+    camera.farPlane = 8.0f * far;
     return camera;
 }
 
@@ -121,16 +108,14 @@ int main(int argc, char** argv)
         SceneResources resources = prepareScene(loaded.scene);
         const Instance& instance = loaded.scene.instances.at(0);
         const PrimitiveResources& p = resources.primitives.at(instance.primitive);
-        glm::vec3 lo, hi;
-        float scale = 1.0f;
-        worldShellBox(p, glm::make_mat4(instance.model), lo, hi, scale);
+        const glm::mat4 model = glm::make_mat4(instance.model);
         for (float pixels : spans) {
             // Eight yaws (the wall: its front half-space), summed: a few-pixel object's mismatch comes in whole pixels.
             size_t silhouette = 0, pomMismatch = 0, baseMismatch = 0;
             std::vector<double> pomPsnr, basePsnr;
             for (int view = 0; view < 8; ++view) {
                 float yaw = std::string(file) == "textured.glb" ? -70.0f + 20.0f * float(view) : 45.0f * float(view);
-                Camera camera = cameraForRelief(lo, hi, p.reliefExtent * scale, yaw, pitch, pixels, size);
+                Camera camera = cameraForRelief(p, model, yaw, pitch, pixels, size);
                 compare::Render prism = draw(*renderer, target, camera, Method::Ppom, size);
                 compare::Metrics pom = compare::compareRenders(prism, draw(*renderer, target, camera, Method::Pom, size), p.reliefExtent);
                 compare::Metrics base = compare::compareRenders(prism, draw(*renderer, target, camera, Method::Base, size), p.reliefExtent);

@@ -267,7 +267,7 @@ public:
         for (Phase phase : {Phase::HullDepth, Phase::Main, Phase::Behind, Phase::Blend}) {
             drawPhase(plan, phase, settings.shaders);
             if (!plan.cullHiddenFragments) continue;
-            // The depth each culling phase reads (ppomCullLimit); the hulls' own depth is cleared.
+            // The depth each culling phase reads (ppomCullKeeps); the hulls' own depth is cleared.
             if (phase == Phase::HullDepth) {
                 glCopyTextureSubImage2D(nearestHullDepth_, 0, 0, 0, 0, 0, width, height);
                 glClear(GL_DEPTH_BUFFER_BIT);

@@ -239,7 +239,7 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
             pass.hullIndexed = true;
         }
         if (culled(s, blend)) {
-            // The same hull three times (RenderSettings::cullHiddenFragments, ppomCullLimit).
+            // The same hull three times (RenderSettings::cullHiddenFragments, ppomCullKeeps).
             Pass depthOnly = pass, nearest = pass, behind = pass;
             depthOnly.variant.feature = "PPOM_USE_HULL_VIEW", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
             nearest.variant.feature = "PPOM_USE_CULL_NEAREST";
@@ -266,9 +266,8 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     }
 }
 
-// The instance's relief in pixels at its nearest point: the object-space extent scaled by the
-// model's largest axis scale, over the distance from the eye to the world box of its shell (at
-// least the near plane), times the focal length in pixels. Infinite with the eye in the box.
+}  // namespace
+
 float projectedReliefPixels(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, int height)
 {
     float scale = std::max({glm::length(glm::vec3(model[0])), glm::length(glm::vec3(model[1])), glm::length(glm::vec3(model[2]))});
@@ -285,6 +284,8 @@ float projectedReliefPixels(const PrimitiveResources& p, const glm::mat4& model,
     float focalPixels = float(height) / (2.0f * std::tan(glm::radians(camera.fovYDegrees) * 0.5f));
     return p.reliefExtent * scale * focalPixels / std::max(distance, camera.nearPlane);
 }
+
+namespace {
 
 // The methods an instance is drawn with under the relief LOD (RenderSettings::reliefLod): `upper`
 // in a share `upperShare` of the pixel blocks, `lower` in the rest (upperShare 1: upper alone).

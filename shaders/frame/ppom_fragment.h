@@ -4,7 +4,7 @@
 //
 // Switches (ppom_variants.txt): PPOM_USE_INSIDE_PASS, PPOM_USE_HULL_VIEW, PPOM_USE_CLASSIC_POM,
 // PPOM_USE_COUNTERS, and the hidden-fragment culling's PPOM_USE_CULL_NEAREST, PPOM_USE_CULL_BEHIND
-// (ppomCullLimit).
+// (ppomCullKeeps).
 //
 // Cost probes (RenderSettings::costProbe; bench/cost_breakdown.cpp, OpenGL's GLSL only): each
 // takes one stage out of the frame, so the frame time it saves is that stage's cost. They change
@@ -254,17 +254,15 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
 // each pixel is traced (CULL_NEAREST: a hull depth within 2^-20 of the nearest); then the others,
 // only where their hull lies in front of what that drew (CULL_BEHIND). The two phases split the
 // fragments by the same test, so each is traced in exactly one of them or known hidden.
-// Returns the depth a hit must lie in front of to be seen (above 1: none known), or 0 where the
-// fragment is not this phase's.
-PPOM_INLINE float ppomCullLimit(vec4 fragCoord)
+// True where the fragment is this phase's to trace.
+PPOM_INLINE bool ppomCullKeeps(vec4 fragCoord)
 {
     ivec2 pixel = ivec2(PPOM_XY(fragCoord));
     bool nearest = fragCoord.z <= PPOM_TEXEL_FETCH(uNearestHullDepth, pixel).x + 1.0f / 1048576.0f;
 #if defined(PPOM_USE_CULL_NEAREST)
-    return nearest ? 2.0f : 0.0f;
+    return nearest;
 #else
-    float drawn = PPOM_TEXEL_FETCH(uFirstPassDepth, pixel).x;
-    return !nearest && fragCoord.z < drawn ? drawn : 0.0f;
+    return !nearest && fragCoord.z < PPOM_TEXEL_FETCH(uFirstPassDepth, pixel).x;
 #endif
 }
 #endif
@@ -272,14 +270,11 @@ PPOM_INLINE float ppomCullLimit(vec4 fragCoord)
 // True where hidden-fragment culling drops the fragment (never in the other variants). The entry
 // points skip ppomPrismFragment for it. (A culled pixel's neighbours in its quad take their
 // derivatives from its interpolated inputs, which a software rasterizer keeps.)
-PPOM_INLINE bool ppomCulled(vec4 fragCoord)
-{
 #if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
-    return ppomCullLimit(fragCoord) == 0.0f;
+PPOM_INLINE bool ppomCulled(vec4 fragCoord) { return !ppomCullKeeps(fragCoord); }
 #else
-    return false;
+#define ppomCulled(fragCoord) false
 #endif
-}
 
 PPOM_INLINE PpomFragment ppomDiscard()
 {
@@ -318,7 +313,8 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     // Texture footprints from the rasterized hull (smooth), in uniform control flow.
     vec3 dPdx = PPOM_DDX(hullObj), dPdy = PPOM_DDY(hullObj);
 #if defined(PPOM_USE_CULL_BEHIND)
-    float cullLimit = ppomCullLimit(fragCoord);  // (ppomCulled kept the fragment: > 0)
+    // What the nearest fragments drew (ppomCulled kept this fragment: its hull lies in front of it).
+    float cullLimit = PPOM_TEXEL_FETCH(uFirstPassDepth, ivec2(PPOM_XY(fragCoord))).x;
 #endif
 #ifdef PPOM_USE_HULL_VIEW
     f.covered = true;  // debug: the rasterized hull itself, at its own depth

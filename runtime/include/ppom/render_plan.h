@@ -161,6 +161,12 @@ struct FramePlan {
 FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, const Camera& camera,
                     const DirectionalLight& light, const RenderSettings& settings, int width, int height, ClipDepth depth);
 
+// What the relief LOD measures: an instance's relief in pixels at its nearest point, on a target
+// `height` pixels high. The object-space extent (PrimitiveResources::reliefExtent) scaled by the
+// model's largest axis scale, over the distance from the eye to the world box of its shell (at
+// least the near plane), times the focal length in pixels. Infinite with the eye in the box.
+float projectedReliefPixels(const PrimitiveResources& p, const glm::mat4& model, const Camera& camera, int height);
+
 // The camera's view, and its projection in the API's clip-depth convention (y up in clip space in
 // both; a Vulkan backend flips its viewport).
 glm::mat4 viewMatrix(const Camera& camera);

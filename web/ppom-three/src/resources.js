@@ -3,6 +3,7 @@
 // draw_lists.cpp), and the data textures that stand for storage buffers in the ES spelling
 // (shaders/core/ppom_lang.h, PPOM_GLSL_ES: element i at texel (i % 2048, i / 2048)).
 import { DataTexture, FloatType, NearestFilter, RedFormat, RedIntegerFormat, RGBAFormat, UnsignedByteType, UnsignedIntType, Vector4 } from 'three';
+import { openShell } from './plan.js';
 
 export const DATA_WIDTH = 2048; // PPOM_GLES_DATA_WIDTH
 
@@ -178,7 +179,7 @@ export function drawLists(indices, triangleCount, positions, shell, heightScale,
         }
     }
   });
-  const open = shell.neighbors.some((link) => link === 0xffffffff || link === 0xfffffffe);
+  const open = openShell(shell.neighbors);
   const hull = hullIndices(indices, positions, shell, heightScale, heightOffset, open);
   return { all, flat, shellMin: min, shellMax: max, hull };
 }
