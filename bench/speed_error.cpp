@@ -161,7 +161,7 @@ std::string apiRows(const SceneSpec& spec, const CookedScene& scene, const Camer
                       v.label == "tessellation 2 texels/edge";
         if (!wanted || !selected("PPOM_BENCH_METHODS", v.label, false)) continue;
         bool tessellated = v.tessellationTexels > 0;
-        CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}) : CookedScene{};
+        CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024, reference::MicroLayout::Uniform}) : CookedScene{};
         const CookedScene& s = tessellated ? drawn : scene;
         Frame gl = renderFrames(s, camera, v.settings, size, frames, Api::Gl);
         Frame vk = renderFrames(s, camera, v.settings, size, frames, Api::Vulkan);
@@ -222,7 +222,7 @@ int main(int argc, char** argv)
             if (!selected("PPOM_BENCH_METHODS", v.label, false)) continue;
             // Tessellation draws the displaced micro-mesh as plain geometry; the rest draw the cooked scene.
             bool tessellated = v.tessellationTexels > 0;
-            CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024}) : CookedScene{};
+            CookedScene drawn = tessellated ? reference::displacedMicroMesh(scene, {v.tessellationTexels, 1024, reference::MicroLayout::Uniform}) : CookedScene{};
             Frame f = renderFrames(tessellated ? drawn : scene, camera, v.settings, size, frames);
             compare::Metrics m = compare::compareRenders(reference.render, f.render, spec.scale);
             double cost = f.medianCpuMs / std::max(base.medianCpuMs, 1e-3);

@@ -25,19 +25,21 @@ struct Bounds {
 // never loosened to pass. Each is at least three times the reference's own convergence error.
 Bounds boundsFor(const std::string& scene)
 {
-    if (scene == "sphere-bricks") return {0.25, 0.04, 28.0};
-    if (scene == "cylinder-thin") return {0.50, 0.03, 26.0};  // one-texel ridges: sub-pixel at 256^2
-    if (scene == "torus-noise") return {0.02, 0.005, 45.0};
-    if (scene == "cube-checker") return {0.02, 0.01, 38.0};
-    if (scene == "plane-noise-grazing") return {0.15, 0.01, 27.0};
-    if (scene == "lowpoly-sphere-tall") return {0.10, 0.06, 28.0};
+    // Grazing over the pole: the truth tears along the pole fan's edges, whose two triangles map
+    // one edge to two UV paths; ppom's welded shell shows a surface there (docs/accuracy.md).
+    if (scene == "sphere-bricks") return {0.20, 0.02, 30.0};
+    if (scene == "cylinder-thin") return {0.01, 0.01, 40.0};  // one-texel ridges: sub-pixel at 256^2
+    if (scene == "torus-noise") return {0.01, 0.004, 48.0};
+    if (scene == "cube-checker") return {0.01, 0.008, 44.0};
+    if (scene == "plane-noise-grazing") return {0.01, 0.003, 42.0};
+    if (scene == "lowpoly-sphere-tall") return {0.05, 0.05, 30.0};
     ADD_FAILURE() << "no bounds for " << scene;
     return {0, 0, 0};
 }
 
-// "Far below" classic POM, asserted as at least 5x fewer mismatched pixels; the report's 10x
-// target is reached on every curved scene but cylinder-thin at 45 degrees (docs/accuracy.md).
-constexpr size_t kPomMismatchFactor = 5;
+// "Far below" classic POM: at least 10x fewer mismatched pixels on every curved scene (measured
+// 19x to 3426x, docs/accuracy.md).
+constexpr size_t kPomMismatchFactor = 10;
 
 // On both backends, with the same bounds: the reference drawn by the API under test too.
 class AccuracyOnApi : public ::testing::TestWithParam<test::Api> {};
@@ -149,10 +151,10 @@ TEST(Accuracy, FarFromTheOriginEndToEnd)
         std::printf("far %-6g ppom: mismatch %zu (%.3f/silhouette px) depth p95 %.4f PSNR %.2f\n", double(offset),
                     m.coverageMismatch, m.mismatchPerSilhouette, m.depthP95, m.psnr);
         SCOPED_TRACE(offset);
-        // Measured 0.023 / 0.0197 at 1e3 (as at the origin) and 0.113 / 0.099 at 1e4, where a float's
-        // step (1e-3) is 1.2 % of the height scale; bounds about 2x those.
+        // Measured 0.022 / 0.0135 at 1e3 and 0.138 / 0.097 at 1e4, where a float's step (1e-3) is
+        // 1.2 % of the height scale; bounds about 2x those.
         EXPECT_LE(m.mismatchPerSilhouette, offset < 5e3f ? 0.05 : 0.25);
-        EXPECT_LE(m.depthP95, offset < 5e3f ? 0.04 : 0.2);
+        EXPECT_LE(m.depthP95, offset < 5e3f ? 0.03 : 0.2);
     }
 }
 
@@ -211,9 +213,9 @@ TEST(Accuracy, CameraInsideTheShellEndToEnd)
         double maxMismatch, maxDepthP95, minPsnr;  // measured (docs/accuracy.md) with headroom ~2
     };
     const Look looks[] = {
-        {"down", {0.05f, -1.0f, 0.02f}, 0.01, 0.05, 24.0},
-        {"oblique", {0.6f, -0.35f, 0.4f}, 0.01, 0.05, 24.0},
-        {"level", {1.0f, -0.05f, 0.3f}, 0.01, 0.05, 24.0},
+        {"down", {0.05f, -1.0f, 0.02f}, 0.01, 0.003, 60.0},
+        {"oblique", {0.6f, -0.35f, 0.4f}, 0.01, 0.003, 60.0},
+        {"level", {1.0f, -0.05f, 0.3f}, 0.01, 0.003, 45.0},
     };
     for (const Look& look : looks) {
         Camera camera;
@@ -272,7 +274,7 @@ TEST(Accuracy, TwistedShellEndToEnd)
         test::View view;
         double maxMismatchPerSilhouette, maxDepthP95, minPsnr;  // measured (docs/accuracy.md) with headroom ~2
     };
-    const Look looks[] = {{{"grazing", 30, 8, 2.2f}, 0.2, 0.02, 26.0}, {{"45deg", 30, 45, 2.2f}, 0.1, 0.01, 30.0}};
+    const Look looks[] = {{{"grazing", 30, 8, 2.2f}, 0.01, 0.015, 55.0}, {{"45deg", 30, 45, 2.2f}, 0.01, 0.003, 58.0}};
     for (const Look& look : looks) {
         Camera camera = test::sampleCamera(loaded.scene, look.view.yaw, look.view.pitch, look.view.distance);
         compare::Metrics m = renderAgainstTheTruth(loaded.scene, camera, scene.scale);
@@ -313,11 +315,11 @@ TEST(Accuracy, TexturedPrismPomAgainstTheReference)
         std::printf("textured yaw %.0f ppom: mismatch %zu (%.3f/silhouette px) depth p95 %.4f PSNR %.2f (untextured reference %.2f)\n",
                     yaw, m.coverageMismatch, m.mismatchPerSilhouette, m.depthP95, m.psnr, control.psnr);
         SCOPED_TRACE(yaw);
-        // Measured 36.9 dB (yaw 30) and 34.3 dB (yaw 75) at 256 px; bound 3 dB below the lower.
-        EXPECT_GE(m.psnr, 31.0);
-        EXPECT_LE(control.psnr, 31.0 - 6.0);
-        EXPECT_LE(m.mismatchPerSilhouette, 0.2);  // measured 0.011 and 0.070
-        EXPECT_LE(m.depthP95, 0.03);               // measured 0.009 and 0.012
+        // Measured 38.6 dB (yaw 30) and 37.0 dB (yaw 75) at 256 px; bound 3 dB below the lower.
+        EXPECT_GE(m.psnr, 34.0);
+        EXPECT_LE(control.psnr, 34.0 - 6.0);
+        EXPECT_LE(m.mismatchPerSilhouette, 0.01);  // measured 0.000 and 0.001
+        EXPECT_LE(m.depthP95, 0.001);               // measured 0.0001 and 0.0001
     }
 }
 

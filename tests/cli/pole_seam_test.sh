@@ -19,8 +19,12 @@
 #   double south, eye z +0.4:  0.0189 -> 0.0078 -> 0.0078
 #   double south, eye z -0.4:  0.0203 -> 0.0102 -> 0.0068
 #   north, eye z +0.4:         0.0293 -> 0.0293 -> 0.0293 (the limb's step edges; no seam wall in view)
-# The exact sphere measures as the double one does with the weld (its PSNR is higher). Bounds: below
-# the issue's 0.05, and below the exact weld's figures where the weld made the difference.
+# The exact sphere measures as the double one does with the weld (its PSNR is higher). Those figures
+# are against the uniform micro-mesh at 1 texel, which cut the step's corners. Against the texel-grid
+# truth at 0.25 texels (reference_args below), every view measures 0 or 1 mismatched px (at most 0.0011
+# per silhouette px), depth p95 at most 0.0007, PSNR 41.8 (north z-) to 99. Bounds: about 4x the
+# mismatch (5 px), 3x the depth, PSNR 3 to 10 dB below.
+reference_args="--texels-per-edge 0.25"
 # Usage: pole_seam_test.sh BIN_DIR
 . "$(dirname "$0")/render_check.sh" "$1"
 python3 "$here/pole_cases.py" "$work/poles"
@@ -59,9 +63,9 @@ sys.exit(1 if bad else 0)
 PY
 near=(--near 0.05 --far 5 --size 256x256)
 for sphere in exact double; do
-  check_render "$sphere north z+" "$work/$sphere.glb" 50000 0.04 0.04 35 --eye 0.3,1.8,0.4 --target 0,1,0 "${near[@]}"
-  check_render "$sphere north z-" "$work/$sphere.glb" 50000 0.02 0.04 35 --eye 0.3,1.8,-0.4 --target 0,1,0 "${near[@]}"
-  check_render "$sphere south z+" "$work/$sphere.glb" 50000 0.012 0.05 44 --eye -0.3,-1.8,0.4 --target 0,-1,0 "${near[@]}"
-  check_render "$sphere south z-" "$work/$sphere.glb" 50000 0.012 0.05 44 --eye -0.3,-1.8,-0.4 --target 0,-1,0 "${near[@]}"
+  check_render "$sphere north z+" "$work/$sphere.glb" 50000 0.005 0.002 60 --eye 0.3,1.8,0.4 --target 0,1,0 "${near[@]}"
+  check_render "$sphere north z-" "$work/$sphere.glb" 50000 0.005 0.002 38 --eye 0.3,1.8,-0.4 --target 0,1,0 "${near[@]}"
+  check_render "$sphere south z+" "$work/$sphere.glb" 50000 0.005 0.002 44 --eye -0.3,-1.8,0.4 --target 0,-1,0 "${near[@]}"
+  check_render "$sphere south z-" "$work/$sphere.glb" 50000 0.005 0.003 50 --eye -0.3,-1.8,-0.4 --target 0,-1,0 "${near[@]}"
 done
 [ $fail = 0 ] && echo "1 passed, 0 failed" || exit 1

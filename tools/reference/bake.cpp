@@ -35,7 +35,7 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "Error: %s\n", loaded.error.c_str());
         return exitStatus(Exit::Load);
     }
-    ppom::CookedScene micro = ppom::reference::displacedMicroMesh(loaded.scene, {texelsPerEdge, 512});
+    ppom::CookedScene micro = ppom::reference::displacedMicroMesh(loaded.scene, {texelsPerEdge, 512, ppom::reference::MicroLayout::Uniform});
     // One mesh in world space: every primitive's micro-mesh with its node transform applied.
     ppom::samples::Mesh mesh;
     glm::vec4 color(0.8f, 0.8f, 0.8f, 1.0f);

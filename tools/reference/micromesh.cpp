@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -102,67 +103,187 @@ void appendStreams(const Primitive& p, const Material* m, const Corner c[3], con
     }
 }
 
-void appendTriangle(const Primitive& p, const Material* m, const HeightMap* map, size_t tri, const MicroMeshOptions& o,
-                    Primitive& out)
-{
-    // With a normal map the shader ignores the relief's normal (ppom_material.h), so the micro-mesh
-    // carries the base normal and the map does the rest, as in the prism render.
-    const bool normalMapped = m && m->normalTexture.texture >= 0;
+// One base triangle being micro-tessellated: its corners, height field and output primitive.
+struct BaseTriangle {
+    const Primitive& p;
+    const Material* m;
+    const HeightMap* map;
+    Primitive& out;
     uint32_t corner[3];
     Corner c[3];
-    for (int k = 0; k < 3; ++k) {
-        uint32_t v = p.indices[tri * 3 + size_t(k)];
-        corner[k] = v;
-        c[k].v = glm::dvec3(glm::make_vec3(&p.positions[v * 3]));
-        const std::vector<float>& dirs = p.extrusion.empty() ? p.normals : p.extrusion;
-        c[k].n = glm::dvec3(glm::make_vec3(&dirs[v * 3]));
-        glm::dvec2 uv(p.uvs[v * 2], p.uvs[v * 2 + 1]);
-        c[k].t = m ? transformUv(m->uvTransform, uv) : uv;
-    }
-    int n = 1;
-    if (map) {
-        double longest = 0.0;
-        glm::dvec2 size(map->levels[0].width, map->levels[0].height);
+    glm::dvec3 gu, gv;
+    double scale, offset;
+    glm::dvec2 texel;  // one texel in UV; 0 without a height map
+
+    BaseTriangle(const Primitive& prim, const Material* material, const HeightMap* heights, size_t tri, Primitive& output)
+        : p(prim), m(material), map(heights), out(output)
+    {
         for (int k = 0; k < 3; ++k) {
-            glm::dvec2 e = (c[(k + 1) % 3].t - c[k].t) * size;
+            uint32_t v = p.indices[tri * 3 + size_t(k)];
+            corner[k] = v;
+            c[k].v = glm::dvec3(glm::make_vec3(&p.positions[v * 3]));
+            const std::vector<float>& dirs = p.extrusion.empty() ? p.normals : p.extrusion;
+            c[k].n = glm::dvec3(glm::make_vec3(&dirs[v * 3]));
+            glm::dvec2 uv(p.uvs[v * 2], p.uvs[v * 2 + 1]);
+            c[k].t = m ? transformUv(m->uvTransform, uv) : uv;
+        }
+        uvGradients(c, gu, gv);
+        scale = map ? double(m->heightScale) : 0.0;
+        offset = map ? double(m->heightOffset) : 0.0;
+        texel = map ? 1.0 / texelCounts() : glm::dvec2(0.0);
+    }
+
+    glm::dvec2 texelCounts() const { return glm::dvec2(map->levels[0].width, map->levels[0].height); }
+    glm::dvec2 uvAt(glm::dvec3 b) const { return b.x * c[0].t + b.y * c[1].t + b.z * c[2].t; }
+    double height(glm::dvec2 uv) const { return map ? scale * bilinear(*map, uv) + offset : 0.0; }
+
+    // Appends the displaced surface's vertex at barycentrics b; returns its index.
+    uint32_t appendVertex(glm::dvec3 b) const
+    {
+        // With a normal map the shader ignores the relief's normal (ppom_material.h), so the
+        // micro-mesh carries the base normal and the map does the rest, as in the prism render.
+        const bool normalMapped = m && m->normalTexture.texture >= 0;
+        uint32_t index = uint32_t(out.positions.size() / 3);
+        glm::dvec2 uv = uvAt(b);
+        double h = height(uv);
+        glm::dvec3 pos = b.x * (c[0].v + h * c[0].n) + b.y * (c[1].v + h * c[1].n) + b.z * (c[2].v + h * c[2].n);
+        glm::dvec3 normal = glm::normalize(b.x * c[0].n + b.y * c[1].n + b.z * c[2].n);
+        appendStreams(p, m, c, corner, b, normal, out);
+        if (map && !normalMapped) {
+            double hu = (height(uv + glm::dvec2(texel.x, 0)) - height(uv - glm::dvec2(texel.x, 0))) / (2 * texel.x);
+            double hv = (height(uv + glm::dvec2(0, texel.y)) - height(uv - glm::dvec2(0, texel.y))) / (2 * texel.y);
+            glm::dvec3 bent = normal - (hu * gu + hv * gv);
+            if (glm::length(bent) > 0) normal = glm::normalize(bent);
+        }
+        for (int a = 0; a < 3; ++a) {
+            out.positions.push_back(float(pos[a]));
+            out.normals.push_back(float(normal[a]));
+        }
+        out.uvs.push_back(float(uv.x));
+        out.uvs.push_back(float(uv.y));
+        return index;
+    }
+
+    // The longest extent of an edge along u or v, in texels.
+    double longestEdgeTexels() const
+    {
+        double longest = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec2 e = (c[(k + 1) % 3].t - c[k].t) * texelCounts();
             longest = std::max({longest, std::abs(e.x), std::abs(e.y)});
         }
-        n = std::clamp(int(std::ceil(longest / o.texelsPerEdge)), 1, o.maxSubdivision);
+        return longest;
     }
-    glm::dvec3 gu, gv;
-    uvGradients(c, gu, gv);
-    const double scale = map ? double(m->heightScale) : 0.0, offset = map ? double(m->heightOffset) : 0.0;
-    glm::dvec2 texel = map ? 1.0 / glm::dvec2(map->levels[0].width, map->levels[0].height) : glm::dvec2(0.0);
-    auto height = [&](glm::dvec2 uv) { return map ? scale * bilinear(*map, uv) + offset : 0.0; };
-    uint32_t base = uint32_t(out.positions.size() / 3);
+};
+
+void appendUniform(const BaseTriangle& t, const MicroMeshOptions& o)
+{
+    const int n = t.map ? std::clamp(int(std::ceil(t.longestEdgeTexels() / o.texelsPerEdge)), 1, o.maxSubdivision) : 1;
+    uint32_t base = uint32_t(t.out.positions.size() / 3);
     for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n - i; ++j) {
-            glm::dvec3 b(double(n - i - j) / n, double(i) / n, double(j) / n);
-            glm::dvec2 uv = b.x * c[0].t + b.y * c[1].t + b.z * c[2].t;
-            double h = height(uv);
-            glm::dvec3 pos = b.x * (c[0].v + h * c[0].n) + b.y * (c[1].v + h * c[1].n) + b.z * (c[2].v + h * c[2].n);
-            glm::dvec3 normal = glm::normalize(b.x * c[0].n + b.y * c[1].n + b.z * c[2].n);
-            appendStreams(p, m, c, corner, b, normal, out);
-            if (map && !normalMapped) {
-                double hu = (height(uv + glm::dvec2(texel.x, 0)) - height(uv - glm::dvec2(texel.x, 0))) / (2 * texel.x);
-                double hv = (height(uv + glm::dvec2(0, texel.y)) - height(uv - glm::dvec2(0, texel.y))) / (2 * texel.y);
-                glm::dvec3 bent = normal - (hu * gu + hv * gv);
-                if (glm::length(bent) > 0) normal = glm::normalize(bent);
-            }
-            for (int a = 0; a < 3; ++a) {
-                out.positions.push_back(float(pos[a]));
-                out.normals.push_back(float(normal[a]));
-            }
-            out.uvs.push_back(float(uv.x));
-            out.uvs.push_back(float(uv.y));
-        }
+        for (int j = 0; j <= n - i; ++j) t.appendVertex(glm::dvec3(double(n - i - j) / n, double(i) / n, double(j) / n));
     // Row i holds n - i + 1 vertices; index of (i, j) is offset(i) + j.
     auto at = [&](int i, int j) { return base + uint32_t(i * (n + 1) - i * (i - 1) / 2 + j); };
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n - i; ++j) {
-            out.indices.insert(out.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
-            if (j + 1 < n - i) out.indices.insert(out.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+            t.out.indices.insert(t.out.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+            if (j + 1 < n - i) t.out.indices.insert(t.out.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
         }
+}
+
+// A vertex of a convex piece of the base triangle: barycentrics and texel-grid coordinates
+// (texel centres at whole numbers), both linear in the triangle.
+struct PieceVertex {
+    glm::dvec3 b;
+    glm::dvec2 x;
+};
+using Piece = std::vector<PieceVertex>;
+
+// Where the edge (a, c) crosses x[axis] = at. The endpoints are put in one order first, so the
+// two pieces that share the edge get the same point, bit for bit.
+PieceVertex crossing(PieceVertex a, PieceVertex c, int axis, double at)
+{
+    if (std::tie(c.b.x, c.b.y, c.b.z) < std::tie(a.b.x, a.b.y, a.b.z)) std::swap(a, c);
+    double s = (at - a.x[axis]) / (c.x[axis] - a.x[axis]);
+    PieceVertex v{a.b + s * (c.b - a.b), a.x + s * (c.x - a.x)};
+    v.x[axis] = at;
+    return v;
+}
+
+// Splits a convex piece by the line x[axis] = at into the parts below and above it (either may
+// come back with fewer than 3 vertices: empty).
+void split(const Piece& piece, int axis, double at, Piece& below, Piece& above)
+{
+    below.clear();
+    above.clear();
+    for (size_t i = 0; i < piece.size(); ++i) {
+        const PieceVertex& a = piece[i];
+        const PieceVertex& c = piece[(i + 1) % piece.size()];
+        double da = a.x[axis] - at, dc = c.x[axis] - at;
+        if (da <= 0) below.push_back(a);
+        if (da >= 0) above.push_back(a);
+        if ((da < 0 && dc > 0) || (da > 0 && dc < 0)) {
+            PieceVertex v = crossing(a, c, axis, at);
+            below.push_back(v);
+            above.push_back(v);
+        }
+    }
+}
+
+// Cuts `piece` along every line x[axis] = k * step it crosses; appends the pieces to `out`.
+void sliceAlong(Piece piece, int axis, double step, std::vector<Piece>& out)
+{
+    double lo = piece[0].x[axis], hi = lo;
+    for (const PieceVertex& v : piece) lo = std::min(lo, v.x[axis]), hi = std::max(hi, v.x[axis]);
+    Piece below, above;
+    for (double k = std::floor(lo / step) + 1; k * step < hi; ++k) {
+        split(piece, axis, k * step, below, above);
+        if (below.size() >= 3) out.push_back(below);
+        piece.swap(above);
+        if (piece.size() < 3) return;
+    }
+    out.push_back(std::move(piece));
+}
+
+void appendTexelGrid(const BaseTriangle& t, const MicroMeshOptions& o)
+{
+    Piece triangle;
+    for (int k = 0; k < 3; ++k) {
+        glm::dvec3 b(0.0);
+        b[k] = 1.0;
+        triangle.push_back({b, t.c[k].t * t.texelCounts() - 0.5});
+    }
+    const glm::dvec2 e1 = triangle[1].x - triangle[0].x, e2 = triangle[2].x - triangle[0].x;
+    if (!(std::abs(e1.x * e2.y - e1.y * e2.x) > 1e-12)) {  // no area in UV: the height varies along a line at most
+        appendUniform(t, o);
+        return;
+    }
+    // A whole fraction of a texel, so that the grid's nodes hold every texel centre; doubled
+    // (and no longer aligned) only where the cap on lines per axis demands it.
+    double step = 1.0 / std::ceil(1.0 / std::min(o.texelsPerEdge, 1.0));
+    while (t.longestEdgeTexels() / step > double(o.maxSubdivision)) step *= 2.0;
+    std::vector<Piece> columns, cells;
+    sliceAlong(triangle, 0, step, columns);
+    for (const Piece& column : columns) sliceAlong(column, 1, step, cells);
+    for (const Piece& cell : cells) {
+        uint32_t first = t.appendVertex(cell[0].b);
+        uint32_t previous = t.appendVertex(cell[1].b);
+        for (size_t k = 2; k < cell.size(); ++k) {
+            uint32_t next = t.appendVertex(cell[k].b);
+            t.out.indices.insert(t.out.indices.end(), {first, previous, next});
+            previous = next;
+        }
+    }
+}
+
+void appendTriangle(const Primitive& p, const Material* m, const HeightMap* map, size_t tri, const MicroMeshOptions& o,
+                    Primitive& out)
+{
+    BaseTriangle t(p, m, map, tri, out);
+    if (map && o.layout == MicroLayout::TexelGrid)
+        appendTexelGrid(t, o);
+    else
+        appendUniform(t, o);
 }
 
 }  // namespace

@@ -48,6 +48,7 @@ struct Options {
     int frames = 1;
     bool hlsl = false;
     double texelsPerEdge = 1.0;
+    std::string microLayout = "texel-grid";
     ppom::RenderSettings settings;
     ppom::LoadOptions load;     // --memory-budget
     int width = 0, height = 0;  // from size
@@ -69,9 +70,14 @@ void addInputOutputOptions(CLI::App& app, Options& o)
     app.add_option("-o,--output", o.colorPath, "colour PNG (RGBA, alpha = coverage)");
     app.add_option("--depth", o.depthPath, "depth image (.exr: view-space depth along the camera axis, 0 = empty)");
     app.add_option("--coverage", o.coveragePath, "coverage PNG (255 where something was drawn)");
-    if (o.reference)
+    if (o.reference) {
         app.add_option("--texels-per-edge", o.texelsPerEdge, "micro-triangle edge length in height texels (default 1)");
-    else
+        app.add_option("--micro-layout", o.microLayout,
+                       "texel-grid: each triangle cut along a grid whose nodes hold every texel centre, so every texel's height is "
+                       "exact (default; spacing 1/k texel, at most --texels-per-edge); uniform: the triangle's own n x n grid, "
+                       "as ppom-bake and a tessellator draw it")
+            ->check(CLI::IsMember({"texel-grid", "uniform"}));
+    } else
         app.add_option("--method", o.method, "ppom, pom or base")->check(CLI::IsMember({"ppom", "pom", "base"}));
     app.add_option("--size", o.size, "WIDTHxHEIGHT (default 512x512)");
 }
@@ -188,7 +194,10 @@ Scene loadScene(Options& o)
     Scene out;
     out.scene = std::move(loaded.scene);
     if (o.reference) {
-        out.scene = ppom::reference::displacedMicroMesh(out.scene, {o.texelsPerEdge, 512}, &out.microTriangles);
+        out.scene = ppom::reference::displacedMicroMesh(
+            out.scene,
+            {o.texelsPerEdge, 512, o.microLayout == "uniform" ? ppom::reference::MicroLayout::Uniform : ppom::reference::MicroLayout::TexelGrid},
+            &out.microTriangles);
         o.settings.method = ppom::Method::Base;
         o.method = "reference";
     }
