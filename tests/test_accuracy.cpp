@@ -2,6 +2,10 @@
 // accuracy scenes: per scene and view, bounds on coverage mismatch, depth error and colour, and
 // prism POM's coverage mismatch far below classic POM's on every curved scene. Also the
 // reference's own convergence: halving the micro-triangles changes it far less than the bounds.
+#include <array>
+#include <cstring>
+#include <map>
+
 #include "compare.h"
 #include "cpu_trace.h"
 #include "micromesh.h"
@@ -321,6 +325,76 @@ TEST(Accuracy, TexturedPrismPomAgainstTheReference)
         EXPECT_LE(m.mismatchPerSilhouette, 0.01);  // measured 0.000 and 0.001
         EXPECT_LE(m.depthP95, 0.001);               // measured 0.0001 and 0.0001
     }
+}
+
+}  // namespace
+
+namespace {
+
+// The ground truth's layout (tools/reference/micromesh.h): cut along a grid whose nodes hold every
+// texel centre, the micro-mesh carries each texel's exact height, and its micro-triangles meet edge
+// to edge, with the same endpoint bits on both sides (no crack of the truth's own). The control: the
+// uniform grid a tessellator draws, at a spacing off the texel centres, cuts the one-texel spikes.
+TEST(Reference, TexelGridMicroMeshHoldsEveryTexelsHeightAndIsWatertight)
+{
+    test::TempDir dir;
+    test::Scene scene = test::accuracyScenes()[1];  // cylinder-thin's map: one-texel ridges and spikes
+    scene.name = "plane-thin";
+    scene.mesh = [] { return samples::plane(3, 1.0f); };
+    scene.height = [] { return samples::thinFeatures(32, 32); };
+    LoadResult loaded = loadCookedScene(test::cookScene(scene, dir));
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    const HeightMap& map = loaded.scene.heightMaps[0];
+    const double scale = scene.scale, offset = scene.offset;
+
+    CookedScene grid = reference::displacedMicroMesh(loaded.scene, {0.25, 512});
+    const Primitive& micro = grid.primitives[0];
+    // Every texel centre is a vertex, displaced by the texel's own height.
+    auto texelCentresHeld = [&](const Primitive& p) {
+        std::map<std::pair<long, long>, float> heightAtUv;
+        for (size_t v = 0; v < p.positions.size() / 3; ++v)
+            heightAtUv[{std::lround(p.uvs[v * 2] * 4096.0), std::lround(p.uvs[v * 2 + 1] * 4096.0)}] = p.positions[v * 3 + 1];
+        size_t held = 0;
+        for (uint32_t j = 0; j < map.levels[0].height; ++j)
+            for (uint32_t i = 0; i < map.levels[0].width; ++i) {
+                auto it = heightAtUv.find({std::lround((i + 0.5) / 32.0 * 4096.0), std::lround((j + 0.5) / 32.0 * 4096.0)});
+                double texel = double(map.levels[0].texels[j * map.levels[0].width + i]) / 65535.0;
+                held += it != heightAtUv.end() && std::abs(double(it->second) - (scale * texel + offset)) <= 1e-6;
+            }
+        return held;
+    };
+    const size_t centres = size_t(map.levels[0].width) * map.levels[0].height;
+    EXPECT_EQ(texelCentresHeld(micro), centres);
+
+    // Edge census over position bits: an edge met once lies on the plane's outline, every other
+    // edge exactly twice (once each way).
+    auto key = [&](uint32_t v) {
+        std::array<uint32_t, 3> bits;
+        std::memcpy(bits.data(), &micro.positions[v * 3], sizeof(bits));
+        return bits;
+    };
+    std::map<std::pair<std::array<uint32_t, 3>, std::array<uint32_t, 3>>, int> directed;
+    for (size_t t = 0; t < micro.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) ++directed[{key(micro.indices[t + size_t(k)]), key(micro.indices[t + size_t((k + 1) % 3)])}];
+    size_t unmatchedInside = 0, onOutline = 0;
+    for (const auto& [edge, count] : directed) {
+        if (directed.count({edge.second, edge.first})) continue;
+        float ax, az, bx, bz;
+        std::memcpy(&ax, &edge.first[0], 4), std::memcpy(&az, &edge.first[2], 4);
+        std::memcpy(&bx, &edge.second[0], 4), std::memcpy(&bz, &edge.second[2], 4);
+        bool outline = (std::abs(ax) == 1.0f && ax == bx) || (std::abs(az) == 1.0f && az == bz);
+        (outline ? onOutline : unmatchedInside) += size_t(count);
+    }
+    std::printf("texel grid: %zu micro-triangles, %zu texel centres exact, outline edges %zu, unmatched inside %zu\n",
+                micro.indices.size() / 3, texelCentresHeld(micro), onOutline, unmatchedInside);
+    EXPECT_GT(onOutline, 0u);
+    EXPECT_EQ(unmatchedInside, 0u);
+
+    // The control: the uniform grid holds few texel centres.
+    CookedScene uniform = reference::displacedMicroMesh(loaded.scene, {0.3, 512, reference::MicroLayout::Uniform});
+    const size_t uniformHeld = texelCentresHeld(uniform.primitives[0]);
+    std::printf("texel centres held: texel grid %zu, uniform 0.3 texels %zu of %zu\n", texelCentresHeld(micro), uniformHeld, centres);
+    EXPECT_LT(uniformHeld, centres / 4);
 }
 
 }  // namespace

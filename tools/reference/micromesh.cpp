@@ -199,20 +199,53 @@ struct PieceVertex {
 };
 using Piece = std::vector<PieceVertex>;
 
-// Where the edge (a, c) crosses x[axis] = at. The endpoints are put in one order first, so the
-// two pieces that share the edge get the same point, bit for bit.
-PieceVertex crossing(PieceVertex a, PieceVertex c, int axis, double at)
+// The base triangle's corners as pieces, and their order by position and UV: a crossing on a base
+// edge is computed from the edge's two corners in that order, so the triangle on the edge's other
+// side (the same corners in other slots) gets the same point, bit for bit.
+struct Corners {
+    PieceVertex corner[3];
+    int rank[3];
+};
+
+Corners cornersOf(const BaseTriangle& t)
 {
-    if (std::tie(c.b.x, c.b.y, c.b.z) < std::tie(a.b.x, a.b.y, a.b.z)) std::swap(a, c);
+    Corners out;
+    for (int k = 0; k < 3; ++k) {
+        glm::dvec3 b(0.0);
+        b[k] = 1.0;
+        out.corner[k] = {b, t.c[k].t * t.texelCounts() - 0.5};
+    }
+    auto key = [&](int k) { return std::tie(t.c[k].v.x, t.c[k].v.y, t.c[k].v.z, t.c[k].t.x, t.c[k].t.y); };
+    for (int k = 0; k < 3; ++k) out.rank[k] = (key((k + 1) % 3) < key(k)) + (key((k + 2) % 3) < key(k));
+    return out;
+}
+
+PieceVertex lerp(const PieceVertex& a, const PieceVertex& c, int axis, double at)
+{
     double s = (at - a.x[axis]) / (c.x[axis] - a.x[axis]);
     PieceVertex v{a.b + s * (c.b - a.b), a.x + s * (c.x - a.x)};
     v.x[axis] = at;
     return v;
 }
 
+// Where the edge (a, c) crosses x[axis] = at. On a base edge (a barycentric 0 at both ends), from
+// the edge's corners; inside, from the endpoints in one order, so that the two pieces that share
+// the edge get the same point, bit for bit.
+PieceVertex crossing(const Corners& corners, PieceVertex a, PieceVertex c, int axis, double at)
+{
+    for (int k = 0; k < 3; ++k)
+        if (a.b[k] == 0.0 && c.b[k] == 0.0) {
+            int p = (k + 1) % 3, q = (k + 2) % 3;
+            if (corners.rank[q] < corners.rank[p]) std::swap(p, q);
+            return lerp(corners.corner[p], corners.corner[q], axis, at);
+        }
+    if (std::tie(c.b.x, c.b.y, c.b.z) < std::tie(a.b.x, a.b.y, a.b.z)) std::swap(a, c);
+    return lerp(a, c, axis, at);
+}
+
 // Splits a convex piece by the line x[axis] = at into the parts below and above it (either may
 // come back with fewer than 3 vertices: empty).
-void split(const Piece& piece, int axis, double at, Piece& below, Piece& above)
+void split(const Corners& corners, const Piece& piece, int axis, double at, Piece& below, Piece& above)
 {
     below.clear();
     above.clear();
@@ -223,7 +256,7 @@ void split(const Piece& piece, int axis, double at, Piece& below, Piece& above)
         if (da <= 0) below.push_back(a);
         if (da >= 0) above.push_back(a);
         if ((da < 0 && dc > 0) || (da > 0 && dc < 0)) {
-            PieceVertex v = crossing(a, c, axis, at);
+            PieceVertex v = crossing(corners, a, c, axis, at);
             below.push_back(v);
             above.push_back(v);
         }
@@ -231,13 +264,13 @@ void split(const Piece& piece, int axis, double at, Piece& below, Piece& above)
 }
 
 // Cuts `piece` along every line x[axis] = k * step it crosses; appends the pieces to `out`.
-void sliceAlong(Piece piece, int axis, double step, std::vector<Piece>& out)
+void sliceAlong(const Corners& corners, Piece piece, int axis, double step, std::vector<Piece>& out)
 {
     double lo = piece[0].x[axis], hi = lo;
     for (const PieceVertex& v : piece) lo = std::min(lo, v.x[axis]), hi = std::max(hi, v.x[axis]);
     Piece below, above;
     for (double k = std::floor(lo / step) + 1; k * step < hi; ++k) {
-        split(piece, axis, k * step, below, above);
+        split(corners, piece, axis, k * step, below, above);
         if (below.size() >= 3) out.push_back(below);
         piece.swap(above);
         if (piece.size() < 3) return;
@@ -247,12 +280,8 @@ void sliceAlong(Piece piece, int axis, double step, std::vector<Piece>& out)
 
 void appendTexelGrid(const BaseTriangle& t, const MicroMeshOptions& o)
 {
-    Piece triangle;
-    for (int k = 0; k < 3; ++k) {
-        glm::dvec3 b(0.0);
-        b[k] = 1.0;
-        triangle.push_back({b, t.c[k].t * t.texelCounts() - 0.5});
-    }
+    const Corners corners = cornersOf(t);
+    Piece triangle(corners.corner, corners.corner + 3);
     const glm::dvec2 e1 = triangle[1].x - triangle[0].x, e2 = triangle[2].x - triangle[0].x;
     if (!(std::abs(e1.x * e2.y - e1.y * e2.x) > 1e-12)) {  // no area in UV: the height varies along a line at most
         appendUniform(t, o);
@@ -263,8 +292,8 @@ void appendTexelGrid(const BaseTriangle& t, const MicroMeshOptions& o)
     double step = 1.0 / std::ceil(1.0 / std::min(o.texelsPerEdge, 1.0));
     while (t.longestEdgeTexels() / step > double(o.maxSubdivision)) step *= 2.0;
     std::vector<Piece> columns, cells;
-    sliceAlong(triangle, 0, step, columns);
-    for (const Piece& column : columns) sliceAlong(column, 1, step, cells);
+    sliceAlong(corners, triangle, 0, step, columns);
+    for (const Piece& column : columns) sliceAlong(corners, column, 1, step, cells);
     for (const Piece& cell : cells) {
         uint32_t first = t.appendVertex(cell[0].b);
         uint32_t previous = t.appendVertex(cell[1].b);
