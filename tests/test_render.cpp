@@ -181,9 +181,12 @@ TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
         size_t bound;
     };
     const Case cases[] = {
-        {"sphere.glb", ShaderLanguage::Glsl, true, 2},   {"sphere.glb", ShaderLanguage::Hlsl, true, 2},
-        {"textured.glb", ShaderLanguage::Glsl, true, 2}, {"textured.glb", ShaderLanguage::Hlsl, true, 2},
-        {"sphere.glb", ShaderLanguage::Glsl, false, 1},  {"textured.glb", ShaderLanguage::Glsl, false, 2},
+        // The sphere's one: a sliver strip llvmpipe does not rasterize (Watertight.LlvmpipesHullView...);
+        // the wall's: a ray past a vertex into a prism that shares only the vertex with the
+        // rasterized one (docs/renderer-notes.md).
+        {"sphere.glb", ShaderLanguage::Glsl, true, 1},   {"sphere.glb", ShaderLanguage::Hlsl, true, 1},
+        {"textured.glb", ShaderLanguage::Glsl, true, 1}, {"textured.glb", ShaderLanguage::Hlsl, true, 1},
+        {"sphere.glb", ShaderLanguage::Glsl, false, 0},  {"textured.glb", ShaderLanguage::Glsl, false, 1},
     };
     const int size = 512;
     for (const Case& c : cases) {
