@@ -98,7 +98,7 @@ The watertightness classes, run through the binaries (`ppom-render` against `ppo
 2, 5 and 10 degrees above its plane, outward noise 0 to 0.08 and mid-level bricks -0.04 to 0.04; an open tube with
 1-texel ridge rings, from the side and through its rim; the reference at a quarter texel per edge) and
 `tests/cli/pole_seam_test.sh` (both poles of a 44x22 UV sphere with the step map, exact poles and poles on a
-circle of 1e-16, the reference at one texel). Mismatch per silhouette pixel, depth p95 in height scales, PSNR:
+circle of 1e-16, the reference at a quarter texel). Mismatch per silhouette pixel, depth p95 in height scales, PSNR:
 
 | case | mismatch / silhouette px | depth p95 | PSNR dB |
 |---|---|---|---|
