@@ -11,6 +11,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   minSteps: 8, maxSteps: 64, refinementSteps: 5, stepsPerTexel: 1, fadeDistance: 0,
   shadows: false, ambientOcclusion: false, aoDirections: 4, horizonSamples: 6, shadowSoftness: 0.1,
   neighborTraversal: 64, linearMarch: false,
+  reliefLod: true, reliefLodPrismPixels: 0.5, reliefLodPomPixels: 0.1,
 });
 
 /**
@@ -56,6 +57,42 @@ export function cameraInShellBox(shellMin, shellMax, model, eyeWorld) {
     const pad = 1e-3 * (shellMax[i] - shellMin[i]);
     return x >= shellMin[i] - pad && x <= shellMax[i] + pad;
   });
+}
+
+const _corner = new Vector3(), _lo = new Vector3(), _hi = new Vector3(), _axis = new Vector3();
+
+/**
+ * projectedReliefPixels (render_plan.cpp): the relief's extent (drawLists' reliefExtent, object
+ * units) scaled by the model's largest axis, in pixels at the nearest point of the shell's world
+ * box, for a perspective camera `fovYDegrees` high over `heightPixels`; Infinity with the eye in the box.
+ */
+export function projectedReliefPixels(shellMin, shellMax, reliefExtent, model, eyeWorld, fovYDegrees, heightPixels, near) {
+  const e = model.elements;
+  const scale = Math.max(_axis.set(e[0], e[1], e[2]).length(), _axis.set(e[4], e[5], e[6]).length(), _axis.set(e[8], e[9], e[10]).length());
+  _lo.set(Infinity, Infinity, Infinity);
+  _hi.set(-Infinity, -Infinity, -Infinity);
+  for (let c = 0; c < 8; ++c) {
+    _corner.set(c & 1 ? shellMax[0] : shellMin[0], c & 2 ? shellMax[1] : shellMin[1], c & 4 ? shellMax[2] : shellMin[2]).applyMatrix4(model);
+    _lo.min(_corner);
+    _hi.max(_corner);
+  }
+  const dx = Math.max(_lo.x - eyeWorld.x, eyeWorld.x - _hi.x, 0), dy = Math.max(_lo.y - eyeWorld.y, eyeWorld.y - _hi.y, 0);
+  const dz = Math.max(_lo.z - eyeWorld.z, eyeWorld.z - _hi.z, 0), distance = Math.hypot(dx, dy, dz);
+  if (distance === 0) return Infinity;
+  const focalPixels = heightPixels / (2 * Math.tan(fovYDegrees * Math.PI / 360));
+  return reliefExtent * scale * focalPixels / Math.max(distance, near);
+}
+
+/**
+ * The method the relief LOD draws an instance with (lodChoice in render_plan.cpp, with a hard
+ * switch: no fade band on the web): prism POM from reliefLodPrismPixels of relief up (when the
+ * method is prism POM), classic POM from reliefLodPomPixels, the base mesh below. The base
+ * method, or no relief, is left as it is.
+ */
+export function lodMethod(pixels, method, settings) {
+  if (!settings.reliefLod || method === 'base') return method;
+  if (method === 'ppom' && pixels >= settings.reliefLodPrismPixels) return 'ppom';
+  return pixels >= settings.reliefLodPomPixels ? 'pom' : 'base';
 }
 
 /** A PpomFrame uniform value with its per-primitive fields filled (makeFrameBlock); per draw: updateFrame. */

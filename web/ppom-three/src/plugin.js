@@ -9,26 +9,29 @@
 // count). The base geometry and material stay in mesh.userData.ppom. Files without the extension
 // are left exactly as loaded; a shell that fails a check (extension.js) leaves its primitive as
 // three loaded it, with one console warning per file naming the first problem. It never throws.
-import { BufferAttribute, BufferGeometry, Mesh, Sphere, Box3, Vector3 } from 'three';
+import { BufferAttribute, BufferGeometry, Mesh, Sphere, Box3, Vector2, Vector3 } from 'three';
 import { EXTENSION, FORMAT_VERSION, OLDEST_FORMAT_VERSION, ShellProblem, loadHeightMap, loadShell, readShellMaterial } from './extension.js';
 import { SLOTS, dataTexture, drawLists, heightTexture, materialBlock, packMaterialStreams, packMaxMip, whiteTexture } from './resources.js';
-import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, openShell, planPasses, updateFrame } from './plan.js';
+import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, lodMethod, openShell, planPasses, projectedReliefPixels, updateFrame } from './plan.js';
 import { passMaterial } from './material.js';
 
 const METHODS = ['ppom', 'pom', 'base'];
-const _target = new Vector3();
+const _target = new Vector3(), _size = new Vector2();
 
 export class PPOMPrismShellPlugin {
   /**
    * options.method: 'ppom' (default) | 'pom' | 'base'; the other options are RenderSettings'
-   * (plan.js DEFAULT_SETTINGS: shadows, ambientOcclusion, linearMarch, ...).
+   * (plan.js DEFAULT_SETTINGS: shadows, ambientOcclusion, linearMarch, reliefLod and its
+   * thresholds, ...). With reliefLod (default on), each mesh is drawn per frame by its relief's
+   * size on screen (plan.js lodMethod); mesh.userData.ppom.lodMethod says which it took last.
    */
   constructor(parser, options = {}) {
     this.name = EXTENSION;
     this.parser = parser;
     const method = options.method ?? 'ppom';
     if (!METHODS.includes(method)) throw new Error(`PPOMPrismShellPlugin: method must be one of ${METHODS.join(', ')}`);
-    this.settings = { ...DEFAULT_SETTINGS, ...options, method };
+    const given = Object.fromEntries(Object.entries(options).filter(([, v]) => v !== undefined)); // undefined: the default
+    this.settings = { ...DEFAULT_SETTINGS, ...given, method };
     this.heightMaps = new Map(); // index -> Promise of { map, texture, maxMip }
   }
 
@@ -125,7 +128,12 @@ export class PPOMPrismShellPlugin {
 
   // The passes of one mesh (an instance of the primitive): the mesh draws the first, children the rest.
   _attach(mesh, r) {
-    const passes = planPasses(r.counts, this.settings.method, this.settings);
+    // With the relief LOD, the passes of every method it may pick, each drawn only in the frames
+    // that pick it (an empty draw range in the others).
+    const method = this.settings.method;
+    const lod = this.settings.reliefLod && method !== 'base' && r.counts.prismCount > 0;
+    const methods = !lod ? [method] : method === 'ppom' ? ['ppom', 'pom', 'base'] : ['pom', 'base'];
+    const passes = methods.flatMap((m) => planPasses(r.counts, m, this.settings).map((pass) => ({ ...pass, method: m })));
     if (!passes.length) return;
     const frame = frameBlock(r.shellMaterial, r.map, this.settings, r.counts.openShell ? r.counts.prismCount : 0, r.counts.hullIndexCount > 0);
     // The bounding sphere: the shell's box and the base box (culling), centred on the base box
@@ -135,7 +143,20 @@ export class PPOMPrismShellPlugin {
       box.union(new Box3(new Vector3(...r.lists.shellMin), new Vector3(...r.lists.shellMax)));
     const centre = r.box.getCenter(new Vector3());
     const sphere = new Sphere(centre, Math.max(centre.distanceTo(box.min), centre.distanceTo(box.max)));
-    mesh.userData.ppom = { geometry: mesh.geometry, material: mesh.material, method: this.settings.method };
+    mesh.userData.ppom = { geometry: mesh.geometry, material: mesh.material, method, lodMethod: method };
+    // The method of this frame, decided once per frame by the first pass drawn (every pass of the
+    // mesh computes the same from the same camera, so the order does not matter).
+    const choose = (renderer, camera) => {
+      if (!lod) return method;
+      let pixels = Infinity;
+      if (camera.isPerspectiveCamera) {
+        const target = renderer.getRenderTarget();
+        const height = target ? target.height : renderer.getDrawingBufferSize(_size).y;
+        pixels = projectedReliefPixels(r.lists.shellMin, r.lists.shellMax, r.lists.reliefExtent, mesh.matrixWorld,
+          _target.setFromMatrixPosition(camera.matrixWorld), camera.getEffectiveFOV(), height, camera.near);
+      }
+      return (mesh.userData.ppom.lodMethod = lodMethod(pixels, method, this.settings));
+    };
     const objects = passes.map((pass, i) => {
       const uniforms = { ...r.uniforms, ppomFrame: { value: frame } };
       if (pass.triangles) uniforms.bTriangleList = { value: r.triangleLists[pass.triangles] };
@@ -157,8 +178,10 @@ export class PPOMPrismShellPlugin {
       object.onBeforeRender = (renderer, scene, camera) => {
         warnWithoutFloatFiltering(renderer);
         updateFrame(frame, object, camera);
-        if (pass.inside)
-          geometry.drawRange.count = cameraInShellBox(r.lists.shellMin, r.lists.shellMax, object.matrixWorld, _target.setFromMatrixPosition(camera.matrixWorld)) ? pass.vertexCount : 0;
+        let count = choose(renderer, camera) === pass.method ? pass.vertexCount : 0;
+        if (pass.inside && count)
+          count = cameraInShellBox(r.lists.shellMin, r.lists.shellMax, object.matrixWorld, _target.setFromMatrixPosition(camera.matrixWorld)) ? pass.vertexCount : 0;
+        geometry.drawRange.count = count;
         material.uniformsNeedUpdate = true; // the frame block changes per draw
       };
       return object;

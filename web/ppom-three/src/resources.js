@@ -156,8 +156,9 @@ export function materialBlock(m, streams) {
 }
 
 /**
- * drawLists (draw_lists.cpp): every triangle, those without a prism, and the shell's object box
- * (every prism corner at both bounds and at w = 0), which decides the inside pass.
+ * drawLists (draw_lists.cpp): every triangle, those without a prism, the shell's object box
+ * (every prism corner at both bounds and at w = 0), which decides the inside pass, and the
+ * relief's extent, which the relief LOD projects.
  */
 export function drawLists(indices, triangleCount, positions, shell, heightScale, heightOffset) {
   const all = new Uint32Array(triangleCount).map((_, t) => t);
@@ -166,9 +167,11 @@ export function drawLists(indices, triangleCount, positions, shell, heightScale,
   const flat = all.filter((t) => !hasPrism[t]);
   const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
   const f = Math.fround;
+  let reliefExtent = 0; // the farthest any prism's heights reach from the base surface (the relief LOD's extent)
   shell.prismTriangles.forEach((tri, k) => {
     const b = shell.bounds[k];
     const ws = [f(f(heightScale * (b & 0xffff)) / 65535 + heightOffset), f(f(heightScale * (b >>> 16)) / 65535 + heightOffset), 0];
+    reliefExtent = Math.max(reliefExtent, Math.abs(ws[0]), Math.abs(ws[1]));
     for (let c = 0; c < 3; ++c) {
       const v = indices[tri * 3 + c];
       for (const w of ws)
@@ -181,7 +184,7 @@ export function drawLists(indices, triangleCount, positions, shell, heightScale,
   });
   const open = openShell(shell.neighbors);
   const hull = hullIndices(indices, positions, shell, heightScale, heightOffset, open);
-  return { all, flat, shellMin: min, shellMax: max, hull };
+  return { all, flat, shellMin: min, shellMax: max, hull, reliefExtent };
 }
 
 /**

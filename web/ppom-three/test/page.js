@@ -52,7 +52,7 @@ window.ppomRender = async (o) => {
   try {
     const loader = new GLTFLoader();
     if (o.meshoptDecoder !== false) loader.setMeshoptDecoder(MeshoptDecoder);
-    if (o.method !== 'three') loader.register((parser) => new PPOMPrismShellPlugin(parser, { method: o.method, filteredHeights: o.filteredHeights, linearMarch: o.linearMarch }));
+    if (o.method !== 'three') loader.register((parser) => new PPOMPrismShellPlugin(parser, { method: o.method, filteredHeights: o.filteredHeights, linearMarch: o.linearMarch, reliefLod: o.reliefLod }));
     const t0 = performance.now();
     let gltf;
     try {
@@ -92,11 +92,15 @@ window.ppomRender = async (o) => {
     renderer.setRenderTarget(null);
     target.dispose();
     let passes = 0;
-    gltf.scene.traverse((x) => (passes += x.userData.ppom ? x.userData.ppom.passes.length : 0));
+    const lodMethods = [];
+    gltf.scene.traverse((x) => {
+      passes += x.userData.ppom ? x.userData.ppom.passes.length : 0;
+      if (x.userData.ppom) lodMethods.push(x.userData.ppom.lodMethod);
+    });
     times.sort((a, b) => a - b);
     let bin = '';
     for (let i = 0; i < flipped.length; i += 0x8000) bin += String.fromCharCode(...flipped.subarray(i, i + 0x8000));
-    return { rgba: btoa(bin), warnings, errors, loadMs, frameMs: times[times.length >> 1], times, passes, glError: gl.getError() };
+    return { rgba: btoa(bin), warnings, errors, loadMs, frameMs: times[times.length >> 1], times, passes, lodMethods, glError: gl.getError() };
   } finally {
     console.warn = warn;
     console.error = error;

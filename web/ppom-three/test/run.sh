@@ -77,6 +77,13 @@ damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle
   echo "{\"name\":\"sphere meshopt three 64\",\"file\":\"sphere-meshopt.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-meshopt-three-64.png\"},"
   echo "{\"name\":\"sphere meshopt, no decoder\",\"file\":\"sphere-meshopt.glb\",\"method\":\"ppom\",\"meshoptDecoder\":false,\"width\":64,\"height\":64,\"png\":\"sphere-meshopt-no-decoder.png\"},"
   for d in $damaged; do echo "{\"name\":\"$d\",\"file\":\"$d.glb\",\"method\":\"ppom\",\"width\":64,\"height\":64,\"png\":\"$d.png\"},"; done
+  # The relief LOD (default on) at orbit distances 10 and 40: about 0.27 and 0.07 px of relief.
+  for d in 10 40; do
+    echo "{\"name\":\"sphere lod $d\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"distance\":$d,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-lod-$d.png\"},"
+    for m in pom base; do
+      echo "{\"name\":\"sphere $m $d\",\"file\":\"sphere.glb\",\"method\":\"$m\",\"reliefLod\":false,\"distance\":$d,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m-$d.png\"},"
+    done
+  done
   echo "{\"name\":\"sphere three 64\",\"file\":\"sphere.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-three-64.png\"}]"
 } >"$work/jobs.json"
 (cd "$src" && node "$here/browser.mjs" --root "$src" --data "$work/data" --jobs "$work/jobs.json" --out "$out" --timeout 200) ||
@@ -119,6 +126,23 @@ if node -e "
   const bad = !/setMeshoptDecoder/.test(r.loadError ?? '') || r.pageErrors.length || r.warnings.some((w) => w.startsWith('PPOM_prism_shell'));
   console.log((bad ? 'FAIL' : 'PASS') + ' --meshopt without a decoder: ' + (r.loadError ? 'load error ' + r.loadError : 'loaded, ' + r.passes + ' passes'));
   process.exit(bad ? 1 : 0);" && [ ! -e "$out/sphere-meshopt-no-decoder.png" ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+
+# The relief LOD: the sphere's relief spans about 0.27 px at orbit distance 10 (classic POM's range,
+# 0.1 to 0.5 px) and 0.07 px at 40 (the base mesh's); each frame is the forced method's, pixel for
+# pixel, and the mesh reports the method it took. At distance 1, prism POM (the sphere jobs above).
+for d in 10 40; do
+  want=$([ $d = 10 ] && echo pom || echo base)
+  if node -e "
+    const r = require('$out/results.json').find((x) => x.name === 'sphere lod $d');
+    const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length || String(r.lodMethods) !== '$want';
+    console.log((bad ? 'FAIL' : 'PASS') + ' relief LOD at distance $d: ' + r.lodMethods + ' (expected $want)');
+    process.exit(bad ? 1 : 0);"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+  counted compare identical "relief LOD at distance $d: the $want image" "$out/sphere-lod-$d.png" "$out/sphere-$want-$d.png" 0
+done
+if node -e "
+  const r = require('$out/results.json').find((x) => x.name === 'sphere ppom');
+  console.log((String(r.lodMethods) === 'ppom' ? 'PASS' : 'FAIL') + ' relief LOD at distance 1: ' + r.lodMethods);
+  process.exit(String(r.lodMethods) === 'ppom' ? 0 : 1);"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 
 # 4. Damaged files: no load error, no page exception, exactly one warning naming PPOM_prism_shell,
 # no ppom pass, and the base mesh exactly as three draws the file without the plugin.
