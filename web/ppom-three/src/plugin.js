@@ -144,8 +144,8 @@ export class PPOMPrismShellPlugin {
     const centre = r.box.getCenter(new Vector3());
     const sphere = new Sphere(centre, Math.max(centre.distanceTo(box.min), centre.distanceTo(box.max)));
     mesh.userData.ppom = { geometry: mesh.geometry, material: mesh.material, method, lodMethod: method };
-    // The method of this frame, decided once per frame by the first pass drawn (every pass of the
-    // mesh computes the same from the same camera, so the order does not matter).
+    // The method of this frame, computed by each pass before it draws (eight box corners
+    // transformed: cheap, and every pass of the mesh gets the same from the same camera).
     const choose = (renderer, camera) => {
       if (!lod) return method;
       let pixels = Infinity;
