@@ -139,16 +139,17 @@ struct LinePoints {
     }
 
     // The hull vertices strictly between heights h0 and h1 on `line`, one per height (its lowest
-    // slot: a point is one vertex whichever prism names it), in order from h0 to h1.
+    // slot: a point is one vertex whichever prism names it), in order from h0 to h1. Found by
+    // bisection: a pole's line holds every point of its fan (thousands on a million-triangle UV
+    // sphere), scanned whole before for each of its strips' edges.
     void between(uint32_t line, double h0, double h1, std::vector<uint32_t>& out) const
     {
         const double lo = std::min(h0, h1), hi = std::max(h0, h1);
         size_t begin = out.size();
-        for (uint32_t k = start[line]; k < start[size_t(line) + 1]; ++k) {
-            const Point& p = byLine[k];
-            bool first = k == start[line] || byLine[k - 1].height != p.height;
-            if (first && p.height > lo && p.height < hi) out.push_back(p.slot);
-        }
+        const auto first = byLine.begin() + start[line], last = byLine.begin() + start[size_t(line) + 1];
+        auto it = std::upper_bound(first, last, lo, [](double h, const Point& p) { return h < p.height; });
+        for (; it != last && it->height < hi; ++it)
+            if (it == first || (it - 1)->height != it->height) out.push_back(it->slot);
         if (h0 > h1) std::reverse(out.begin() + long(begin), out.end());
     }
 };
