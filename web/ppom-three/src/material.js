@@ -64,6 +64,7 @@ in vec3 vObj;
 flat in uint vPrism;
 void main()
 {
+    if (ppomLodDropped(gl_FragCoord.xy)) discard;  // the relief LOD's fade: the other method's block
     PpomFragment f = ppomPrismFragment(vObj, vPrism, gl_FragCoord);
     if (!f.covered) discard;
     oColor = ppomThreeOutput(f.color);
@@ -75,6 +76,7 @@ flat in uint vTriangle;
 in vec3 vBary;
 void main()
 {
+    if (ppomLodDropped(gl_FragCoord.xy)) discard;  // the relief LOD's fade: the other method's block
     PpomFragment f = ppomBaseFragment(vObj, vTriangle, vBary, gl_FragCoord);
     if (!f.covered) discard;  // alphaMode MASK
     oColor = ppomThreeOutput(f.color);

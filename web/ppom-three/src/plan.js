@@ -11,7 +11,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   minSteps: 8, maxSteps: 64, refinementSteps: 5, stepsPerTexel: 1, fadeDistance: 0,
   shadows: false, ambientOcclusion: false, aoDirections: 4, horizonSamples: 6, shadowSoftness: 0.1,
   neighborTraversal: 64, linearMarch: false,
-  reliefLod: true, reliefLodPrismPixels: 0.5, reliefLodPomPixels: 0.1,
+  reliefLod: true, reliefLodPrismPixels: 0.5, reliefLodPomPixels: 0.1, reliefLodFadeBand: 1,
 });
 
 /**
@@ -84,15 +84,50 @@ export function projectedReliefPixels(shellMin, shellMax, reliefExtent, model, e
 }
 
 /**
- * The method the relief LOD draws an instance with (lodChoice in render_plan.cpp, with a hard
- * switch: no fade band on the web): prism POM from reliefLodPrismPixels of relief up (when the
- * method is prism POM), classic POM from reliefLodPomPixels, the base mesh below. The base
- * method, or no relief, is left as it is.
+ * shareOver (render_plan.cpp): where `pixels` lies against threshold t and its fade band
+ * [t, t * (1 + band)): 0 below, 1 above, rising linearly in between.
  */
+export function shareOver(pixels, threshold, band) {
+  if (pixels >= threshold * (1 + band)) return 1;
+  if (pixels < threshold) return 0;
+  return band > 0 ? (pixels / threshold - 1) / band : 1;
+}
+
+/**
+ * lodChoice (render_plan.cpp): the methods the relief LOD draws an instance with, `upper` in a
+ * share `upperShare` of the 4x4-pixel blocks and `lower` in the others (upperShare 1: upper
+ * alone). Prism POM from reliefLodPrismPixels of relief up (when the method is prism POM), classic
+ * POM from reliefLodPomPixels, the base mesh below; over each threshold t, from t to
+ * t * (1 + reliefLodFadeBand), the two methods either side share the blocks. The base method, or
+ * no relief LOD, is left as it is.
+ */
+export function lodChoice(pixels, method, settings) {
+  if (!settings.reliefLod || method === 'base') return { upper: method, lower: method, upperShare: 1 };
+  const band = Math.max(settings.reliefLodFadeBand ?? 0, 0);
+  const fade = (upper, lower, share) =>
+    share >= 1 ? { upper, lower: upper, upperShare: 1 } : share <= 0 ? { upper: lower, lower, upperShare: 1 } : { upper, lower, upperShare: share };
+  // Below prism POM's threshold: classic POM over the base mesh, by the lower band.
+  const belowPrism = fade('pom', 'base', shareOver(pixels, settings.reliefLodPomPixels, band));
+  const prismShare = shareOver(pixels, settings.reliefLodPrismPixels, band);
+  if (method !== 'ppom' || prismShare <= 0) return belowPrism;
+  // In the upper band, prism POM over what the instance would be just below it (one method:
+  // where the two bands overlap, the larger share of the lower one).
+  return fade('ppom', belowPrism.upperShare >= 0.5 ? belowPrism.upper : belowPrism.lower, prismShare);
+}
+
+/** The method that lodChoice draws in most of the blocks' place: its upper one (as the desktop counts instances). */
 export function lodMethod(pixels, method, settings) {
-  if (!settings.reliefLod || method === 'base') return method;
-  if (method === 'ppom' && pixels >= settings.reliefLodPrismPixels) return 'ppom';
-  return pixels >= settings.reliefLodPomPixels ? 'pom' : 'base';
+  return lodChoice(pixels, method, settings).upper;
+}
+
+/**
+ * The dither window of one method's draw in a fade (render_plan.cpp planFrame, ppomLodDropped):
+ * [dropBelow, dropAbove] for the frame block's uvScale.zw. The upper method keeps the blocks whose
+ * threshold lies below its share, the lower one the others; no fade: nothing dropped.
+ */
+export function lodDropWindow(choice, method) {
+  if (choice.upperShare >= 1 || choice.upper === choice.lower) return [0, 0];
+  return method === choice.upper ? [0, 1 - choice.upperShare] : [choice.upperShare, 0];
 }
 
 /** A PpomFrame uniform value with its per-primitive fields filled (makeFrameBlock); per draw: updateFrame. */

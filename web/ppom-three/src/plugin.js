@@ -12,7 +12,7 @@
 import { BufferAttribute, BufferGeometry, Mesh, Sphere, Box3, Vector2, Vector3 } from 'three';
 import { EXTENSION, FORMAT_VERSION, OLDEST_FORMAT_VERSION, ShellProblem, loadHeightMap, loadShell, readShellMaterial } from './extension.js';
 import { SLOTS, dataTexture, drawLists, heightTexture, materialBlock, packMaterialStreams, packMaxMip, whiteTexture } from './resources.js';
-import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, lodMethod, openShell, planPasses, projectedReliefPixels, updateFrame } from './plan.js';
+import { DEFAULT_SETTINGS, cameraInShellBox, frameBlock, lodChoice, lodDropWindow, openShell, planPasses, projectedReliefPixels, updateFrame } from './plan.js';
 import { passMaterial } from './material.js';
 
 const METHODS = ['ppom', 'pom', 'base'];
@@ -22,8 +22,10 @@ export class PPOMPrismShellPlugin {
   /**
    * options.method: 'ppom' (default) | 'pom' | 'base'; the other options are RenderSettings'
    * (plan.js DEFAULT_SETTINGS: shadows, ambientOcclusion, linearMarch, reliefLod and its
-   * thresholds, ...). With reliefLod (default on), each mesh is drawn per frame by its relief's
-   * size on screen (plan.js lodMethod); mesh.userData.ppom.lodMethod says which it took last.
+   * thresholds and fade band, ...). With reliefLod (default on), each mesh is drawn per frame by
+   * its relief's size on screen (plan.js lodChoice); in a fade band by two methods, each in its
+   * share of 4x4-pixel blocks. mesh.userData.ppom.lodMethod says which it took last (the upper
+   * one in a fade), mesh.userData.ppom.lod the whole choice ({ upper, lower, upperShare }).
    */
   constructor(parser, options = {}) {
     this.name = EXTENSION;
@@ -129,13 +131,15 @@ export class PPOMPrismShellPlugin {
   // The passes of one mesh (an instance of the primitive): the mesh draws the first, children the rest.
   _attach(mesh, r) {
     // With the relief LOD, the passes of every method it may pick, each drawn only in the frames
-    // that pick it (an empty draw range in the others).
+    // that pick it (an empty draw range in the others), each method with its own frame block: in a
+    // fade, two methods draw in one frame with complementary dither windows.
     const method = this.settings.method;
     const lod = this.settings.reliefLod && method !== 'base' && r.counts.prismCount > 0;
     const methods = !lod ? [method] : method === 'ppom' ? ['ppom', 'pom', 'base'] : ['pom', 'base'];
     const passes = methods.flatMap((m) => planPasses(r.counts, m, this.settings).map((pass) => ({ ...pass, method: m })));
     if (!passes.length) return;
-    const frame = frameBlock(r.shellMaterial, r.map, this.settings, r.counts.openShell ? r.counts.prismCount : 0, r.counts.hullIndexCount > 0);
+    const frames = Object.fromEntries(methods.map((m) => [m,
+      frameBlock(r.shellMaterial, r.map, this.settings, r.counts.openShell ? r.counts.prismCount : 0, r.counts.hullIndexCount > 0)]));
     // The bounding sphere: the shell's box and the base box (culling), centred on the base box
     // (three sorts BLEND objects by this centre, the plan by the base box centre).
     const box = r.box.clone();
@@ -143,11 +147,12 @@ export class PPOMPrismShellPlugin {
       box.union(new Box3(new Vector3(...r.lists.shellMin), new Vector3(...r.lists.shellMax)));
     const centre = r.box.getCenter(new Vector3());
     const sphere = new Sphere(centre, Math.max(centre.distanceTo(box.min), centre.distanceTo(box.max)));
-    mesh.userData.ppom = { geometry: mesh.geometry, material: mesh.material, method, lodMethod: method };
-    // The method of this frame, computed by each pass before it draws (eight box corners
+    const fixed = { upper: method, lower: method, upperShare: 1 };
+    mesh.userData.ppom = { geometry: mesh.geometry, material: mesh.material, method, lodMethod: method, lod: fixed };
+    // The methods of this frame, computed by each pass before it draws (eight box corners
     // transformed: cheap, and every pass of the mesh gets the same from the same camera).
     const choose = (renderer, camera) => {
-      if (!lod) return method;
+      if (!lod) return fixed;
       let pixels = Infinity;
       if (camera.isPerspectiveCamera) {
         const target = renderer.getRenderTarget();
@@ -155,9 +160,13 @@ export class PPOMPrismShellPlugin {
         pixels = projectedReliefPixels(r.lists.shellMin, r.lists.shellMax, r.lists.reliefExtent, mesh.matrixWorld,
           _target.setFromMatrixPosition(camera.matrixWorld), camera.getEffectiveFOV(), height, camera.near);
       }
-      return (mesh.userData.ppom.lodMethod = lodMethod(pixels, method, this.settings));
+      const choice = lodChoice(pixels, method, this.settings);
+      mesh.userData.ppom.lod = choice;
+      mesh.userData.ppom.lodMethod = choice.upper;
+      return choice;
     };
     const objects = passes.map((pass, i) => {
+      const frame = frames[pass.method];
       const uniforms = { ...r.uniforms, ppomFrame: { value: frame } };
       if (pass.triangles) uniforms.bTriangleList = { value: r.triangleLists[pass.triangles] };
       const geometry = new BufferGeometry();
@@ -178,7 +187,11 @@ export class PPOMPrismShellPlugin {
       object.onBeforeRender = (renderer, scene, camera) => {
         warnWithoutFloatFiltering(renderer);
         updateFrame(frame, object, camera);
-        let count = choose(renderer, camera) === pass.method ? pass.vertexCount : 0;
+        const choice = choose(renderer, camera);
+        let count = choice.upper === pass.method || choice.lower === pass.method ? pass.vertexCount : 0;
+        const [dropBelow, dropAbove] = lodDropWindow(choice, pass.method);
+        frame.uvScale.z = dropBelow;  // ppomLodDropped's window (x, y: the texture transform's scale)
+        frame.uvScale.w = dropAbove;
         if (pass.inside && count)
           count = cameraInShellBox(r.lists.shellMin, r.lists.shellMax, object.matrixWorld, _target.setFromMatrixPosition(camera.matrixWorld)) ? pass.vertexCount : 0;
         geometry.drawRange.count = count;

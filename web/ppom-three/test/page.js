@@ -92,15 +92,16 @@ window.ppomRender = async (o) => {
     renderer.setRenderTarget(null);
     target.dispose();
     let passes = 0;
-    const lodMethods = [];
+    const lodMethods = [], lods = [];
     gltf.scene.traverse((x) => {
       passes += x.userData.ppom ? x.userData.ppom.passes.length : 0;
       if (x.userData.ppom) lodMethods.push(x.userData.ppom.lodMethod);
+      if (x.userData.ppom) lods.push(x.userData.ppom.lod);
     });
     times.sort((a, b) => a - b);
     let bin = '';
     for (let i = 0; i < flipped.length; i += 0x8000) bin += String.fromCharCode(...flipped.subarray(i, i + 0x8000));
-    return { rgba: btoa(bin), warnings, errors, loadMs, frameMs: times[times.length >> 1], times, passes, lodMethods, glError: gl.getError() };
+    return { rgba: btoa(bin), warnings, errors, loadMs, frameMs: times[times.length >> 1], times, passes, lodMethods, lods, glError: gl.getError() };
   } finally {
     console.warn = warn;
     console.error = error;

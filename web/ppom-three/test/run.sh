@@ -84,6 +84,12 @@ damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle
       echo "{\"name\":\"sphere $m $d\",\"file\":\"sphere.glb\",\"method\":\"$m\",\"reliefLod\":false,\"distance\":$d,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m-$d.png\"},"
     done
   done
+  # In the prism threshold's fade band: about 0.75 px of relief at orbit distance 3.7 (the band is
+  # 0.5 to 1 px), so prism POM in about half of the 4x4-pixel blocks and classic POM in the others.
+  echo "{\"name\":\"sphere lod fade\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"distance\":3.7,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-lod-fade.png\"},"
+  for m in ppom pom; do
+    echo "{\"name\":\"sphere $m fade\",\"file\":\"sphere.glb\",\"method\":\"$m\",\"reliefLod\":false,\"distance\":3.7,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m-fade.png\"},"
+  done
   echo "{\"name\":\"sphere three 64\",\"file\":\"sphere.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-three-64.png\"}]"
 } >"$work/jobs.json"
 (cd "$src" && node "$here/browser.mjs" --root "$src" --data "$work/data" --jobs "$work/jobs.json" --out "$out" --timeout 200) ||
@@ -143,6 +149,38 @@ if node -e "
   const r = require('$out/results.json').find((x) => x.name === 'sphere ppom');
   console.log((String(r.lodMethods) === 'ppom' ? 'PASS' : 'FAIL') + ' relief LOD at distance 1: ' + r.lodMethods);
   process.exit(String(r.lodMethods) === 'ppom' ? 0 : 1);"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+
+# The fade band: at 0.75 px of relief the sphere is drawn by prism POM and classic POM, each in
+# its share of the 4x4-pixel blocks. Every pixel of the frame is the forced prism POM frame's or the
+# forced classic POM frame's (both RGBA), whole blocks of each; of the pixels where those two
+# differ, prism POM's share is the upper share (within 0.2: the blocks are interleaved noise, and
+# a block covers either's pixels unevenly).
+if (cd "$src" && node -e "
+  const fs = require('fs'), png = require('fast-png');
+  const rs = require('$out/results.json'), r = rs.find((x) => x.name === 'sphere lod fade');
+  const read = (n) => png.decode(fs.readFileSync('$out/' + n));
+  const f = read('sphere-lod-fade.png'), a = read('sphere-ppom-fade.png'), b = read('sphere-pom-fade.png');
+  const lod = r.lods?.[0] ?? {};
+  let fromA = 0, differ = 0, neither = 0, mixedBlocks = 0;
+  const same = (x, i) => [0, 1, 2, 3].every((c) => f.data[i * 4 + c] === x.data[i * 4 + c]);
+  const blockOf = new Map();
+  for (let i = 0; i < f.width * f.height; ++i) {
+    const inA = same(a, i), inB = same(b, i);
+    if (!inA && !inB) ++neither;
+    if (inA === inB) continue;
+    ++differ;
+    fromA += inA ? 1 : 0;
+    const y = f.height - 1 - Math.floor(i / f.width), key = (Math.floor(y / 4) << 16) | Math.floor((i % f.width) / 4);
+    const was = blockOf.get(key);
+    if (was !== undefined && was !== inA) ++mixedBlocks;
+    blockOf.set(key, inA);
+  }
+  const share = differ ? fromA / differ : 0;
+  const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length || lod.upper !== 'ppom' || lod.lower !== 'pom' ||
+    !(lod.upperShare > 0.3 && lod.upperShare < 0.7) || neither || mixedBlocks || differ < 200 || Math.abs(share - lod.upperShare) > 0.2;
+  console.log((bad ? 'FAIL' : 'PASS') + ' relief LOD fade band: ' + lod.upper + ' over ' + lod.lower + ' in a share ' + (lod.upperShare ?? 0).toFixed(3) +
+    ' of the blocks; of ' + differ + ' px where the two differ, ' + share.toFixed(3) + ' prism POM\'s; ' + neither + ' px neither\'s, ' + mixedBlocks + ' blocks of both');
+  process.exit(bad ? 1 : 0);"); then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 
 # 4. Damaged files: no load error, no page exception, exactly one warning naming PPOM_prism_shell,
 # no ppom pass, and the base mesh exactly as three draws the file without the plugin.
