@@ -23,5 +23,9 @@ add_executable(numerics_report numerics_report.cpp $<TARGET_OBJECTS:ppom_numeric
 target_link_libraries(numerics_report PRIVATE ppom_numerics_common ppom_warnings)
 add_executable(many_objects many_objects.cpp)  # hundreds of instances: all prism POM, the relief LOD, all classic POM
 target_link_libraries(many_objects PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_compare ppom_warnings)
+if(PPOM_HAVE_VULKAN)  # many_objects --api vulkan
+  target_link_libraries(many_objects PRIVATE ppom::vk)
+  target_compile_definitions(many_objects PRIVATE PPOM_HAVE_VULKAN=1)
+endif()
 add_executable(lod_thresholds lod_thresholds.cpp)  # the relief LOD's thresholds: cheaper methods' error against prism POM by relief span
 target_link_libraries(lod_thresholds PRIVATE ppom::gl ppom_cooker ppom_offscreen ppom_compare ppom_warnings)

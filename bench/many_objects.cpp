@@ -4,9 +4,10 @@
 // on classic POM; the first two again with hidden-fragment culling (RenderSettings::cullHiddenFragments).
 // Reports the median frame CPU time of each side by side (counters compiled out),
 // the instances per method, and the LOD image's error against all-prism-POM.
-// Usage: many_objects [--size WxH] [--frames N] [--spheres N] [--tiles N] [--images PREFIX]
+// Usage: many_objects [--api gl|vulkan] [--size WxH] [--frames N] [--spheres N] [--tiles N] [--images PREFIX]
 //   [--lod-prism-pixels P] [--lod-pom-pixels Q] [--lod-fade-band B]: the relief LOD's thresholds and fade band
 //   (RenderSettings' defaults)
+//   --api: OpenGL 4.5 on llvmpipe (default) or Vulkan 1.2 on lavapipe (no validation layer: timings)
 //   --images: PREFIX-prism.png, PREFIX-lod.png, PREFIX-pom.png and PREFIX-lod-diff.png
 //   --cost-probe NAME: every setting drawn with that PPOM_COST_* probe (shaders/frame/ppom_fragment.h),
 //   e.g. PPOM_COST_VERTEX_ONLY for the vertex stage's share; the pictures then are the probe's
@@ -15,6 +16,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <ppom/gl_renderer.h>
+#ifdef PPOM_HAVE_VULKAN
+#include <ppom/vk_renderer.h>
+#endif
 
 #include "compare.h"
 #include "cook.h"
@@ -118,8 +124,10 @@ struct Frame {
     size_t covered = 0;
 };
 
-Frame renderFrames(GlRenderer& renderer, tools::OffscreenTarget& target, const Camera& camera, const RenderSettings& s, int w, int h,
-                   int frames)
+// `frames` timed frames (counters off) after an untimed one, then a counted one read back, with
+// either backend (GlRenderer or VkRenderer: the same render() call); `read` returns its picture.
+template <typename Renderer, typename Read>
+Frame renderFrames(Renderer& renderer, Read read, const Camera& camera, const RenderSettings& s, int w, int h, int frames)
 {
     std::string error;
     RenderSettings timed = s;
@@ -137,7 +145,7 @@ Frame renderFrames(GlRenderer& renderer, tools::OffscreenTarget& target, const C
     f.medianCpuMs = cpu[cpu.size() / 2];
     f.medianWallMs = wall[wall.size() / 2];
     if (!renderer.render(camera, DirectionalLight{}, s, w, h, &f.stats, error)) failWith(error);
-    f.render = {w, h, target.readColor(), tools::viewDepth(target.readDepth(), camera.nearPlane, camera.farPlane)};
+    f.render = read();
     for (size_t i = 0; i < size_t(w) * size_t(h); ++i) f.covered += f.render.covered(i);
     return f;
 }
@@ -147,11 +155,12 @@ Frame renderFrames(GlRenderer& renderer, tools::OffscreenTarget& target, const C
 int main(int argc, char** argv)
 {
     int width = 512, height = 288, frames = 5, spheres = 200, tiles = 200, columns = 10;
-    std::string images;
+    std::string images, api = "gl";
     RenderSettings lod;
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string flag = argv[i];
-        if (flag == "--size") std::sscanf(argv[i + 1], "%dx%d", &width, &height);
+        if (flag == "--api") api = argv[i + 1];
+        else if (flag == "--size") std::sscanf(argv[i + 1], "%dx%d", &width, &height);
         else if (flag == "--frames") frames = std::atoi(argv[i + 1]);
         else if (flag == "--spheres") spheres = std::atoi(argv[i + 1]);
         else if (flag == "--tiles") tiles = std::atoi(argv[i + 1]);
@@ -162,7 +171,7 @@ int main(int argc, char** argv)
         else if (flag == "--cost-probe") lod.costProbe = argv[i + 1];
         else failWith("unknown flag " + flag);
     }
-    if (width <= 0 || height <= 0 || frames <= 0 || tiles <= 0 || spheres < 0) failWith("bad arguments");
+    if (width <= 0 || height <= 0 || frames <= 0 || tiles <= 0 || spheres < 0 || (api != "gl" && api != "vulkan")) failWith("bad arguments");
     char dir[] = "/tmp/ppom-many-XXXXXX";
     if (!mkdtemp(dir)) failWith("cannot make a temporary folder");
     cook::Settings cookSettings;
@@ -172,13 +181,6 @@ int main(int argc, char** argv)
     if (!sphere.ok || !wall.ok) failWith(sphere.ok ? wall.error : sphere.error);
     CookedScene scene = buildScene(sphere.scene, wall.scene, tiles, spheres, columns);
 
-    std::string error;
-    auto context = tools::HeadlessContext::create(error);
-    if (!context) failWith(error);
-    auto renderer = GlRenderer::create(scene, error);
-    if (!renderer) failWith(error);
-    tools::OffscreenTarget target(width, height);
-    target.bind();
     // Standing at the near edge of the floor, a little above it, looking down the rows.
     Camera camera;
     float eye[3] = {0.0f, 1.6f, 3.0f}, at[3] = {0.0f, 0.2f, -12.0f};
@@ -188,6 +190,39 @@ int main(int argc, char** argv)
     camera.nearPlane = 0.05f;
     camera.farPlane = 200.0f;
 
+    std::string error;
+    std::function<Frame(const RenderSettings&)> draw;
+    std::unique_ptr<tools::HeadlessContext> context;
+    std::unique_ptr<GlRenderer> gl;
+    std::unique_ptr<tools::OffscreenTarget> target;
+#ifdef PPOM_HAVE_VULKAN
+    std::unique_ptr<VkRenderer> vulkan;
+#endif
+    if (api == "gl") {
+        context = tools::HeadlessContext::create(error);
+        if (!context) failWith(error);
+        gl = GlRenderer::create(scene, error);
+        if (!gl) failWith(error);
+        target = std::make_unique<tools::OffscreenTarget>(width, height);
+        target->bind();
+        auto read = [&] {
+            return compare::Render{width, height, target->readColor(), tools::viewDepth(target->readDepth(), camera.nearPlane, camera.farPlane)};
+        };
+        draw = [&, read](const RenderSettings& s) { return renderFrames(*gl, read, camera, s, width, height, frames); };
+    } else {
+#ifdef PPOM_HAVE_VULKAN
+        vulkan = VkRenderer::create(scene, {}, error);
+        if (!vulkan) failWith(error);
+        auto read = [&] {
+            return compare::Render{width, height, vulkan->readColor(),
+                                   tools::viewDepth(vulkan->readDepth(), camera.nearPlane, camera.farPlane, true)};
+        };
+        draw = [&, read](const RenderSettings& s) { return renderFrames(*vulkan, read, camera, s, width, height, frames); };
+#else
+        failWith("this build has no Vulkan backend");
+#endif
+    }
+
     RenderSettings allPrism, allPom;
     allPrism.costProbe = allPom.costProbe = lod.costProbe;
     allPrism.reliefLod = false;
@@ -195,17 +230,13 @@ int main(int argc, char** argv)
     allPom.reliefLod = false;
     RenderSettings allPrismCulled = allPrism, lodCulled = lod;
     allPrismCulled.cullHiddenFragments = lodCulled.cullHiddenFragments = true;
-    Frame prism = renderFrames(*renderer, target, camera, allPrism, width, height, frames);
-    Frame chosen = renderFrames(*renderer, target, camera, lod, width, height, frames);
-    Frame prismCulled = renderFrames(*renderer, target, camera, allPrismCulled, width, height, frames);
-    Frame chosenCulled = renderFrames(*renderer, target, camera, lodCulled, width, height, frames);
-    Frame pom = renderFrames(*renderer, target, camera, allPom, width, height, frames);
+    Frame prism = draw(allPrism), chosen = draw(lod), prismCulled = draw(allPrismCulled), chosenCulled = draw(lodCulled), pom = draw(allPom);
     compare::Metrics m = compare::compareRenders(prism.render, chosen.render, 0.08);
     compare::Metrics mc = compare::compareRenders(prism.render, chosenCulled.render, 0.08);
     compare::Metrics culledPrism = compare::compareRenders(prism.render, prismCulled.render, 0.08);
 
-    std::printf("many objects: %d spheres + %d wall tiles (%zu instances), %dx%d, llvmpipe, median of %d frames, counters off\n", spheres,
-                tiles, scene.instances.size(), width, height, frames);
+    std::printf("many objects: %d spheres + %d wall tiles (%zu instances), %dx%d, %s, median of %d frames, counters off\n", spheres,
+                tiles, scene.instances.size(), width, height, api == "gl" ? "OpenGL on llvmpipe" : "Vulkan on lavapipe", frames);
     if (!lod.costProbe.empty()) std::printf("cost probe %s in every setting\n", lod.costProbe.c_str());
     std::printf("%-22s %10s %8s %9s %8s %10s %6s %6s %6s %6s\n", "method", "CPU ms", "x POM", "covered", "prisms", "triangles", "ppom", "pom", "base",
                 "fading");

@@ -263,7 +263,9 @@ TEST(Render, DrawOrderIsOpaqueFrontToBackThenBlendBackToFront)
 // times, each partly behind the one before (hull fragments behind hits, silhouettes over other
 // instances), at 256^2. Coverage and depth are those of the one-pass frame; colour differs only
 // where two fragments find the same hit (which one the depth test keeps). GLSL and HLSL alike.
-TEST(Render, HiddenFragmentCullingKeepsTheImageAndShadesFewerHits)
+namespace {
+
+void expectCullingKeepsTheImage(test::Api api)
 {
     CookedScene scene = test::loadSample("sphere.glb");
     const glm::mat4 base = glm::make_mat4(scene.instances.at(0).model);
@@ -280,7 +282,8 @@ TEST(Render, HiddenFragmentCullingKeepsTheImageAndShadesFewerHits)
     culled.cullHiddenFragments = true;
     SceneResources resources = prepareScene(scene);
     EXPECT_TRUE(planFrame(scene, resources, camera, DirectionalLight{}, culled, 256, 256, ClipDepth::MinusOneToOne).cullHiddenFragments);
-    test::Image a = test::render(scene, camera, plain), b = test::render(scene, camera, culled);
+    test::Image a = test::render(scene, camera, plain, 256, api), b = test::render(scene, camera, culled, 256, api);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
     size_t covered = 0, coverage = 0, depth = 0, colour = 0;
     for (int y = 0; y < 256; ++y)
         for (int x = 0; x < 256; ++x) {
@@ -295,16 +298,29 @@ TEST(Render, HiddenFragmentCullingKeepsTheImageAndShadesFewerHits)
     EXPECT_EQ(depth, 0u);
     EXPECT_LE(colour, covered / 1000);
     EXPECT_LT(b.stats.shadedFragments, a.stats.shadedFragments);
-    // The HLSL shaders' culling variants (cross-compiled) cover what the GLSL ones do.
+    // The HLSL shaders' culling variants (cross-compiled on OpenGL, compiled to SPIR-V on Vulkan)
+    // cover what the GLSL ones do.
     RenderSettings culledHlsl = culled;
     culledHlsl.shaders = ShaderLanguage::Hlsl;
-    test::Image h = test::render(scene, camera, culledHlsl);
+    test::Image h = test::render(scene, camera, culledHlsl, 256, api);
     size_t hlslCoverage = 0;
     for (int y = 0; y < 256; ++y)
         for (int x = 0; x < 256; ++x) hlslCoverage += h.covered(x, y) != b.covered(x, y);
     EXPECT_EQ(hlslCoverage, 0u);
-    std::printf("hidden-fragment culling: %zu covered px, %zu colour channels off by more than 2; shaded %llu -> %llu\n", covered, colour,
-                (unsigned long long)a.stats.shadedFragments, (unsigned long long)b.stats.shadedFragments);
+    std::printf("hidden-fragment culling (%s): %zu covered px, %zu colour channels off by more than 2; shaded %llu -> %llu\n",
+                test::apiName(api), covered, colour, (unsigned long long)a.stats.shadedFragments, (unsigned long long)b.stats.shadedFragments);
+}
+
+}  // namespace
+
+TEST(Render, HiddenFragmentCullingKeepsTheImageAndShadesFewerHits) { expectCullingKeepsTheImage(test::Api::Gl); }
+
+// The Vulkan backend's culling: three render passes and the depth copies between them, with the
+// validation layer on (synchronization validation too).
+TEST(Render, HiddenFragmentCullingOnVulkanKeepsTheImageAndShadesFewerHits)
+{
+    PPOM_SKIP_WITHOUT_VULKAN();
+    expectCullingKeepsTheImage(test::Api::Vulkan);
 }
 
 namespace {

@@ -1,8 +1,9 @@
 // vk_renderer.cpp - the Vulkan 1.2 backend over the draw plan (ppom/render_plan.h): descriptor set
 // layouts from the binding table (ppom/bindings.h), a pipeline per (variant, language, cull,
-// blend), set 1 made once per primitive, set 0 per pass of each frame, an offscreen colour and
-// depth image read back after every frame. Every decision is the plan's; this file only spells
-// it in Vulkan.
+// blend, colour writes), set 1 made once per primitive, set 0 per pass of each frame, an offscreen
+// colour and depth image read back after every frame; with hidden-fragment culling, one render
+// pass per group of phases and the depth copies between them. Every decision is the plan's; this
+// file only spells it in Vulkan.
 #include <ppom/vk_renderer.h>
 
 #include <algorithm>
@@ -93,7 +94,9 @@ public:
         context_.requireFormat(VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT,
                                "material maps (sRGB RGBA8, mip levels made by blits)");
         createLayouts();
-        createRenderPass();
+        clearPass_ = createRenderPass(VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR);
+        keepColorPass_ = createRenderPass(VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR);
+        keepAllPass_ = createRenderPass(VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD);
         uploadScene();
     }
 
@@ -120,7 +123,7 @@ public:
         destroyTarget();
         vkDestroyDescriptorPool(d, framePool_, nullptr);
         vkDestroyDescriptorPool(d, primitivePool_, nullptr);
-        vkDestroyRenderPass(d, renderPass_, nullptr);
+        for (VkRenderPass pass : {clearPass_, keepColorPass_, keepAllPass_}) vkDestroyRenderPass(d, pass, nullptr);
         vkDestroyPipelineLayout(d, pipelineLayout_, nullptr);
         for (VkDescriptorSetLayout l : setLayouts_) vkDestroyDescriptorSetLayout(d, l, nullptr);
     }
@@ -134,11 +137,9 @@ public:
         }
         try {
             size_t messagesBefore = context_.validationMessageCount();
-            // Without hidden-fragment culling (OpenGL only): every pass in Phase::Main or, last, Blend.
-            RenderSettings planned = settings;
-            planned.cullHiddenFragments = false;
-            FramePlan plan = planFrame(scene_, resources_, camera, light, planned, width, height, ClipDepth::ZeroToOne);
+            FramePlan plan = planFrame(scene_, resources_, camera, light, settings, width, height, ClipDepth::ZeroToOne);
             ensureTarget(uint32_t(width), uint32_t(height));
+            if (plan.cullHiddenFragments) ensureCullDepth();
             for (const Draw& draw : plan.draws)
                 for (const Pass& pass : draw.passes) pipeline(pass, settings.shaders);  // built before the clock starts
             FrameStats frame = plan.counts;
@@ -202,19 +203,24 @@ private:
         PPOM_VK_CHECK(vkCreatePipelineLayout(context_.device(), &info, nullptr, &pipelineLayout_));
     }
 
-    // Clear colour and depth, keep both for the readback copies that follow in the same submission.
-    void createRenderPass()
+    // Colour and depth cleared or loaded, both kept for the copies that follow in the same
+    // submission (the depth copies of hidden-fragment culling, the readback). The three passes a
+    // frame may use differ only in their load operations, so one framebuffer and every pipeline
+    // serve all of them (render pass compatibility). A loaded attachment comes from the previous
+    // pass's final layout.
+    VkRenderPass createRenderPass(VkAttachmentLoadOp colorLoad, VkAttachmentLoadOp depthLoad)
     {
         VkAttachmentDescription attachments[2] = {};
         attachments[0].format = kColorFormat;
         attachments[1].format = kDepthFormat;
+        attachments[0].loadOp = colorLoad;
+        attachments[1].loadOp = depthLoad;
         for (VkAttachmentDescription& a : attachments) {
             a.samples = VK_SAMPLE_COUNT_1_BIT;
-            a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
             a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-            a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+            a.initialLayout = a.loadOp == VK_ATTACHMENT_LOAD_OP_LOAD ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
             a.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
         }
         VkAttachmentReference color{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
@@ -229,7 +235,8 @@ private:
         const VkAccessFlags attachmentAccess = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
                                                VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
         VkSubpassDependency dependencies[2] = {};
-        // The previous frame's readback copies read the images this frame clears.
+        // The copies before the pass (the previous frame's readback, this frame's depth copies)
+        // read the images this pass clears or loads and writes.
         dependencies[0] = {VK_SUBPASS_EXTERNAL, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, attachmentStages, VK_ACCESS_TRANSFER_READ_BIT,
                            attachmentAccess, 0};
         // The readback copies after the pass read what it wrote.
@@ -242,7 +249,9 @@ private:
         info.pSubpasses = &subpass;
         info.dependencyCount = 2;
         info.pDependencies = dependencies;
-        PPOM_VK_CHECK(vkCreateRenderPass(context_.device(), &info, nullptr, &renderPass_));
+        VkRenderPass made;
+        PPOM_VK_CHECK(vkCreateRenderPass(context_.device(), &info, nullptr, &made));
+        return made;
     }
 
     VkShaderModule shaderModule(const std::string& name)
@@ -261,12 +270,12 @@ private:
 
     // The pass's fixed-function state: triangle lists without vertex input, depth test LESS with
     // writes, the plan's culling (counter-clockwise front faces; the viewport's flipped y keeps
-    // OpenGL's winding and image orientation) and blending.
+    // OpenGL's winding and image orientation), blending and colour writes.
     VkPipeline pipeline(const Pass& pass, ShaderLanguage language)
     {
         std::string prefix = language == ShaderLanguage::Hlsl ? "hlsl/" : "glsl/";
         std::string key = prefix + variantFileName(pass.variant, "prog") + "|" + std::to_string(int(pass.cull)) + "|" +
-                          std::to_string(int(pass.blend));
+                          std::to_string(int(pass.blend)) + (pass.colorWrites ? "" : "|no colour");
         auto it = pipelines_.find(key);
         if (it != pipelines_.end()) return it->second;
         VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
@@ -295,7 +304,7 @@ private:
         depth.depthWriteEnable = VK_TRUE;
         depth.depthCompareOp = VK_COMPARE_OP_LESS;
         VkPipelineColorBlendAttachmentState blend{};
-        blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+        blend.colorWriteMask = pass.colorWrites ? VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT : 0;
         if (pass.blend == BlendMode::Over) {
             blend.blendEnable = VK_TRUE;
             blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
@@ -324,7 +333,7 @@ private:
         info.pColorBlendState = &colorBlend;
         info.pDynamicState = &dynamicState;
         info.layout = pipelineLayout_;
-        info.renderPass = renderPass_;
+        info.renderPass = clearPass_;
         VkPipeline made;
         PPOM_VK_CHECK(vkCreateGraphicsPipelines(context_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &made));
         return pipelines_[key] = made;
@@ -549,7 +558,7 @@ private:
                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
         VkImageView views[2] = {color_.view, depth_.view};
         VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-        info.renderPass = renderPass_;
+        info.renderPass = clearPass_;
         info.attachmentCount = 2;
         info.pAttachments = views;
         info.width = width;
@@ -560,12 +569,40 @@ private:
         depthReadback_ = context_.createBuffer(VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     }
 
+    // Hidden-fragment culling's two depth copies at the target's size, made by the first frame that
+    // culls (ppomCullKeeps reads them texel by texel), each left in the layout its descriptors name.
+    void ensureCullDepth()
+    {
+        if (nearestHullDepth_.image.image) return;
+        context_.requireFormat(kDepthFormat, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                               "hidden-fragment culling's depth copies (sampled 32-bit float depth)");
+        createCullDepth(nearestHullDepth_);
+        createCullDepth(firstPassDepth_);
+    }
+
+    void createCullDepth(Texture2D& t)
+    {
+        t.image = context_.createImage(width_, height_, 1, kDepthFormat, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                       VK_IMAGE_ASPECT_DEPTH_BIT);
+        SamplerState nearest;
+        nearest.magFilter = nearest.minFilter = Filter::Nearest;
+        nearest.mipFilter = MipFilter::None;
+        nearest.wrapS = nearest.wrapT = Wrap::Clamp;
+        t.sampler = sampler(nearest, 1);
+        context_.submitAndWait([&](VkCommandBuffer cmd) {
+            imageBarrier(cmd, t.image.image, VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+        });
+    }
+
     void destroyTarget()
     {
         if (framebuffer_) vkDestroyFramebuffer(context_.device(), framebuffer_, nullptr);
         framebuffer_ = VK_NULL_HANDLE;
         context_.destroy(color_);
         context_.destroy(depth_);
+        context_.destroy(nearestHullDepth_.image);
+        context_.destroy(firstPassDepth_.image);
         context_.destroy(colorReadback_);
         context_.destroy(depthReadback_);
         width_ = height_ = 0;
@@ -620,23 +657,47 @@ private:
         w.buffer(PPOM_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counters_);
         PrimitiveBuffer list = pass.triangles == TriangleList::Flat ? PrimitiveBuffer::FlatTriangles : PrimitiveBuffer::AllTriangles;
         w.buffer(PPOM_BINDING_TRIANGLE_LIST, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, primitives_[draw.primitive].buffers[int(list)]);
-        // Hidden-fragment culling's depth copies: read by no variant this backend draws (it plans
-        // without culling), but every binding of the layout holds a valid descriptor.
-        w.texture(PPOM_BINDING_NEAREST_HULL_DEPTH, flatMap_);
-        w.texture(PPOM_BINDING_FIRST_PASS_DEPTH, flatMap_);
+        // Hidden-fragment culling's depth copies, once the phase before has made them (the culling
+        // variants read them); before that and in frames without culling, every binding of the
+        // layout still holds a valid descriptor.
+        bool culling = cullingFrame_;
+        w.texture(PPOM_BINDING_NEAREST_HULL_DEPTH, culling && pass.phase != Phase::HullDepth ? nearestHullDepth_ : flatMap_);
+        w.texture(PPOM_BINDING_FIRST_PASS_DEPTH,
+                  culling && (pass.phase == Phase::Behind || pass.phase == Phase::Blend) ? firstPassDepth_ : flatMap_);
         w.apply(context_.device());
         return set;
     }
 
+    // The frame: one render pass over every phase; with hidden-fragment culling (render_plan.h
+    // Phase), three: the hulls' depth (colour and depth cleared), copied into nearestHullDepth_;
+    // the nearest fragments (colour kept, depth cleared, as OpenGL's glClear), the depth copied into
+    // firstPassDepth_; the fragments behind them and BLEND (both kept).
     void recordFrame(VkCommandBuffer cmd, const FramePlan& plan, ShaderLanguage language)
     {
         uint32_t passes = 0;
         for (const Draw& d : plan.draws) passes += uint32_t(d.passes.size());
         resetFramePool(std::max(1u, passes));
+        cullingFrame_ = plan.cullHiddenFragments;
+        if (!plan.cullHiddenFragments) {
+            recordPhases(cmd, clearPass_, plan, {Phase::Main, Phase::Blend}, language);
+        } else {
+            recordPhases(cmd, clearPass_, plan, {Phase::HullDepth}, language);
+            recordDepthCopy(cmd, nearestHullDepth_);
+            recordPhases(cmd, keepColorPass_, plan, {Phase::Main}, language);
+            recordDepthCopy(cmd, firstPassDepth_);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::Behind, Phase::Blend}, language);
+        }
+        recordReadback(cmd);
+    }
+
+    // One render pass drawing `phases` in order, each over all draws (the plan's order).
+    void recordPhases(VkCommandBuffer cmd, VkRenderPass renderPass, const FramePlan& plan, std::initializer_list<Phase> phases,
+                      ShaderLanguage language)
+    {
         VkClearValue clears[2] = {};
         clears[1].depthStencil = {1.0f, 0};
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-        begin.renderPass = renderPass_;
+        begin.renderPass = renderPass;
         begin.framebuffer = framebuffer_;
         begin.renderArea = {{0, 0}, {width_, height_}};
         begin.clearValueCount = 2;
@@ -647,22 +708,41 @@ private:
         VkRect2D scissor{{0, 0}, {width_, height_}};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        for (size_t i = 0; i < plan.draws.size(); ++i) {
-            const Draw& draw = plan.draws[i];
-            for (const Pass& pass : draw.passes) {
-                VkDescriptorSet sets[2] = {drawSet(i, draw, pass), primitives_[draw.primitive].primitiveSet};
-                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(pass, language));
-                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 2, sets, 0, nullptr);
-                if (pass.hullIndexed) {
-                    vkCmdBindIndexBuffer(cmd, primitives_[draw.primitive].hullIndices.buffer, 0, VK_INDEX_TYPE_UINT32);
-                    vkCmdDrawIndexed(cmd, pass.vertexCount, 1, 0, 0, 0);
-                } else {
-                    vkCmdDraw(cmd, pass.vertexCount, 1, 0, 0);
+        for (Phase phase : phases)
+            for (size_t i = 0; i < plan.draws.size(); ++i) {
+                const Draw& draw = plan.draws[i];
+                for (const Pass& pass : draw.passes) {
+                    if (pass.phase != phase) continue;
+                    VkDescriptorSet sets[2] = {drawSet(i, draw, pass), primitives_[draw.primitive].primitiveSet};
+                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(pass, language));
+                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 2, sets, 0, nullptr);
+                    if (pass.hullIndexed) {
+                        vkCmdBindIndexBuffer(cmd, primitives_[draw.primitive].hullIndices.buffer, 0, VK_INDEX_TYPE_UINT32);
+                        vkCmdDrawIndexed(cmd, pass.vertexCount, 1, 0, 0, 0);
+                    } else {
+                        vkCmdDraw(cmd, pass.vertexCount, 1, 0, 0);
+                    }
                 }
             }
-        }
         vkCmdEndRenderPass(cmd);
-        recordReadback(cmd);
+    }
+
+    // The depth buffer (left in TRANSFER_SRC by the render pass) into `to`, for the fragment
+    // shaders of the passes after it.
+    void recordDepthCopy(VkCommandBuffer cmd, const Texture2D& to)
+    {
+        imageBarrier(cmd, to.image.image, VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT,
+                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+        VkImageCopy copy{};
+        copy.srcSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+        copy.dstSubresource = copy.srcSubresource;
+        copy.extent = {width_, height_, 1};
+        vkCmdCopyImage(cmd, depth_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to.image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                       &copy);
+        imageBarrier(cmd, to.image.image, VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
     }
 
     void recordReadback(VkCommandBuffer cmd)
@@ -687,7 +767,7 @@ private:
     bool validation_;
     std::vector<VkDescriptorSetLayout> setLayouts_;
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
-    VkRenderPass renderPass_ = VK_NULL_HANDLE;
+    VkRenderPass clearPass_ = VK_NULL_HANDLE, keepColorPass_ = VK_NULL_HANDLE, keepAllPass_ = VK_NULL_HANDLE;
     std::map<std::string, VkShaderModule> modules_;
     std::map<std::string, VkPipeline> pipelines_;
     std::map<std::string, VkSampler> samplers_;
@@ -699,6 +779,8 @@ private:
     VkDescriptorPool primitivePool_ = VK_NULL_HANDLE, framePool_ = VK_NULL_HANDLE;
     uint32_t framePoolCapacity_ = 0;
     vk::Image color_, depth_;
+    Texture2D nearestHullDepth_, firstPassDepth_;  // hidden-fragment culling's depth copies
+    bool cullingFrame_ = false;                    // the frame being recorded culls hidden fragments
     Buffer colorReadback_, depthReadback_;
     VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
     uint32_t width_ = 0, height_ = 0;

@@ -119,9 +119,9 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
                    "relief LOD: over each threshold t, from t to t * (1 + band) pixels, the instance is drawn by both methods in "
                    "dithered 4x4-pixel blocks, so the switch does not pop (default 1; 0: a hard switch)");
     app.add_option("--cull-hidden", o.cullHidden,
-                   "on: hidden-fragment culling (OpenGL): the prism hulls' depth first, then each pixel's nearest hull "
+                   "on: hidden-fragment culling (OpenGL and Vulkan): the prism hulls' depth first, then each pixel's nearest hull "
                    "fragment traced, then only the hull fragments in front of what that drew; the same image, for rasterizers "
-                   "that test a depth-writing fragment after it ran (llvmpipe); off: one pass (default)")
+                   "that test a depth-writing fragment after it ran (llvmpipe, lavapipe); off: one pass (default)")
         ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--traverse", s.neighborTraversal, "hop cap of the walk into neighbouring prisms per fragment (default 64)");
     app.add_flag("--full-hulls", [&s](int64_t) { s.boundaryHull = false; },

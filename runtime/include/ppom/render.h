@@ -54,7 +54,7 @@ struct RenderSettings {
     // Hidden-fragment culling, for rasterizers that test a depth-writing fragment only after it ran
     // (llvmpipe; WebGL 2, which has no conservative depth): the frame draws the prism hulls' depth
     // first, traces each pixel's nearest hull fragment, then only the hull fragments in front of
-    // what that drew (Pass::phase). The same image; OpenGL only (the Vulkan backend plans without it).
+    // what that drew (Pass::phase). The same image, on OpenGL and Vulkan.
     bool cullHiddenFragments = false;
     // Relief only where the screen can show it: each frame the plan projects every displaced
     // instance's relief (PrimitiveResources::reliefExtent, scaled by its transform) to pixels at
