@@ -326,7 +326,7 @@ TEST(Render, HiddenFragmentCullingOnVulkanKeepsTheImageAndShadesFewerHits)
 namespace {
 
 // The relief LOD picks each instance's method from its relief's size on screen, and only lowers
-// it: the sample sphere seen from a distance where its relief spans 4, 0.3 and 0.05 pixels is drawn
+// it: the sample sphere seen from a distance where its relief spans 4, 0.22 and 0.05 pixels is drawn
 // with prism POM, classic POM and the base mesh; with the LOD off, or asked for classic POM, as
 // asked (POM drops to the base mesh only).
 TEST(Render, ReliefLodPicksTheMethodByProjectedReliefAndNeverRaisesIt)
@@ -354,14 +354,14 @@ TEST(Render, ReliefLodPicksTheMethodByProjectedReliefAndNeverRaisesIt)
     pom.method = Method::Pom;
     EXPECT_EQ(programs(planAt(4.0f, ppom)), "prism ");
     EXPECT_EQ(planAt(4.0f, ppom).counts.instancesPrism, 1u);
-    EXPECT_EQ(programs(planAt(0.3f, ppom)), "base:PPOM_USE_CLASSIC_POM ");
-    EXPECT_EQ(planAt(0.3f, ppom).counts.instancesPom, 1u);
+    EXPECT_EQ(programs(planAt(0.22f, ppom)), "base:PPOM_USE_CLASSIC_POM ");
+    EXPECT_EQ(planAt(0.22f, ppom).counts.instancesPom, 1u);
     EXPECT_EQ(programs(planAt(0.05f, ppom)), "base ");
     EXPECT_EQ(planAt(0.05f, ppom).counts.instancesBase, 1u);
     EXPECT_EQ(programs(planAt(0.05f, off)), "prism ");
     EXPECT_EQ(programs(planAt(4.0f, pom)), "base:PPOM_USE_CLASSIC_POM ");
     EXPECT_EQ(programs(planAt(0.05f, pom)), "base ");
-    // In a fade band (defaults: [0.5, 1) and [0.1, 0.2) pixels), two draws with complementary
+    // In a fade band (defaults: [0.25, 0.5) and [0.1, 0.2) pixels), two draws with complementary
     // dither windows: the upper method keeps the thresholds below its share, the lower the rest.
     auto fadeDraws = [&](float pixels) {
         FramePlan plan = planAt(pixels, ppom);
@@ -379,12 +379,12 @@ TEST(Render, ReliefLodPicksTheMethodByProjectedReliefAndNeverRaisesIt)
             for (const Pass& pass : d.passes) out += pass.variant.program + (pass.variant.feature.empty() ? "" : ":" + pass.variant.feature) + " ";
         return out;
     };
-    EXPECT_EQ(fadeDraws(0.75f), "prism base:PPOM_USE_CLASSIC_POM ");
+    EXPECT_EQ(fadeDraws(0.375f), "prism base:PPOM_USE_CLASSIC_POM ");
     EXPECT_EQ(fadeDraws(0.15f), "base:PPOM_USE_CLASSIC_POM base ");
     RenderSettings hard = ppom;
     hard.reliefLodFadeBand = 0.0f;
-    EXPECT_EQ(planAt(0.75f, hard).draws.size(), 1u);
-    EXPECT_EQ(planAt(0.75f, hard).counts.instancesFading, 0u);
+    EXPECT_EQ(planAt(0.375f, hard).draws.size(), 1u);
+    EXPECT_EQ(planAt(0.375f, hard).counts.instancesFading, 0u);
 }
 
 // The first instance's relief projected to pixels (to 1 %), as the plan measures it: the largest

@@ -113,7 +113,7 @@ void addRenderSettingOptions(CLI::App& app, Options& o)
                    "on: draw each instance by its relief's size on screen (prism POM, classic POM below "
                    "--lod-prism-pixels, the base mesh below --lod-pom-pixels; default); off: every instance with --method")
         ->check(CLI::IsMember({"on", "off"}));
-    app.add_option("--lod-prism-pixels", s.reliefLodPrismPixels, "relief LOD: pixels of relief at an instance's nearest point from which prism POM draws it (default 0.5)");
+    app.add_option("--lod-prism-pixels", s.reliefLodPrismPixels, "relief LOD: pixels of relief at an instance's nearest point from which prism POM draws it (default 0.25)");
     app.add_option("--lod-pom-pixels", s.reliefLodPomPixels, "relief LOD: pixels from which classic POM draws it; below, the base mesh (default 0.1)");
     app.add_option("--lod-fade-band", s.reliefLodFadeBand,
                    "relief LOD: over each threshold t, from t to t * (1 + band) pixels, the instance is drawn by both methods in "

@@ -65,9 +65,11 @@ struct RenderSettings {
     // The switch does not pop: over each threshold t, in [t, t * (1 + reliefLodFadeBand)), the
     // instance is drawn by both methods, each in its share of 4x4-pixel blocks (a dither that
     // moves from all-lower at t to all-higher at the band's top); FrameStats::instancesFading
-    // counts those. 0: a hard switch.
+    // counts those. 0: a hard switch. The prism threshold's default is where the many-object
+    // scene (bench/many_objects.cpp) keeps PSNR >= 40 dB against all prism POM: 44.1 dB at 0.25 px,
+    // 40.0 at 0.3, 33.5 at 0.5 (docs/speed-vs-error.md).
     bool reliefLod = true;
-    float reliefLodPrismPixels = 0.5f;
+    float reliefLodPrismPixels = 0.25f;
     float reliefLodPomPixels = 0.1f;
     float reliefLodFadeBand = 1.0f;
     // Measurement only (bench/cost_breakdown.cpp): one PPOM_COST_* switch compiled into every

@@ -11,7 +11,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   minSteps: 8, maxSteps: 64, refinementSteps: 5, stepsPerTexel: 1, fadeDistance: 0,
   shadows: false, ambientOcclusion: false, aoDirections: 4, horizonSamples: 6, shadowSoftness: 0.1,
   neighborTraversal: 64, linearMarch: false,
-  reliefLod: true, reliefLodPrismPixels: 0.5, reliefLodPomPixels: 0.1, reliefLodFadeBand: 1,
+  reliefLod: true, reliefLodPrismPixels: 0.25, reliefLodPomPixels: 0.1, reliefLodFadeBand: 1,
 });
 
 /**

@@ -77,18 +77,18 @@ damaged="truncated-0 truncated-1 truncated-2 asymmetric-neighbors prism-triangle
   echo "{\"name\":\"sphere meshopt three 64\",\"file\":\"sphere-meshopt.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-meshopt-three-64.png\"},"
   echo "{\"name\":\"sphere meshopt, no decoder\",\"file\":\"sphere-meshopt.glb\",\"method\":\"ppom\",\"meshoptDecoder\":false,\"width\":64,\"height\":64,\"png\":\"sphere-meshopt-no-decoder.png\"},"
   for d in $damaged; do echo "{\"name\":\"$d\",\"file\":\"$d.glb\",\"method\":\"ppom\",\"width\":64,\"height\":64,\"png\":\"$d.png\"},"; done
-  # The relief LOD (default on) at orbit distances 10 and 40: about 0.27 and 0.07 px of relief.
-  for d in 10 40; do
+  # The relief LOD (default on) at orbit distances 12.3 and 40: about 0.22 and 0.07 px of relief.
+  for d in 12.3 40; do
     echo "{\"name\":\"sphere lod $d\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"distance\":$d,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-lod-$d.png\"},"
     for m in pom base; do
       echo "{\"name\":\"sphere $m $d\",\"file\":\"sphere.glb\",\"method\":\"$m\",\"reliefLod\":false,\"distance\":$d,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m-$d.png\"},"
     done
   done
-  # In the prism threshold's fade band: about 0.75 px of relief at orbit distance 3.7 (the band is
-  # 0.5 to 1 px), so prism POM in about half of the 4x4-pixel blocks and classic POM in the others.
-  echo "{\"name\":\"sphere lod fade\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"distance\":3.7,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-lod-fade.png\"},"
+  # In the prism threshold's fade band: about 0.375 px of relief at orbit distance 7.25 (the band
+  # is 0.25 to 0.5 px), so prism POM in about half of the 4x4-pixel blocks and classic POM in the others.
+  echo "{\"name\":\"sphere lod fade\",\"file\":\"sphere.glb\",\"method\":\"ppom\",\"distance\":7.25,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-lod-fade.png\"},"
   for m in ppom pom; do
-    echo "{\"name\":\"sphere $m fade\",\"file\":\"sphere.glb\",\"method\":\"$m\",\"reliefLod\":false,\"distance\":3.7,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m-fade.png\"},"
+    echo "{\"name\":\"sphere $m fade\",\"file\":\"sphere.glb\",\"method\":\"$m\",\"reliefLod\":false,\"distance\":7.25,\"width\":$SIZE,\"height\":$SIZE,\"png\":\"sphere-$m-fade.png\"},"
   done
   echo "{\"name\":\"sphere three 64\",\"file\":\"sphere.glb\",\"method\":\"three\",\"width\":64,\"height\":64,\"png\":\"sphere-three-64.png\"}]"
 } >"$work/jobs.json"
@@ -133,11 +133,12 @@ if node -e "
   console.log((bad ? 'FAIL' : 'PASS') + ' --meshopt without a decoder: ' + (r.loadError ? 'load error ' + r.loadError : 'loaded, ' + r.passes + ' passes'));
   process.exit(bad ? 1 : 0);" && [ ! -e "$out/sphere-meshopt-no-decoder.png" ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 
-# The relief LOD: the sphere's relief spans about 0.27 px at orbit distance 10 (classic POM's range,
-# 0.1 to 0.5 px) and 0.07 px at 40 (the base mesh's); each frame is the forced method's, pixel for
-# pixel, and the mesh reports the method it took. At distance 1, prism POM (the sphere jobs above).
-for d in 10 40; do
-  want=$([ $d = 10 ] && echo pom || echo base)
+# The relief LOD: the sphere's relief spans about 0.22 px at orbit distance 12.3 (classic POM's
+# range, 0.2 to 0.25 px between the two fade bands) and 0.07 px at 40 (the base mesh's); each frame
+# is the forced method's, pixel for pixel, and the mesh reports the method it took. At distance 1,
+# prism POM (the sphere jobs above).
+for d in 12.3 40; do
+  want=$([ $d = 40 ] && echo base || echo pom)
   if node -e "
     const r = require('$out/results.json').find((x) => x.name === 'sphere lod $d');
     const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length || String(r.lodMethods) !== '$want';
@@ -150,7 +151,7 @@ if node -e "
   console.log((String(r.lodMethods) === 'ppom' ? 'PASS' : 'FAIL') + ' relief LOD at distance 1: ' + r.lodMethods);
   process.exit(String(r.lodMethods) === 'ppom' ? 0 : 1);"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 
-# The fade band: at 0.75 px of relief the sphere is drawn by prism POM and classic POM, each in
+# The fade band: at 0.375 px of relief the sphere is drawn by prism POM and classic POM, each in
 # its share of the 4x4-pixel blocks. Every pixel of the frame is the forced prism POM frame's or the
 # forced classic POM frame's (both RGBA), whole blocks of each; of the pixels where those two
 # differ, prism POM's share is the upper share (within 0.2: the blocks are interleaved noise, and
@@ -177,7 +178,7 @@ if (cd "$src" && node -e "
   }
   const share = differ ? fromA / differ : 0;
   const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length || lod.upper !== 'ppom' || lod.lower !== 'pom' ||
-    !(lod.upperShare > 0.3 && lod.upperShare < 0.7) || neither || mixedBlocks || differ < 200 || Math.abs(share - lod.upperShare) > 0.2;
+    !(lod.upperShare > 0.3 && lod.upperShare < 0.7) || neither || mixedBlocks || differ < 100 || Math.abs(share - lod.upperShare) > 0.2;
   console.log((bad ? 'FAIL' : 'PASS') + ' relief LOD fade band: ' + lod.upper + ' over ' + lod.lower + ' in a share ' + (lod.upperShare ?? 0).toFixed(3) +
     ' of the blocks; of ' + differ + ' px where the two differ, ' + share.toFixed(3) + ' prism POM\'s; ' + neither + ' px neither\'s, ' + mixedBlocks + ' blocks of both');
   process.exit(bad ? 1 : 0);"); then passed=$((passed + 1)); else failed=$((failed + 1)); fi
