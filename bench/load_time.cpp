@@ -41,10 +41,8 @@ bool timedLoad(const std::string& path, bool drawLists, double& ms, double& list
     }
     if (drawLists) {
         t0 = std::chrono::steady_clock::now();
-        size_t indices = 0;
-        for (const ppom::Primitive& p : result.scene.primitives) indices += ppom::drawLists(result.scene, p).hullIndices.size();
+        for (const ppom::Primitive& p : result.scene.primitives) ppom::drawLists(result.scene, p);
         listsMs = msSince(t0);
-        if (indices == size_t(-1)) std::printf("\n");  // keeps the work
     }
     return true;
 }

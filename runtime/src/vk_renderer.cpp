@@ -646,7 +646,8 @@ private:
         PPOM_VK_CHECK(vkCreateDescriptorPool(context_.device(), &info, nullptr, &framePool_));
     }
 
-    VkDescriptorSet drawSet(size_t drawIndex, const Draw& draw, const Pass& pass)
+    // Set 0 of one pass; `culling`: the frame culls hidden fragments (FramePlan::cullHiddenFragments).
+    VkDescriptorSet drawSet(size_t drawIndex, const Draw& draw, const Pass& pass, bool culling)
     {
         VkDescriptorSet set = allocateSet(framePool_, PPOM_SET_DRAW);
         DescriptorWrites w(set);
@@ -660,7 +661,6 @@ private:
         // Hidden-fragment culling's depth copies, once the phase before has made them (the culling
         // variants read them); before that and in frames without culling, every binding of the
         // layout still holds a valid descriptor.
-        bool culling = cullingFrame_;
         w.texture(PPOM_BINDING_NEAREST_HULL_DEPTH, culling && pass.phase != Phase::HullDepth ? nearestHullDepth_ : flatMap_);
         w.texture(PPOM_BINDING_FIRST_PASS_DEPTH,
                   culling && (pass.phase == Phase::Behind || pass.phase == Phase::Blend) ? firstPassDepth_ : flatMap_);
@@ -677,7 +677,6 @@ private:
         uint32_t passes = 0;
         for (const Draw& d : plan.draws) passes += uint32_t(d.passes.size());
         resetFramePool(std::max(1u, passes));
-        cullingFrame_ = plan.cullHiddenFragments;
         if (!plan.cullHiddenFragments) {
             recordPhases(cmd, clearPass_, plan, {Phase::Main, Phase::Blend}, language);
         } else {
@@ -713,7 +712,7 @@ private:
                 const Draw& draw = plan.draws[i];
                 for (const Pass& pass : draw.passes) {
                     if (pass.phase != phase) continue;
-                    VkDescriptorSet sets[2] = {drawSet(i, draw, pass), primitives_[draw.primitive].primitiveSet};
+                    VkDescriptorSet sets[2] = {drawSet(i, draw, pass, plan.cullHiddenFragments), primitives_[draw.primitive].primitiveSet};
                     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(pass, language));
                     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 2, sets, 0, nullptr);
                     if (pass.hullIndexed) {
@@ -780,7 +779,6 @@ private:
     uint32_t framePoolCapacity_ = 0;
     vk::Image color_, depth_;
     Texture2D nearestHullDepth_, firstPassDepth_;  // hidden-fragment culling's depth copies
-    bool cullingFrame_ = false;                    // the frame being recorded culls hidden fragments
     Buffer colorReadback_, depthReadback_;
     VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
     uint32_t width_ = 0, height_ = 0;

@@ -115,11 +115,6 @@ export function lodChoice(pixels, method, settings) {
   return fade('ppom', belowPrism.upperShare >= 0.5 ? belowPrism.upper : belowPrism.lower, prismShare);
 }
 
-/** The method that lodChoice draws in most of the blocks' place: its upper one (as the desktop counts instances). */
-export function lodMethod(pixels, method, settings) {
-  return lodChoice(pixels, method, settings).upper;
-}
-
 /**
  * The dither window of one method's draw in a fade (render_plan.cpp planFrame, ppomLodDropped):
  * [dropBelow, dropAbove] for the frame block's uvScale.zw. The upper method keeps the blocks whose

@@ -178,7 +178,7 @@ if (cd "$src" && node -e "
   }
   const share = differ ? fromA / differ : 0;
   const bad = r.loadError || r.pageErrors.length || r.errors.length || r.warnings.length || lod.upper !== 'ppom' || lod.lower !== 'pom' ||
-    !(lod.upperShare > 0.3 && lod.upperShare < 0.7) || neither || mixedBlocks || differ < 100 || Math.abs(share - lod.upperShare) > 0.2;
+    !(lod.upperShare > 0.3 && lod.upperShare < 0.7) || neither || mixedBlocks || differ < 200 || Math.abs(share - lod.upperShare) > 0.2;
   console.log((bad ? 'FAIL' : 'PASS') + ' relief LOD fade band: ' + lod.upper + ' over ' + lod.lower + ' in a share ' + (lod.upperShare ?? 0).toFixed(3) +
     ' of the blocks; of ' + differ + ' px where the two differ, ' + share.toFixed(3) + ' prism POM\'s; ' + neither + ' px neither\'s, ' + mixedBlocks + ' blocks of both');
   process.exit(bad ? 1 : 0);"); then passed=$((passed + 1)); else failed=$((failed + 1)); fi
