@@ -23,10 +23,11 @@ core::PpomFrame makeFrameBlock(const FrameInputs& in)
         f.height = {m->heightScale, m->heightOffset, float(map->width), float(map->height)};
         f.uvOffsetRot = {m->uvTransform.offset[0], m->uvTransform.offset[1], m->uvTransform.rotation, 0.0f};
         f.uvScale = {m->uvTransform.scale[0], m->uvTransform.scale[1], in.lodDropBelow, in.lodDropAbove};
-        f.wrap = {int(map->wrapS), int(map->wrapT), 0, 0};
+        f.wrap = {int(map->wrapS), int(map->wrapT), in.targetWidth, 0};
     } else {
         f.height = {0.0f, 0.0f, 1.0f, 1.0f};
         f.uvScale = {1.0f, 1.0f, in.lodDropBelow, in.lodDropAbove};
+        f.wrap = {0, 0, in.targetWidth, 0};
     }
     f.steps = {s.minSteps, s.maxSteps, s.refinementSteps, map ? map->levels : 1};
     f.switches = {s.shadows && map, s.ambientOcclusion && map, s.aoDirections, in.targetHeight};

@@ -238,6 +238,7 @@ public:
         glDeleteTextures(1, &whiteTexture_);
         glDeleteTextures(1, &nearestHullDepth_);  // (0 is ignored)
         glDeleteTextures(1, &firstPassDepth_);
+        glDeleteBuffers(1, &hitDepth_);
         glDeleteBuffers(1, &frame_);
         glDeleteBuffers(1, &counters_);
         glDeleteVertexArrays(1, &vao_);
@@ -263,21 +264,25 @@ public:
         double cpuStart = processCpuMilliseconds();
         glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, fragmentQuery_);
         glBeginQuery(GL_TIME_ELAPSED, timeQuery_);
-        if (plan.cullHiddenFragments) cullTargets(width, height);
-        for (Phase phase : {Phase::HullDepth, Phase::Main, Phase::Behind, Phase::Blend}) {
+        if (plan.cullHiddenFragments) beginCulling(width, height);
+        for (Phase phase : kPhases) {
             drawPhase(plan, phase, settings.shaders);
             if (!plan.cullHiddenFragments) continue;
-            // The depth each culling phase reads (ppomCullKeeps); the hulls' own depth is cleared.
+            // The depth copies the culling phases read (render_plan.h Phase), and the hit-depth
+            // buffer's atomics made visible to the passes after.
             if (phase == Phase::HullDepth) {
                 glCopyTextureSubImage2D(nearestHullDepth_, 0, 0, 0, 0, 0, width, height);
-                glClear(GL_DEPTH_BUFFER_BIT);
                 glBindTextureUnit(PPOM_GL_NEAREST_HULL_DEPTH, nearestHullDepth_);
             } else if (phase == Phase::Main) {
                 glCopyTextureSubImage2D(firstPassDepth_, 0, 0, 0, 0, 0, width, height);
                 glBindTextureUnit(PPOM_GL_FIRST_PASS_DEPTH, firstPassDepth_);
             }
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         }
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_POLYGON_OFFSET_FILL);
         glDisable(GL_BLEND);
         glCullFace(GL_BACK);
         glEnable(GL_CULL_FACE);
@@ -340,11 +345,22 @@ private:
         }
     }
 
-    // The two depth textures of hidden-fragment culling, at the target's size: 32-bit float depth,
-    // read texel by texel.
+    // Hidden-fragment culling's targets at the target's size (the two depth textures: 32-bit float
+    // depth, read texel by texel; the hit-depth buffer), the buffer filled with 1.0f.
+    void beginCulling(int width, int height)
+    {
+        cullTargets(width, height);
+        const uint32_t far = 0x3F800000u;  // 1.0f
+        glClearNamedBufferData(hitDepth_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &far);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_GL_HIT_DEPTH, hitDepth_);
+    }
+
     void cullTargets(int width, int height)
     {
         if (width == cullWidth_ && height == cullHeight_) return;
+        if (hitDepth_) glDeleteBuffers(1, &hitDepth_);
+        glCreateBuffers(1, &hitDepth_);
+        glNamedBufferStorage(hitDepth_, GLsizeiptr(width) * height * 4, nullptr, GL_DYNAMIC_STORAGE_BIT);
         for (GLuint* texture : {&nearestHullDepth_, &firstPassDepth_}) {
             if (*texture) glDeleteTextures(1, texture);
             glCreateTextures(GL_TEXTURE_2D, 1, texture);
@@ -360,6 +376,14 @@ private:
     {
         GLboolean color = pass.colorWrites ? GL_TRUE : GL_FALSE;
         glColorMask(color, color, color, color);
+        glDepthFunc(pass.depthTest == DepthTest::Less ? GL_LESS : pass.depthTest == DepthTest::LessEqual ? GL_LEQUAL : GL_ALWAYS);
+        glDepthMask(pass.depthWrites ? GL_TRUE : GL_FALSE);
+        if (pass.depthBias != 0.0f) {
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(0.0f, pass.depthBias);
+        } else {
+            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
         if (pass.cull == CullMode::None) {
             glDisable(GL_CULL_FACE);
         } else {
@@ -429,7 +453,7 @@ private:
     std::vector<GpuPrimitive> primitives_;
     std::map<std::string, GLuint> programs_;
     GLuint whiteTexture_ = 0;
-    GLuint nearestHullDepth_ = 0, firstPassDepth_ = 0;  // hidden-fragment culling (cullTargets)
+    GLuint nearestHullDepth_ = 0, firstPassDepth_ = 0, hitDepth_ = 0;  // hidden-fragment culling (cullTargets)
     int cullWidth_ = 0, cullHeight_ = 0;
     GLuint flatTexture_ = 0, flatMaxMip_ = 0, frame_ = 0, counters_ = 0, vao_ = 0, fragmentQuery_ = 0, timeQuery_ = 0;
 };

@@ -239,12 +239,19 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
             pass.hullIndexed = true;
         }
         if (culled(s, blend)) {
-            // The same hull three times (RenderSettings::cullHiddenFragments, ppomCullKeeps).
-            Pass depthOnly = pass, nearest = pass, behind = pass;
+            // The same hull four times (RenderSettings::cullHiddenFragments, Phase).
+            Pass depthOnly = pass, nearest = pass, behind = pass, behindShade = pass;
             depthOnly.variant.feature = "PPOM_USE_HULL_VIEW", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
-            nearest.variant.feature = "PPOM_USE_CULL_NEAREST";
+            // Hull faces that meet at an edge or lie on one another tie: the nearest-fragment test
+            // takes both (the tolerance of 16 units: 2^-20 of depth in a 24-bit or float buffer near 1).
+            depthOnly.depthBias = 16.0f;
+            nearest.variant.feature = "PPOM_USE_CULL_NEAREST", nearest.phase = Phase::Nearest;
+            nearest.depthTest = DepthTest::LessEqual, nearest.depthWrites = false;
             behind.variant.feature = "PPOM_USE_CULL_BEHIND", behind.phase = Phase::Behind;
-            draw.passes.insert(draw.passes.end(), {depthOnly, nearest, behind});
+            behind.depthWrites = false, behind.colorWrites = false;
+            behindShade = behind;
+            behindShade.phase = Phase::BehindShade, behindShade.depthTest = DepthTest::LessEqual, behindShade.colorWrites = true;
+            draw.passes.insert(draw.passes.end(), {depthOnly, nearest, behind, behindShade});
         } else {
             draw.passes.push_back(pass);
         }
@@ -264,6 +271,32 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
         draw.passes.back().phase = phase;
         counts.trianglesDrawn += count;
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Hidden-fragment culling's resolve passes (Phase), one draw after the others: one triangle over
+// the target, which writes the depth from the hit-depth buffer and the depth copies. Its frame
+// block is the last draw's (the target's size); it reads nothing of a primitive.
+void addResolvePasses(FramePlan& plan, bool counters)
+{
+    Draw resolve = plan.draws.back();
+    resolve.heightMap = -1;
+    resolve.passes.clear();
+    const std::pair<Phase, const char*> steps[] = {{Phase::ResolveNearest, "PPOM_USE_RESOLVE_NEAREST"},
+                                                   {Phase::ResolveWinners, "PPOM_USE_RESOLVE_WINNERS"},
+                                                   {Phase::ResolveFinal, "PPOM_USE_RESOLVE_FINAL"}};
+    for (const auto& [phase, feature] : steps) {
+        Pass pass{{"resolve", feature, counters, ""}, CullMode::None, BlendMode::Opaque, 3, TriangleList::None};
+        pass.phase = phase;
+        pass.colorWrites = false;
+        pass.depthTest = DepthTest::Always;
+        resolve.passes.push_back(pass);
+        plan.variants.push_back(pass.variant);
+    }
+    plan.draws.push_back(std::move(resolve));
 }
 
 }  // namespace
@@ -352,6 +385,7 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
         in.material = primitive.material >= 0 ? &scene.materials[size_t(primitive.material)] : nullptr;
         in.map = p.heightMap >= 0 ? &shape : nullptr;
         in.targetHeight = height;
+        in.targetWidth = width;
         in.innerHullPrisms = p.openShell ? p.prismCount : 0;
         in.hullIndexed = !p.lists.hullIndices.empty();
         LodChoice lod = lodChoice(p, in.model, camera, settings, height);
@@ -377,6 +411,7 @@ FramePlan planFrame(const CookedScene& scene, const SceneResources& resources, c
             plan.draws.push_back(std::move(d));
         }
     }
+    if (plan.cullHiddenFragments) addResolvePasses(plan, settings.counters);
     return plan;
 }
 

@@ -33,7 +33,7 @@ namespace ppom::vk {
     X(vkResetCommandBuffer) X(vkBeginCommandBuffer) X(vkEndCommandBuffer) X(vkCreateFence) X(vkDestroyFence)         \
     X(vkWaitForFences) X(vkResetFences) X(vkCmdPipelineBarrier) X(vkCmdCopyBufferToImage) X(vkCmdCopyImageToBuffer)  \
     X(vkCmdBlitImage) X(vkCmdCopyImage) X(vkCmdBeginRenderPass) X(vkCmdEndRenderPass) X(vkCmdBindPipeline) X(vkCmdBindDescriptorSets)  \
-    X(vkCmdSetViewport) X(vkCmdSetScissor) X(vkCmdDraw) X(vkCmdDrawIndexed) X(vkCmdBindIndexBuffer)
+    X(vkCmdSetViewport) X(vkCmdSetScissor) X(vkCmdDraw) X(vkCmdDrawIndexed) X(vkCmdBindIndexBuffer) X(vkCmdFillBuffer)
 
 #define PPOM_VK_DECLARE(name) extern PFN_##name name;
 PPOM_VK_INSTANCE_FUNCTIONS(PPOM_VK_DECLARE)

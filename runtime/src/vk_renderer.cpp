@@ -95,7 +95,6 @@ public:
                                "material maps (sRGB RGBA8, mip levels made by blits)");
         createLayouts();
         clearPass_ = createRenderPass(VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR);
-        keepColorPass_ = createRenderPass(VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR);
         keepAllPass_ = createRenderPass(VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD);
         uploadScene();
     }
@@ -123,7 +122,7 @@ public:
         destroyTarget();
         vkDestroyDescriptorPool(d, framePool_, nullptr);
         vkDestroyDescriptorPool(d, primitivePool_, nullptr);
-        for (VkRenderPass pass : {clearPass_, keepColorPass_, keepAllPass_}) vkDestroyRenderPass(d, pass, nullptr);
+        for (VkRenderPass pass : {clearPass_, keepAllPass_}) vkDestroyRenderPass(d, pass, nullptr);
         vkDestroyPipelineLayout(d, pipelineLayout_, nullptr);
         for (VkDescriptorSetLayout l : setLayouts_) vkDestroyDescriptorSetLayout(d, l, nullptr);
     }
@@ -275,7 +274,8 @@ private:
     {
         std::string prefix = language == ShaderLanguage::Hlsl ? "hlsl/" : "glsl/";
         std::string key = prefix + variantFileName(pass.variant, "prog") + "|" + std::to_string(int(pass.cull)) + "|" +
-                          std::to_string(int(pass.blend)) + (pass.colorWrites ? "" : "|no colour");
+                          std::to_string(int(pass.blend)) + (pass.colorWrites ? "" : "|no colour") + "|depth " +
+                          std::to_string(int(pass.depthTest)) + (pass.depthWrites ? "w" : "") + std::to_string(pass.depthBias);
         auto it = pipelines_.find(key);
         if (it != pipelines_.end()) return it->second;
         VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
@@ -297,12 +297,16 @@ private:
         raster.cullMode = pass.cull == CullMode::None ? VK_CULL_MODE_NONE : pass.cull == CullMode::Front ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
         raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
         raster.lineWidth = 1.0f;
+        raster.depthBiasEnable = pass.depthBias != 0.0f ? VK_TRUE : VK_FALSE;
+        raster.depthBiasConstantFactor = pass.depthBias;
         VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
         multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
         VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
         depth.depthTestEnable = VK_TRUE;
-        depth.depthWriteEnable = VK_TRUE;
-        depth.depthCompareOp = VK_COMPARE_OP_LESS;
+        depth.depthWriteEnable = pass.depthWrites ? VK_TRUE : VK_FALSE;
+        depth.depthCompareOp = pass.depthTest == DepthTest::Less        ? VK_COMPARE_OP_LESS
+                               : pass.depthTest == DepthTest::LessEqual ? VK_COMPARE_OP_LESS_OR_EQUAL
+                                                                        : VK_COMPARE_OP_ALWAYS;
         VkPipelineColorBlendAttachmentState blend{};
         blend.colorWriteMask = pass.colorWrites ? VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT : 0;
         if (pass.blend == BlendMode::Over) {
@@ -578,6 +582,7 @@ private:
                                "hidden-fragment culling's depth copies (sampled 32-bit float depth)");
         createCullDepth(nearestHullDepth_);
         createCullDepth(firstPassDepth_);
+        hitDepth_ = context_.createBuffer(VkDeviceSize(width_) * height_ * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     }
 
     void createCullDepth(Texture2D& t)
@@ -603,6 +608,7 @@ private:
         context_.destroy(depth_);
         context_.destroy(nearestHullDepth_.image);
         context_.destroy(firstPassDepth_.image);
+        context_.destroy(hitDepth_);
         context_.destroy(colorReadback_);
         context_.destroy(depthReadback_);
         width_ = height_ = 0;
@@ -637,7 +643,7 @@ private:
         if (framePool_) vkDestroyDescriptorPool(context_.device(), framePool_, nullptr);
         framePoolCapacity_ = std::max(passes, 2 * framePoolCapacity_);
         VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, framePoolCapacity_},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, framePoolCapacity_ * 3},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, framePoolCapacity_ * 4},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framePoolCapacity_ * 3}};
         VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         info.maxSets = framePoolCapacity_;
@@ -662,16 +668,18 @@ private:
         // variants read them); before that and in frames without culling, every binding of the
         // layout still holds a valid descriptor.
         w.texture(PPOM_BINDING_NEAREST_HULL_DEPTH, culling && pass.phase != Phase::HullDepth ? nearestHullDepth_ : flatMap_);
-        w.texture(PPOM_BINDING_FIRST_PASS_DEPTH,
-                  culling && (pass.phase == Phase::Behind || pass.phase == Phase::Blend) ? firstPassDepth_ : flatMap_);
+        bool afterMain = pass.phase > Phase::Main;
+        w.texture(PPOM_BINDING_FIRST_PASS_DEPTH, culling && afterMain ? firstPassDepth_ : flatMap_);
+        w.buffer(PPOM_BINDING_HIT_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, culling ? hitDepth_ : counters_);
         w.apply(context_.device());
         return set;
     }
 
     // The frame: one render pass over every phase; with hidden-fragment culling (render_plan.h
-    // Phase), three: the hulls' depth (colour and depth cleared), copied into nearestHullDepth_;
-    // the nearest fragments (colour kept, depth cleared, as OpenGL's glClear), the depth copied into
-    // firstPassDepth_; the fragments behind them and BLEND (both kept).
+    // Phase), the hit-depth buffer filled first and one render pass a phase or two (colour and
+    // depth kept after the first, which clears them). Between them: after the hulls' depth, its copy
+    // into nearestHullDepth_; after Main, into firstPassDepth_; after the phases that write the
+    // hit-depth buffer and those that read it, a barrier for the fragment stage.
     void recordFrame(VkCommandBuffer cmd, const FramePlan& plan, ShaderLanguage language)
     {
         uint32_t passes = 0;
@@ -680,13 +688,37 @@ private:
         if (!plan.cullHiddenFragments) {
             recordPhases(cmd, clearPass_, plan, {Phase::Main, Phase::Blend}, language);
         } else {
+            vkCmdFillBuffer(cmd, hitDepth_.buffer, 0, VK_WHOLE_SIZE, 0x3F800000u);  // 1.0f
+            recordStageBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
             recordPhases(cmd, clearPass_, plan, {Phase::HullDepth}, language);
             recordDepthCopy(cmd, nearestHullDepth_);
-            recordPhases(cmd, keepColorPass_, plan, {Phase::Main}, language);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::Nearest}, language);
+            recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::ResolveNearest, Phase::Main}, language);
             recordDepthCopy(cmd, firstPassDepth_);
-            recordPhases(cmd, keepAllPass_, plan, {Phase::Behind, Phase::Blend}, language);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::Behind}, language);
+            recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::ResolveWinners}, language);
+            recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::BehindShade}, language);
+            recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::ResolveFinal, Phase::Blend}, language);
         }
         recordReadback(cmd);
+    }
+
+    // What the commands before did at `stage` (the render pass's attachments too), made visible
+    // to the fragment stage's buffer reads and writes and to the next render pass's attachments
+    // (which it takes from TRANSFER_SRC, as the depth copies leave them).
+    void recordStageBarrier(VkCommandBuffer cmd, VkPipelineStageFlags stage, VkAccessFlags access)
+    {
+        const VkPipelineStageFlags attachmentStages =
+            VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+        VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        barrier.srcAccessMask = access | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT;
+        vkCmdPipelineBarrier(cmd, stage | attachmentStages, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1,
+                             &barrier, 0, nullptr, 0, nullptr);
     }
 
     // One render pass drawing `phases` in order, each over all draws (the plan's order).
@@ -766,7 +798,7 @@ private:
     bool validation_;
     std::vector<VkDescriptorSetLayout> setLayouts_;
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
-    VkRenderPass clearPass_ = VK_NULL_HANDLE, keepColorPass_ = VK_NULL_HANDLE, keepAllPass_ = VK_NULL_HANDLE;
+    VkRenderPass clearPass_ = VK_NULL_HANDLE, keepAllPass_ = VK_NULL_HANDLE;
     std::map<std::string, VkShaderModule> modules_;
     std::map<std::string, VkPipeline> pipelines_;
     std::map<std::string, VkSampler> samplers_;
@@ -779,6 +811,7 @@ private:
     uint32_t framePoolCapacity_ = 0;
     vk::Image color_, depth_;
     Texture2D nearestHullDepth_, firstPassDepth_;  // hidden-fragment culling's depth copies
+    Buffer hitDepth_;                              // and its hit-depth buffer
     Buffer colorReadback_, depthReadback_;
     VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
     uint32_t width_ = 0, height_ = 0;

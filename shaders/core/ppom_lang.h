@@ -29,6 +29,8 @@
 //   PPOM_XY(v), PPOM_XYZ(v)           the leading components of a vector (glm has no swizzles)
 //   PPOM_MUL(M, v)                    matrix times column vector, as GLSL's M * v
 //   PPOM_ATOMIC_ADD(counters, i, n)   counters[i] += n, atomically
+//   PPOM_ATOMIC_MIN(counters, i, n, original)  (a statement) counters[i] = min(counters[i], n),
+//                                     atomically; `original`, a uint, gets the value before
 //   PPOM_SAMPLE_LOD(tex, uv, lod)     filtered sample of level lod, a vec4
 //   PPOM_GATHER_RED(tex, uv)          the red channel of the 2x2 level-0 texels a bilinear sample at uv
 //                                     reads, unfiltered: (0,1) (1,1) (1,0) (0,0), as GLSL and HLSL order them
@@ -108,6 +110,8 @@ using uint = unsigned int;
 #define mat4 float4x4
 #define mix lerp
 #define fract frac
+#define floatBitsToUint asuint
+#define uintBitsToFloat asfloat
 #define inversesqrt rsqrt
 #define PPOM_CORE_BEGIN
 #define PPOM_CORE_END
@@ -155,6 +159,7 @@ using uint = unsigned int;
 #define PPOM_XYZ(v) (v).xyz
 #define PPOM_MUL(M, v) mul((v), (M))
 #define PPOM_ATOMIC_ADD(counters, i, n) InterlockedAdd(counters[i], (n))
+#define PPOM_ATOMIC_MIN(counters, i, n, original) InterlockedMin(counters[i], (n), original)
 #define PPOM_SAMPLE_LOD(tex, uv, lod) tex.SampleLevel(tex##Sampler, (uv), (lod))
 #define PPOM_GATHER_RED(tex, uv) tex.GatherRed(tex##Sampler, (uv))
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) tex.SampleGrad(tex##Sampler, (uv), (dx), (dy))
@@ -297,6 +302,7 @@ PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
 #define PPOM_XYZ(v) (v).xyz
 #define PPOM_MUL(M, v) ((M) * (v))
 #define PPOM_ATOMIC_ADD(counters, i, n) atomicAdd(counters[i], (n))
+#define PPOM_ATOMIC_MIN(counters, i, n, original) original = atomicMin(counters[i], (n))
 #define PPOM_SAMPLE_LOD(tex, uv, lod) textureLod(tex, (uv), (lod))
 #define PPOM_GATHER_RED(tex, uv) textureGather(tex, (uv), 0)
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) textureGrad(tex, (uv), (dx), (dy))

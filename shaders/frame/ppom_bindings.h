@@ -38,7 +38,8 @@
 #define PPOM_BINDING_TRIANGLE_LIST 4
 #define PPOM_GL_TRIANGLE_LIST 9
 // Hidden-fragment culling (RenderSettings::cullHiddenFragments; read by the prism variants
-// PPOM_USE_CULL_NEAREST and PPOM_USE_CULL_BEHIND only): window depth in R, one texel per pixel.
+// PPOM_USE_CULL_NEAREST and PPOM_USE_CULL_BEHIND and the resolve program only): window depth in R,
+// one texel per pixel.
 // The nearest boundary-hull depth of the frame's culled prisms (the hull-depth phase)
 #define PPOM_SET_NEAREST_HULL_DEPTH 0
 #define PPOM_BINDING_NEAREST_HULL_DEPTH 5
@@ -47,6 +48,12 @@
 #define PPOM_SET_FIRST_PASS_DEPTH 0
 #define PPOM_BINDING_FIRST_PASS_DEPTH 6
 #define PPOM_GL_FIRST_PASS_DEPTH 7
+// uint per pixel, row by row (the target's width: PpomFrame::wrap.z): the nearest hit's window
+// depth, as float bits (positive floats order as their bits), that the culling phases found; the
+// frame clears it to 1.0f
+#define PPOM_SET_HIT_DEPTH 0
+#define PPOM_BINDING_HIT_DEPTH 7
+#define PPOM_GL_HIT_DEPTH 13
 
 // -- set 1: per primitive ------------------------------------------------------------------------
 // float x3 per vertex: base positions, object space

@@ -4,7 +4,7 @@
 //
 // Switches (ppom_variants.txt): PPOM_USE_INSIDE_PASS, PPOM_USE_HULL_VIEW, PPOM_USE_CLASSIC_POM,
 // PPOM_USE_COUNTERS, and the hidden-fragment culling's PPOM_USE_CULL_NEAREST, PPOM_USE_CULL_BEHIND
-// (ppomCullKeeps).
+// (ppomCulled, ppomRecordHit), and the resolve program's PPOM_USE_RESOLVE_NEAREST, _WINNERS, _FINAL.
 //
 // Cost probes (RenderSettings::costProbe; bench/cost_breakdown.cpp, OpenGL's GLSL only): each
 // takes one stage out of the frame, so the frame time it saves is that stage's cost. They change
@@ -246,34 +246,70 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     return r;
 }
 
-#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
-// Hidden-fragment culling (FramePlan::cullHiddenFragments), for a rasterizer that tests a
-// depth-writing fragment only after it ran (llvmpipe, WebGL): the hit is never in front of its hull
-// fragment (the hull contains the prism), so a fragment whose hull lies behind a depth already drawn
-// cannot be seen. The frame first draws the hulls' depth alone; then the nearest hull fragment of
-// each pixel is traced (CULL_NEAREST: a hull depth within 2^-20 of the nearest); then the others,
-// only where their hull lies in front of what that drew (CULL_BEHIND). The two phases split the
-// fragments by the same test, so each is traced in exactly one of them or known hidden.
-// True where the fragment is this phase's to trace.
-PPOM_INLINE bool ppomCullKeeps(vec4 fragCoord)
+#if defined(PPOM_CULLING)
+// Hidden-fragment culling (FramePlan::cullHiddenFragments, render_plan.h Phase), for a rasterizer
+// that tests a depth-writing fragment only after it ran (llvmpipe, lavapipe): the hit is never in
+// front of its hull fragment (the hull contains the prism), so a fragment whose hull lies behind a
+// depth already drawn cannot be seen. The culling variants write no depth, so the depth test runs
+// before them and rejects such fragments whole (llvmpipe skips a block of pixels that all fail; a
+// test in the shader still runs the shader for the block). They record their hits' depth in
+// bHitDepth instead, a minimum per pixel, which the resolve passes move into the depth buffer.
+// The frame draws the hulls' depth alone (biased back by a few units, so coplanar hull faces tie);
+// the nearest hull fragments (CULL_NEAREST: depth test LEQUAL against it); the others in front of
+// what that drew (CULL_BEHIND: LESS against it, twice: once to find each pixel's nearest hit, then
+// to shade it).
+PPOM_INLINE uint ppomPixelIndex(vec4 fragCoord)
 {
     ivec2 pixel = ivec2(PPOM_XY(fragCoord));
-    bool nearest = fragCoord.z <= PPOM_TEXEL_FETCH(uNearestHullDepth, pixel).x + 1.0f / 1048576.0f;
-#if defined(PPOM_USE_CULL_NEAREST)
-    return nearest;
-#else
-    return !nearest && fragCoord.z < PPOM_TEXEL_FETCH(uFirstPassDepth, pixel).x;
-#endif
+    return uint(pixel.y * ppomTargetWidth() + pixel.x);
 }
 #endif
 
-// True where hidden-fragment culling drops the fragment (never in the other variants). The entry
+// True where hidden-fragment culling drops the fragment before the trace (never in the other
+// variants): in CULL_BEHIND, the nearest hull fragment, which CULL_NEAREST traced (the depth test
+// cannot tell it from those behind it, both lie in front of the depth that phase drew). The entry
 // points skip ppomPrismFragment for it. (A culled pixel's neighbours in its quad take their
 // derivatives from its interpolated inputs, which a software rasterizer keeps.)
-#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
-PPOM_INLINE bool ppomCulled(vec4 fragCoord) { return !ppomCullKeeps(fragCoord); }
+#if defined(PPOM_USE_CULL_BEHIND)
+PPOM_INLINE bool ppomCulled(vec4 fragCoord)
+{
+    return fragCoord.z <= PPOM_TEXEL_FETCH(uNearestHullDepth, ivec2(PPOM_XY(fragCoord))).x;
+}
 #else
 #define ppomCulled(fragCoord) false
+#endif
+
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+// The hit at window depth `depth` into the pixel's minimum; true where it is the nearest so far (in
+// the shading pass of CULL_BEHIND, where every hit is in: the nearest).
+PPOM_INLINE bool ppomRecordHit(vec4 fragCoord, float depth)
+{
+    uint bits = floatBitsToUint(depth), before = 0u;
+    PPOM_ATOMIC_MIN(bHitDepth, ppomPixelIndex(fragCoord), bits, before);
+    return bits <= before;
+}
+#endif
+
+#if defined(PPOM_USE_RESOLVE)
+// The resolve passes' depth for the pixel (render_plan.h Phase): after the nearest fragments, their
+// hits (1 where none); after the first CULL_BEHIND pass, the hit where one behind beat the depth
+// drawn before (FIRST_PASS_DEPTH), else 0, so that the shading pass runs only there; at the end, the
+// nearer of the two.
+PPOM_INLINE float ppomResolvedDepth(vec4 fragCoord)
+{
+    float hit = uintBitsToFloat(PPOM_LOAD(bHitDepth, ppomPixelIndex(fragCoord)));
+#if defined(PPOM_USE_RESOLVE_NEAREST)
+    return hit;
+#else
+    float before = PPOM_TEXEL_FETCH(uFirstPassDepth, ivec2(PPOM_XY(fragCoord))).x;
+#if defined(PPOM_USE_RESOLVE_WINNERS)
+    // (A little behind the hit: a 24-bit buffer rounds it, perhaps in front of the winner's hull.)
+    return hit < before ? min(hit + 1.0f / 1048576.0f, 1.0f) : 0.0f;
+#else
+    return min(hit, before);
+#endif
+#endif
+}
 #endif
 
 PPOM_INLINE PpomFragment ppomDiscard()
@@ -369,6 +405,9 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
                         ppomPrismPoint(r.prism, bary, w), dPdx, dPdy, false, keep);
     // MASK: a cut-away hit is discarded; the ray does not go on to what lies behind it in the relief.
     if (!keep) return ppomDiscard();
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+    if (!ppomRecordHit(fragCoord, f.depth)) return ppomDiscard();  // a nearer hit of this pixel came first
+#endif
     return f;
 }
 

@@ -24,7 +24,7 @@ struct PpomFrame {
     ivec4 steps;        // min steps, max steps, refinement steps, mip levels
     ivec4 switches;     // shadows, AO, AO directions; the render target's height in pixels
     vec4 tuning;        // steps per texel, fade distance, shadow softness (radians), horizon samples
-    ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror), as the height map's sampler wraps; unused x2
+    ivec4 wrap;         // wrapS, wrapT (0 repeat, 1 clamp, 2 mirror), as the height map's sampler wraps; the render target's width in pixels; unused
     ivec4 walk;         // hop cap of the walk into neighbours; 1: the hulls are the shell's boundary only (2: drawn indexed, ppom_hull.h); 1: linear march (the C++ tracer; shaders: PPOM_USE_LINEAR_MARCH); an open shell's prism count, whose inner side the boundary hull draws too (0: a closed shell)
 };
 
@@ -63,9 +63,11 @@ PPOM_TEXTURE2D(uMetallicRoughnessMap, METALLIC_ROUGHNESS_MAP)
 PPOM_TEXTURE2D(uNormalMap, NORMAL_MAP)
 PPOM_TEXTURE2D(uOcclusionMap, OCCLUSION_MAP)
 PPOM_TEXTURE2D(uEmissiveMap, EMISSIVE_MAP)
-#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND) || defined(PPOM_USE_RESOLVE)
+#define PPOM_CULLING 1
 PPOM_TEXTURE2D(uNearestHullDepth, NEAREST_HULL_DEPTH)
 PPOM_TEXTURE2D(uFirstPassDepth, FIRST_PASS_DEPTH)
+PPOM_COUNTER_BUFFER(PpomHitDepth, HIT_DEPTH, bHitDepth)
 #endif
 
 // Named reads of the blocks' packed components: the frame layer reads the blocks only through
@@ -86,6 +88,7 @@ PPOM_INLINE bool ppomShadowsOn() { return ppomFrame.switches.x != 0; }
 PPOM_INLINE bool ppomAmbientOcclusionOn() { return ppomFrame.switches.y != 0; }
 PPOM_INLINE int ppomAoDirections() { return ppomFrame.switches.z; }
 PPOM_INLINE float ppomTargetHeight() { return float(ppomFrame.switches.w); }
+PPOM_INLINE int ppomTargetWidth() { return ppomFrame.wrap.z; }
 PPOM_INLINE float ppomStepsPerTexel() { return ppomFrame.tuning.x; }
 PPOM_INLINE float ppomFadeDistance() { return ppomFrame.tuning.y; }
 PPOM_INLINE float ppomShadowSoftness() { return ppomFrame.tuning.z; }

@@ -6,7 +6,11 @@
 layout(location = 0) in vec3 vObj;
 layout(location = 1) flat in uint vPrism;
 layout(location = 0) out vec4 oColor;
-#ifndef PPOM_USE_INSIDE_PASS
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+// Hidden-fragment culling: the depth test runs first and rejects hidden hull fragments before the
+// shader; the hits' depth goes to the hit-depth buffer (ppomRecordHit), not to gl_FragDepth.
+layout(early_fragment_tests) in;
+#elif !defined(PPOM_USE_INSIDE_PASS)
 // The hull contains the prism, so the true hit is never in front of the rasterized hull: the
 // written depth only grows, which keeps early depth rejection of hidden hull fragments valid.
 // (Not in the inside pass, which rasterizes back faces: the hit lies in front of them.)
@@ -19,5 +23,7 @@ void main()
     PpomFragment f = ppomPrismFragment(vObj, vPrism, gl_FragCoord);
     if (!f.covered) discard;
     oColor = f.color;
+#if !defined(PPOM_USE_CULL_NEAREST) && !defined(PPOM_USE_CULL_BEHIND)
     gl_FragDepth = f.depth;
+#endif
 }

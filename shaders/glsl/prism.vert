@@ -9,5 +9,8 @@ layout(location = 1) flat out uint vPrism;
 void main()
 {
     vObj = ppomHullVertex(PPOM_VERTEX_INDEX, vPrism);
-    gl_Position = ppomVertexClip(vObj);
+    // (precise: every variant rasterizes the same hull depth, as hidden-fragment culling tests one
+    // variant's fragments against the depth another drew; render_plan.h Phase.)
+    precise vec4 clip = ppomVertexClip(vObj);
+    gl_Position = clip;
 }

@@ -5,15 +5,21 @@
 
 // The hit is never in front of the rasterized hull (it contains the prism), so outside the
 // inside pass the depth only grows and early depth rejection stays valid (GLSL: depth_greater).
+// Hidden-fragment culling writes no depth and tests it first (GLSL: early_fragment_tests): the
+// hits' depth goes to the hit-depth buffer (ppomRecordHit).
 struct PrismOutput {
     [[vk::location(0)]] float4 oColor : SV_Target0;
-#ifdef PPOM_USE_INSIDE_PASS
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+#elif defined(PPOM_USE_INSIDE_PASS)
     float depth : SV_Depth;
 #else
     float depth : SV_DepthGreaterEqual;
 #endif
 };
 
+#if defined(PPOM_USE_CULL_NEAREST) || defined(PPOM_USE_CULL_BEHIND)
+[earlydepthstencil]
+#endif
 PrismOutput main(PrismVaryings i)
 {
     if (ppomLodDropped(i.position.xy) || ppomCulled(i.position)) discard;  // first: a dropped block skips the rest
@@ -21,6 +27,8 @@ PrismOutput main(PrismVaryings i)
     if (!f.covered) discard;
     PrismOutput o;
     o.oColor = f.color;
+#if !defined(PPOM_USE_CULL_NEAREST) && !defined(PPOM_USE_CULL_BEHIND)
     o.depth = f.depth;
+#endif
     return o;
 }

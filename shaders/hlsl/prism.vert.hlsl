@@ -7,6 +7,9 @@ PrismVaryings main(int vertexId : SV_VertexID)
 {
     PrismVaryings o;
     o.vObj = ppomHullVertex(vertexId, o.vPrism);
-    o.position = ppomVertexClip(o.vObj);
+    // (precise: every variant rasterizes the same hull depth, as hidden-fragment culling tests one
+    // variant's fragments against the depth another drew; render_plan.h Phase.)
+    precise float4 clip = ppomVertexClip(o.vObj);
+    o.position = clip;
     return o;
 }

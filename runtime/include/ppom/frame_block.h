@@ -37,6 +37,7 @@ struct FrameInputs {
     const HeightMapShape* map = nullptr;
     const RenderSettings* settings = nullptr;  // required
     int targetHeight = 0;                      // pixels: the per-pixel AO rotation counts rows from the bottom
+    int targetWidth = 0;                       // pixels: the culling phases' hit-depth buffer is row by row
     uint32_t innerHullPrisms = 0;              // prisms of an open shell (PrimitiveResources::openShell) whose inner side the boundary hull draws; 0: none
     bool hullIndexed = false;                  // the boundary hull is drawn from DrawLists::hullIndices (ppomHullSlotVertex)
     // The relief LOD's fade (RenderSettings::reliefLodFadeBand): this draw keeps the 4x4-pixel

@@ -112,20 +112,33 @@ enum class CullMode { Back, Front, None };  // front faces wind counter-clockwis
 // Opaque: blending off. Over: colour src * alpha + dst * (1 - alpha); alpha src + dst * (1 - alpha).
 enum class BlendMode { Opaque, Over };
 enum class TriangleList { None, All, Flat };  // what a pass binds at TRIANGLE_LIST
+enum class DepthTest { Less, LessEqual, Always };
 
-// One draw call: a variant, its state (depth test LESS, depth writes on, always) and a
-// triangle-list draw of vertexCount vertices with no vertex attributes: non-indexed, or (the
-// boundary hull) indexed by the primitive's DrawLists::hullIndices, 32-bit, from the first.
+// One draw call: a variant, its state (Pass) and a triangle-list draw of vertexCount vertices with
+// no vertex attributes: non-indexed, or (the boundary hull) indexed by the primitive's
+// DrawLists::hullIndices, 32-bit, from the first.
+//
 // The frame's phases, drawn in this order, each over all draws. Only a plan with
-// FramePlan::cullHiddenFragments has passes in phases other than Main and Blend; between phases the
-// backend copies the depth buffer (after HullDepth into NEAREST_HULL_DEPTH, then clears depth to 1;
-// after Main into FIRST_PASS_DEPTH; ppom_bindings.h).
+// FramePlan::cullHiddenFragments has passes in phases other than Main and Blend. It culls hidden
+// hull fragments by the depth test before the shader runs (ppom_fragment.h ppomRecordHit): the
+// culling variants write no depth but record their hits' depth in the HIT_DEPTH buffer
+// (ppom_bindings.h), which the backend fills with 1.0f (0x3F800000) before the frame; the resolve
+// passes (one triangle over the target, of the frame's last draw) move it into the depth buffer.
+// After HullDepth the backend copies the depth buffer into NEAREST_HULL_DEPTH, after Main into
+// FIRST_PASS_DEPTH; between phases, the fragment stage's buffer writes are made visible to the next.
 enum class Phase {
-    HullDepth,  // the prism hulls' depth, colour writes off (PPOM_USE_HULL_VIEW)
-    Main,       // everything opaque: with culling, the prisms' nearest hull fragments (PPOM_USE_CULL_NEAREST)
-    Behind,     // the other hull fragments in front of Main's depth (PPOM_USE_CULL_BEHIND)
-    Blend       // BLEND instances, back to front
+    HullDepth,       // the prism hulls' depth, biased back, colour writes off (PPOM_USE_HULL_VIEW)
+    Nearest,         // the nearest hull fragments, LEQUAL, no depth writes (PPOM_USE_CULL_NEAREST)
+    ResolveNearest,  // depth := their hits
+    Main,            // everything opaque (with culling: but the prisms' hulls)
+    Behind,          // the other hull fragments in front of Main's depth, LESS, no writes at all: hits only (PPOM_USE_CULL_BEHIND)
+    ResolveWinners,  // depth := the hit where one of them is nearer than Main's depth, else 0
+    BehindShade,     // the same passes again, LEQUAL, colour on: only the nearest hit shades
+    ResolveFinal,    // depth := the nearer of Main's and theirs
+    Blend            // BLEND instances, back to front
 };
+constexpr Phase kPhases[] = {Phase::HullDepth, Phase::Nearest, Phase::ResolveNearest, Phase::Main, Phase::Behind,
+                             Phase::ResolveWinners, Phase::BehindShade, Phase::ResolveFinal, Phase::Blend};
 
 struct Pass {
     ShaderVariant variant;
@@ -136,6 +149,9 @@ struct Pass {
     bool hullIndexed = false;
     Phase phase = Phase::Main;
     bool colorWrites = true;
+    DepthTest depthTest = DepthTest::Less;
+    bool depthWrites = true;
+    float depthBias = 0.0f;  // constant, in the depth format's minimum resolvable differences (glPolygonOffset units)
 };
 
 // An instance of a primitive: its set 0 (the frame block, the height map, its MAX_MIP buffer, the
