@@ -28,7 +28,11 @@ import { fileURLToPath } from 'node:url';
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const shaders = join(root, 'shaders');
 
-/** Variants as ppom_variants.txt lists them: { program, features: [...] }. */
+/** Hidden-fragment culling's variants and its resolve program need storage buffers and atomics,
+ * which ES 3.00 lacks: not flattened. */
+const needsStorageBuffers = ({ program, features }) => program === 'resolve' || features.some((f) => f.startsWith('PPOM_USE_CULL_'));
+
+/** Variants as ppom_variants.txt lists them, less those ES cannot build: { program, features: [...] }. */
 export function readVariants() {
   return readFileSync(join(shaders, 'ppom_variants.txt'), 'utf8')
     .split('\n')
@@ -37,7 +41,8 @@ export function readVariants() {
     .map((line) => {
       const [program, feature] = line.split(/\s+/);
       return { program, features: feature === '-' ? [] : feature.split('+') };
-    });
+    })
+    .filter((variant) => !needsStorageBuffers(variant));
 }
 
 /** `file` with its quoted includes inlined, each file once (they all carry include guards). */

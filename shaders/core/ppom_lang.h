@@ -26,6 +26,8 @@
 //                                     texture instead)
 //   PPOM_WINDOW_DEPTH(clip)           window depth of a clip-space point, in the API's convention
 //   PPOM_VERTEX_INDEX                 (GLSL entry points) the vertex's index in the draw
+//   PPOM_PRECISE                      a declaration's qualifier: no contraction (fma) of its value's
+//                                     arithmetic, so every variant computes it alike (none in ES 3.00)
 //   PPOM_XY(v), PPOM_XYZ(v)           the leading components of a vector (glm has no swizzles)
 //   PPOM_MUL(M, v)                    matrix times column vector, as GLSL's M * v
 //   PPOM_ATOMIC_ADD(counters, i, n)   counters[i] += n, atomically
@@ -78,6 +80,7 @@ using uint = unsigned int;
 }  // namespace ppom::core
 #include <ppom_cpu.h>  // angle brackets: the GLSL include resolvers leave it alone
 #define PPOM_CORE_BEGIN namespace ppom::core {
+#define PPOM_PRECISE
 #define PPOM_CORE_END }
 #define PPOM_INLINE inline
 #define PPOM_OUT(T) T&
@@ -110,6 +113,7 @@ using uint = unsigned int;
 #define mat4 float4x4
 #define mix lerp
 #define fract frac
+#define PPOM_PRECISE precise
 #define floatBitsToUint asuint
 #define uintBitsToFloat asfloat
 #define inversesqrt rsqrt
@@ -197,6 +201,7 @@ using uint = unsigned int;
 #define PPOM_VEC3(x) vec3(x)
 #define PPOM_VEC4(x) vec4(x)
 #define PPOM_VERTEX_INDEX gl_VertexID
+#define PPOM_PRECISE
 #define PPOM_WINDOW_DEPTH(clip) (0.5f * (clip).z / (clip).w + 0.5f)
 #define PpomPositions sampler2D
 #define PpomExtrusion sampler2D
@@ -293,6 +298,7 @@ PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
 #define PPOM_VERTEX_INDEX gl_VertexID
 #define PPOM_WINDOW_DEPTH(clip) (0.5f * (clip).z / (clip).w + 0.5f)
 #endif
+#define PPOM_PRECISE precise
 #define PPOM_UNIFORM_BLOCK(Type, R, instance) layout(std140, PPOM_LAYOUT(R)) uniform Type##Block { Type instance; };
 #define PPOM_BUFFER(Block, R, T, name) layout(std430, PPOM_LAYOUT(R)) readonly buffer Block { T name[]; };
 #define PPOM_COUNTER_BUFFER(Block, R, name) layout(std430, PPOM_LAYOUT(R)) buffer Block { uint name[]; };

@@ -11,6 +11,6 @@ void main()
     vObj = ppomHullVertex(PPOM_VERTEX_INDEX, vPrism);
     // (precise: every variant rasterizes the same hull depth, as hidden-fragment culling tests one
     // variant's fragments against the depth another drew; render_plan.h Phase.)
-    precise vec4 clip = ppomVertexClip(vObj);
+    PPOM_PRECISE vec4 clip = ppomVertexClip(vObj);
     gl_Position = clip;
 }

@@ -9,7 +9,7 @@ PrismVaryings main(int vertexId : SV_VertexID)
     o.vObj = ppomHullVertex(vertexId, o.vPrism);
     // (precise: every variant rasterizes the same hull depth, as hidden-fragment culling tests one
     // variant's fragments against the depth another drew; render_plan.h Phase.)
-    precise float4 clip = ppomVertexClip(o.vObj);
+    PPOM_PRECISE float4 clip = ppomVertexClip(o.vObj);
     o.position = clip;
     return o;
 }
