@@ -202,17 +202,21 @@ bool cameraInShellBox(const PrimitiveResources& p, const glm::mat4& model, const
 }
 
 // Whether an instance's prism pass is split for hidden-fragment culling: opaque and masked ones,
-// with the variants that have culling counterparts (not the linear march, the hull view or a cost probe).
+// with the variants that have culling counterparts (not the linear march, the hull view or a cost
+// probe), drawn as the boundary hull's index list (the caller checks).
 bool culled(const RenderSettings& s, BlendMode blend)
 {
     return s.cullHiddenFragments && blend == BlendMode::Opaque && !s.showHull && !s.linearMarch && s.costProbe.empty();
 }
 
-std::string prismFeature(const RenderSettings& s, bool inside)
+// The prism variant's switches: `inside` the inside pass, `unindexed` a hull drawn 24 vertices a
+// prism (not the boundary hull's index list; the inside pass always is).
+std::string prismFeature(const RenderSettings& s, bool inside, bool unindexed)
 {
-    if (s.showHull) return "PPOM_USE_HULL_VIEW";
-    std::string feature = inside ? "PPOM_USE_INSIDE_PASS" : "";
-    if (s.linearMarch) feature += std::string(feature.empty() ? "" : "+") + "PPOM_USE_LINEAR_MARCH";
+    std::string feature = s.showHull ? "PPOM_USE_HULL_VIEW" : inside ? "PPOM_USE_INSIDE_PASS" : "";
+    auto add = [&](const char* f) { feature += std::string(feature.empty() ? "" : "+") + f; };
+    if (s.linearMarch && !s.showHull) add("PPOM_USE_LINEAR_MARCH");
+    if (unindexed && !inside) add("PPOM_USE_HULL_UNINDEXED");
     return feature;
 }
 
@@ -232,13 +236,14 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     if (prismPass) {
         // The boundary hull: its faces that are not empty, indexed (DrawLists::hullIndices, the
         // inner side's too on an open shell). Every prism's hull: 24 vertices a prism.
-        Pass pass{{"prism", prismFeature(s, false), s.counters, s.costProbe}, CullMode::Back, blend, p.prismCount * 24, TriangleList::None};
+        bool indexed = s.boundaryHull && !p.lists.hullIndices.empty();
+        Pass pass{{"prism", prismFeature(s, false, !indexed), s.counters, s.costProbe}, CullMode::Back, blend, p.prismCount * 24, TriangleList::None};
         pass.phase = phase;
-        if (s.boundaryHull && !p.lists.hullIndices.empty()) {
+        if (indexed) {
             pass.vertexCount = uint32_t(p.lists.hullIndices.size());
             pass.hullIndexed = true;
         }
-        if (culled(s, blend)) {
+        if (culled(s, blend) && indexed) {
             // The same hull four times (RenderSettings::cullHiddenFragments, Phase).
             Pass depthOnly = pass, nearest = pass, behind = pass, behindShade = pass;
             depthOnly.variant.feature = "PPOM_USE_HULL_VIEW", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
@@ -259,7 +264,7 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
         counts.trianglesDrawn += pass.vertexCount / 3;
     }
     if (prismPass && !s.showHull && cameraInShellBox(p, model, camera)) {
-        draw.passes.push_back({{"prism", prismFeature(s, true), s.counters, s.costProbe}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
+        draw.passes.push_back({{"prism", prismFeature(s, true, true), s.counters, s.costProbe}, CullMode::Front, blend, p.prismCount * 24, TriangleList::None});
         draw.passes.back().phase = phase;
         counts.insidePasses += 1;
     }

@@ -94,14 +94,17 @@ PPOM_INLINE vec3 ppomHullSlotVertex(int vertexId, PPOM_OUT(uint) prism)
     return ppomFetch3(vtx * 3u, false) + w * ppomFetch3(vtx * 3u, true);
 }
 
-// Hull vertex `vertexId` of the prism draw (24 per prism, then on an open shell 24 per prism of
-// its inner side; the boundary hull's indexed draw: ppomHullSlotVertex): its object-space
-// position and prism.
+// Hull vertex `vertexId` of the prism draw: its object-space position and prism. The boundary
+// hull's indexed draw (ppomHullSlotVertex), or under PPOM_USE_HULL_UNINDEXED and in the inside
+// pass 24 vertices per prism, then on an open shell 24 per prism of its inner side (every prism's
+// whole hull, or the boundary's faces with the empty ones collapsed: ppomBoundaryHullOnly). A
+// switch, not a branch on the frame block: a software rasterizer runs an untaken branch's code too
+// (the 24-vertex path cost the indexed draw 35 to 40 ms a pass on the many-object floor, llvmpipe).
 PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
 {
-#ifndef PPOM_USE_INSIDE_PASS
-    if (ppomBoundaryHullIndexed()) return ppomHullSlotVertex(vertexId, prism);
-#endif
+#if !defined(PPOM_USE_INSIDE_PASS) && !defined(PPOM_USE_HULL_UNINDEXED)
+    return ppomHullSlotVertex(vertexId, prism);
+#else
     prism = uint(vertexId) / 24u;
     bool inner = false;
 #ifndef PPOM_USE_INSIDE_PASS
@@ -111,6 +114,7 @@ PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
 #endif
     int local = vertexId % 24;
     return ppomHullFaceCorner(ppomLoadPrism(prism), prism, local / 3, local % 3, inner);
+#endif
 }
 
 // The clip position of hull or base vertex `pointObj`. Under the cost probe PPOM_COST_VERTEX_ONLY

@@ -26,9 +26,10 @@ export function planPasses(r, method, settings) {
   const passes = [];
   if (prismPass) {
     // The boundary hull, indexed (resources.js hullIndices: its faces that are not empty, the inner
-    // side's too on an open shell); without the list, 24 vertices a prism and side (ppom_hull.h).
+    // side's too on an open shell); without the list, 24 vertices a prism and side (ppom_hull.h,
+    // PPOM_USE_HULL_UNINDEXED).
     const indexed = r.hullIndexCount > 0;
-    passes.push({ program: 'prism', features: linear, cull: 'back', blend, indexed,
+    passes.push({ program: 'prism', features: indexed ? linear : [...linear, 'PPOM_USE_HULL_UNINDEXED'], cull: 'back', blend, indexed,
       vertexCount: indexed ? r.hullIndexCount : r.prismCount * 24 * (r.openShell ? 2 : 1) });
     passes.push({ program: 'prism', features: ['PPOM_USE_INSIDE_PASS', ...linear], cull: 'front', blend, vertexCount: r.prismCount * 24, inside: true });
   }
