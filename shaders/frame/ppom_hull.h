@@ -100,11 +100,16 @@ PPOM_INLINE vec3 ppomHullSlotVertex(int vertexId, PPOM_OUT(uint) prism)
 // whole hull, or the boundary's faces with the empty ones collapsed: ppomBoundaryHullOnly). A
 // switch, not a branch on the frame block: a software rasterizer runs an untaken branch's code too
 // (the 24-vertex path cost the indexed draw 35 to 40 ms a pass on the many-object floor, llvmpipe).
+// C++ (the CPU tests) has both, chosen by the frame block.
 PPOM_INLINE vec3 ppomHullVertex(int vertexId, PPOM_OUT(uint) prism)
 {
 #if !defined(PPOM_USE_INSIDE_PASS) && !defined(PPOM_USE_HULL_UNINDEXED)
-    return ppomHullSlotVertex(vertexId, prism);
-#else
+#if defined(__cplusplus)
+    if (ppomBoundaryHullIndexed())
+#endif
+        return ppomHullSlotVertex(vertexId, prism);
+#endif
+#if defined(PPOM_USE_INSIDE_PASS) || defined(PPOM_USE_HULL_UNINDEXED) || defined(__cplusplus)
     prism = uint(vertexId) / 24u;
     bool inner = false;
 #ifndef PPOM_USE_INSIDE_PASS
