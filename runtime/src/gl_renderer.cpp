@@ -351,8 +351,10 @@ private:
     void beginCulling(int width, int height)
     {
         cullTargets(width, height);
-        const uint32_t far = 0x3F800000u;  // 1.0f
-        glClearNamedBufferData(hitDepth_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &far);
+        const uint32_t far = 0x3F800000u, zero = 0;  // 1.0f; no hull fragments
+        const GLsizeiptr half = GLsizeiptr(width) * height * 4;
+        glClearNamedBufferSubData(hitDepth_, GL_R32UI, 0, half, GL_RED_INTEGER, GL_UNSIGNED_INT, &far);
+        glClearNamedBufferSubData(hitDepth_, GL_R32UI, half, half, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PPOM_GL_HIT_DEPTH, hitDepth_);
     }
 
@@ -361,7 +363,7 @@ private:
         if (width == cullWidth_ && height == cullHeight_) return;
         if (hitDepth_) glDeleteBuffers(1, &hitDepth_);
         glCreateBuffers(1, &hitDepth_);
-        glNamedBufferStorage(hitDepth_, GLsizeiptr(width) * height * 4, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        glNamedBufferStorage(hitDepth_, GLsizeiptr(width) * height * 8, nullptr, GL_DYNAMIC_STORAGE_BIT);
         for (GLuint* texture : {&nearestHullDepth_, &firstPassDepth_}) {
             if (*texture) glDeleteTextures(1, texture);
             glCreateTextures(GL_TEXTURE_2D, 1, texture);

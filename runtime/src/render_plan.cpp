@@ -246,7 +246,7 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
         if (culled(s, blend) && indexed) {
             // The same hull four times (RenderSettings::cullHiddenFragments, Phase).
             Pass depthOnly = pass, nearest = pass, behind = pass, behindShade = pass;
-            depthOnly.variant.feature = "PPOM_USE_HULL_VIEW", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
+            depthOnly.variant.feature = "PPOM_USE_CULL_HULL_DEPTH", depthOnly.phase = Phase::HullDepth, depthOnly.colorWrites = false;
             // Hull faces that meet at an edge or lie on one another tie: the nearest-fragment test
             // takes both (the tolerance of 16 units: 2^-20 of depth in a 24-bit or float buffer near 1).
             depthOnly.depthBias = 16.0f;
@@ -291,6 +291,7 @@ void addResolvePasses(FramePlan& plan, bool counters)
     resolve.heightMap = -1;
     resolve.passes.clear();
     const std::pair<Phase, const char*> steps[] = {{Phase::ResolveNearest, "PPOM_USE_RESOLVE_NEAREST"},
+                                                   {Phase::LimitBehind, "PPOM_USE_RESOLVE_BEHIND_LIMIT"},
                                                    {Phase::ResolveWinners, "PPOM_USE_RESOLVE_WINNERS"},
                                                    {Phase::ResolveFinal, "PPOM_USE_RESOLVE_FINAL"}};
     for (const auto& [phase, feature] : steps) {

@@ -582,7 +582,7 @@ private:
                                "hidden-fragment culling's depth copies (sampled 32-bit float depth)");
         createCullDepth(nearestHullDepth_);
         createCullDepth(firstPassDepth_);
-        hitDepth_ = context_.createBuffer(VkDeviceSize(width_) * height_ * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        hitDepth_ = context_.createBuffer(VkDeviceSize(width_) * height_ * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     }
 
     void createCullDepth(Texture2D& t)
@@ -688,7 +688,9 @@ private:
         if (!plan.cullHiddenFragments) {
             recordPhases(cmd, clearPass_, plan, {Phase::Main, Phase::Blend}, language);
         } else {
-            vkCmdFillBuffer(cmd, hitDepth_.buffer, 0, VK_WHOLE_SIZE, 0x3F800000u);  // 1.0f
+            const VkDeviceSize half = VkDeviceSize(width_) * height_ * 4;
+            vkCmdFillBuffer(cmd, hitDepth_.buffer, 0, half, 0x3F800000u);  // 1.0f
+            vkCmdFillBuffer(cmd, hitDepth_.buffer, half, half, 0u);        // no hull fragments
             recordStageBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
             recordPhases(cmd, clearPass_, plan, {Phase::HullDepth}, language);
             recordDepthCopy(cmd, nearestHullDepth_);
@@ -696,7 +698,7 @@ private:
             recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
             recordPhases(cmd, keepAllPass_, plan, {Phase::ResolveNearest, Phase::Main}, language);
             recordDepthCopy(cmd, firstPassDepth_);
-            recordPhases(cmd, keepAllPass_, plan, {Phase::Behind}, language);
+            recordPhases(cmd, keepAllPass_, plan, {Phase::LimitBehind, Phase::Behind}, language);
             recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
             recordPhases(cmd, keepAllPass_, plan, {Phase::ResolveWinners}, language);
             recordStageBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);

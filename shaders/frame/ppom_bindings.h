@@ -49,8 +49,9 @@
 #define PPOM_BINDING_FIRST_PASS_DEPTH 6
 #define PPOM_GL_FIRST_PASS_DEPTH 7
 // uint per pixel, row by row (the target's width: PpomFrame::wrap.z): the nearest hit's window
-// depth, as float bits (positive floats order as their bits), that the culling phases found; the
-// frame clears it to 1.0f
+// depth, as float bits (positive floats order as their bits), that the culling phases found; then
+// as many: the pixel's hull fragments, counted by the hull-depth phase. The frame fills the first
+// half with 1.0f, the second with 0
 #define PPOM_SET_HIT_DEPTH 0
 #define PPOM_BINDING_HIT_DEPTH 7
 #define PPOM_GL_HIT_DEPTH 13

@@ -3,8 +3,9 @@
 // and the base-mesh baselines (plain, and classic POM under PPOM_USE_CLASSIC_POM).
 //
 // Switches (ppom_variants.txt): PPOM_USE_INSIDE_PASS, PPOM_USE_HULL_VIEW, PPOM_USE_CLASSIC_POM,
-// PPOM_USE_COUNTERS, and the hidden-fragment culling's PPOM_USE_CULL_NEAREST, PPOM_USE_CULL_BEHIND
-// (ppomCulled, ppomRecordHit), and the resolve program's PPOM_USE_RESOLVE_NEAREST, _WINNERS, _FINAL.
+// PPOM_USE_COUNTERS, and the hidden-fragment culling's PPOM_USE_CULL_HULL_DEPTH, _NEAREST, _BEHIND
+// (ppomCulled, ppomRecordHit), and the resolve program's PPOM_USE_RESOLVE_NEAREST, _BEHIND_LIMIT,
+// _WINNERS, _FINAL.
 //
 // Cost probes (RenderSettings::costProbe; bench/cost_breakdown.cpp, OpenGL's GLSL only): each
 // takes one stage out of the frame, so the frame time it saves is that stage's cost. They change
@@ -254,15 +255,26 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
 // before them and rejects such fragments whole (llvmpipe skips a block of pixels that all fail; a
 // test in the shader still runs the shader for the block). They record their hits' depth in
 // bHitDepth instead, a minimum per pixel, which the resolve passes move into the depth buffer.
-// The frame draws the hulls' depth alone (biased back by a few units, so coplanar hull faces tie);
-// the nearest hull fragments (CULL_NEAREST: depth test LEQUAL against it); the others in front of
-// what that drew (CULL_BEHIND: LESS against it, twice: once to find each pixel's nearest hit, then
-// to shade it).
+// The frame draws the hulls' depth alone (CULL_HULL_DEPTH: biased back by a few units, so coplanar
+// hull faces tie, and counting the hull fragments of each pixel); the nearest hull fragments
+// (CULL_NEAREST: depth test LEQUAL against it); the others in front of what that drew (CULL_BEHIND:
+// LESS against it, twice: once to find each pixel's nearest hit, then to shade it), where the pixel
+// has more than one.
 PPOM_INLINE uint ppomPixelIndex(vec4 fragCoord)
 {
     ivec2 pixel = ivec2(PPOM_XY(fragCoord));
     return uint(pixel.y * ppomTargetWidth() + pixel.x);
 }
+
+// The pixel's hull-fragment count, after its hit depths in bHitDepth.
+PPOM_INLINE uint ppomHullCountIndex(vec4 fragCoord)
+{
+    return ppomPixelIndex(fragCoord) + uint(ppomTargetWidth()) * uint(ppomTargetHeight());
+}
+#endif
+
+#if defined(PPOM_USE_CULL_HULL_DEPTH)
+PPOM_INLINE void ppomCountHullFragment(vec4 fragCoord) { PPOM_ATOMIC_ADD(bHitDepth, ppomHullCountIndex(fragCoord), 1u); }
 #endif
 
 // True where hidden-fragment culling drops the fragment before the trace (never in the other
@@ -291,14 +303,31 @@ PPOM_INLINE bool ppomRecordHit(vec4 fragCoord, float depth)
 #endif
 
 #if defined(PPOM_USE_RESOLVE)
+// True where the resolve pass keeps the depth buffer's value (the entry point discards): before the
+// CULL_BEHIND passes, where more than one hull fragment covers the pixel (elsewhere its one fragment
+// was the nearest, traced already, and depth 0 turns the passes away).
+PPOM_INLINE bool ppomResolveKeeps(vec4 fragCoord)
+{
+#if defined(PPOM_USE_RESOLVE_BEHIND_LIMIT)
+    return PPOM_LOAD(bHitDepth, ppomHullCountIndex(fragCoord)) > 1u;
+#else
+    return false;
+#endif
+}
+
 // The resolve passes' depth for the pixel (render_plan.h Phase): after the nearest fragments, their
-// hits (1 where none); after the first CULL_BEHIND pass, the hit where one behind beat the depth
+// hits (1 where none); before the CULL_BEHIND passes, 0 (where it does not keep the depth); after the first CULL_BEHIND pass, the hit where one behind beat the depth
 // drawn before (FIRST_PASS_DEPTH), else 0, so that the shading pass runs only there; at the end, the
 // nearer of the two.
 PPOM_INLINE float ppomResolvedDepth(vec4 fragCoord)
 {
+#if defined(PPOM_USE_RESOLVE_BEHIND_LIMIT)
+    return 0.0f;
+#else
     float hit = uintBitsToFloat(PPOM_LOAD(bHitDepth, ppomPixelIndex(fragCoord)));
-#if defined(PPOM_USE_RESOLVE_NEAREST)
+#endif
+#if defined(PPOM_USE_RESOLVE_BEHIND_LIMIT)
+#elif defined(PPOM_USE_RESOLVE_NEAREST)
     return hit;
 #else
     float before = PPOM_TEXEL_FETCH(uFirstPassDepth, ivec2(PPOM_XY(fragCoord))).x;
@@ -352,7 +381,10 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     // What the nearest fragments drew (ppomCulled kept this fragment: its hull lies in front of it).
     float cullLimit = PPOM_TEXEL_FETCH(uFirstPassDepth, ivec2(PPOM_XY(fragCoord))).x;
 #endif
-#ifdef PPOM_USE_HULL_VIEW
+#if defined(PPOM_USE_CULL_HULL_DEPTH)
+    ppomCountHullFragment(fragCoord);
+#endif
+#if defined(PPOM_USE_HULL_VIEW) || defined(PPOM_USE_CULL_HULL_DEPTH)
     f.covered = true;  // debug: the rasterized hull itself, at its own depth
     f.color = vec4(1.0f, 0.0f, 1.0f, 1.0f);
     f.depth = fragCoord.z;

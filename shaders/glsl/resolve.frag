@@ -7,5 +7,6 @@
 
 void main()
 {
+    if (ppomResolveKeeps(gl_FragCoord)) discard;
     gl_FragDepth = ppomResolvedDepth(gl_FragCoord);
 }

@@ -6,5 +6,6 @@
 
 float main(float4 position : SV_Position) : SV_Depth
 {
+    if (ppomResolveKeeps(position)) discard;
     return ppomResolvedDepth(position);
 }

@@ -122,23 +122,26 @@ enum class DepthTest { Less, LessEqual, Always };
 // FramePlan::cullHiddenFragments has passes in phases other than Main and Blend. It culls hidden
 // hull fragments by the depth test before the shader runs (ppom_fragment.h ppomRecordHit): the
 // culling variants write no depth but record their hits' depth in the HIT_DEPTH buffer
-// (ppom_bindings.h), which the backend fills with 1.0f (0x3F800000) before the frame; the resolve
+// (ppom_bindings.h), whose first half the backend fills with 1.0f (0x3F800000) before the frame and
+// its second half, the hull-fragment counts, with 0; the resolve
 // passes (one triangle over the target, of the frame's last draw) move it into the depth buffer.
 // After HullDepth the backend copies the depth buffer into NEAREST_HULL_DEPTH, after Main into
 // FIRST_PASS_DEPTH; between phases, the fragment stage's buffer writes are made visible to the next.
 enum class Phase {
-    HullDepth,       // the prism hulls' depth, biased back, colour writes off (PPOM_USE_HULL_VIEW)
+    HullDepth,       // the prism hulls' depth, biased back, colour writes off, their fragments counted (PPOM_USE_CULL_HULL_DEPTH)
     Nearest,         // the nearest hull fragments, LEQUAL, no depth writes (PPOM_USE_CULL_NEAREST)
     ResolveNearest,  // depth := their hits
     Main,            // everything opaque (with culling: but the prisms' hulls)
+    LimitBehind,     // depth := 0 where one hull fragment covers the pixel (it was the nearest)
     Behind,          // the other hull fragments in front of Main's depth, LESS, no writes at all: hits only (PPOM_USE_CULL_BEHIND)
     ResolveWinners,  // depth := the hit where one of them is nearer than Main's depth, else 0
     BehindShade,     // the same passes again, LEQUAL, colour on: only the nearest hit shades
     ResolveFinal,    // depth := the nearer of Main's and theirs
     Blend            // BLEND instances, back to front
 };
-constexpr Phase kPhases[] = {Phase::HullDepth, Phase::Nearest, Phase::ResolveNearest, Phase::Main, Phase::Behind,
-                             Phase::ResolveWinners, Phase::BehindShade, Phase::ResolveFinal, Phase::Blend};
+constexpr Phase kPhases[] = {Phase::HullDepth, Phase::Nearest,        Phase::ResolveNearest, Phase::Main,
+                             Phase::LimitBehind, Phase::Behind,        Phase::ResolveWinners, Phase::BehindShade,
+                             Phase::ResolveFinal, Phase::Blend};
 
 struct Pass {
     ShaderVariant variant;
