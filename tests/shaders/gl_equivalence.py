@@ -198,6 +198,7 @@ class Scene:
             3: ([0, 0, 1, 0, 1, 1, 0, 1], "f"),                                             # uvs
             4: ([0, 1, 2, 0, 2, 3], "I"), 5: ([0, 1], "I"), 6: ([lo | hi << 16] * 2, "I"),  # indices, prisms, bounds
             7: ([0b101, 0b010], "I"), 8: ([0, 0, 0, 0], "I"), 9: ([0, 1], "I"),             # diagonals, counters, list
+            13: (self.HIT_DEPTH_CLEAR, "I"),  # the culling variants' hit depths (1.0f) and hull-fragment counts
         }
         for binding, (values, fmt) in data.items():
             self.buffers[binding] = self.buffer(struct.pack("<%d%s" % (len(values), fmt), *values))
@@ -220,6 +221,7 @@ class Scene:
         gl.Viewport(0, 0, W, H)
         gl.Enable(0x0B71)  # depth test
 
+    HIT_DEPTH_CLEAR = [0x3F800000] * (W * H) + [0] * (W * H)
     OUTSIDE = [0.9, -2.2, 1.3]
     # Inside prism 0 (object (0.4, -0.4) at w = 0.12, above the surface there): the inside pass.
     INSIDE = [0.5, -0.45, 0.12]
@@ -251,11 +253,13 @@ class Scene:
                   [0.15, 0.0, 64, 64] + [0.1, 0.05, 0.3, 0] + [1.0, 1.0, 0, 0])
         ints = [8, 64, 5, levels, 1, 1, 4, 1]  # steps: min, max, refine, levels; switches: shadows, AO, dirs, skip
         tuning = [1.0, 0.0, 0.1, 6.0]
-        return struct.pack("<56f8i4f4i", *(floats + ints + tuning + [0, 2, 0, 0]))  # wrap: repeat, mirror
+        return struct.pack("<56f8i4f4i", *(floats + ints + tuning + [0, 2, W, 0]))  # wrap: repeat, mirror; target width
 
     def draw(self, program, vertices):
         gl = self.gl
         gl.NamedBufferSubData(self.buffers[8], 0, 16, b"\0" * 16)
+        clear = struct.pack("<%dI" % len(self.HIT_DEPTH_CLEAR), *self.HIT_DEPTH_CLEAR)
+        gl.NamedBufferSubData(self.buffers[13], 0, len(clear), clear)
         gl.ClearColor(0.1, 0.2, 0.3, 1)
         gl.Clear(0x4100)
         gl.UseProgram(program)
