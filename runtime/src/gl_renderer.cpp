@@ -335,7 +335,6 @@ private:
     // The passes of one phase, draw by draw (each draw's resources bound once per phase).
     void drawPhase(const FramePlan& plan, Phase phase, ShaderLanguage language)
     {
-        if (const char* skip = getenv("PPOM_SKIP_PHASES"); skip && std::strchr(skip, char('0' + int(phase)))) return;
         for (const Draw& draw : plan.draws) {
             bool any = false;
             for (const Pass& pass : draw.passes) any = any || pass.phase == phase;
