@@ -278,10 +278,6 @@ void planPasses(const PrimitiveResources& p, const glm::mat4& model, const Camer
     }
 }
 
-}  // namespace
-
-namespace {
-
 // Hidden-fragment culling's resolve passes (Phase), one draw after the others: one triangle over
 // the target, which writes the depth from the hit-depth buffer and the depth copies. Its frame
 // block is the last draw's (the target's size); it reads nothing of a primitive.

@@ -323,16 +323,14 @@ PPOM_INLINE float ppomResolvedDepth(vec4 fragCoord)
 {
 #if defined(PPOM_USE_RESOLVE_BEHIND_LIMIT)
     return 0.0f;
+#elif defined(PPOM_USE_RESOLVE_NEAREST)
+    return uintBitsToFloat(PPOM_LOAD(bHitDepth, ppomPixelIndex(fragCoord)));
 #else
     float hit = uintBitsToFloat(PPOM_LOAD(bHitDepth, ppomPixelIndex(fragCoord)));
-#endif
-#if defined(PPOM_USE_RESOLVE_BEHIND_LIMIT)
-#elif defined(PPOM_USE_RESOLVE_NEAREST)
-    return hit;
-#else
     float before = PPOM_TEXEL_FETCH(uFirstPassDepth, ivec2(PPOM_XY(fragCoord))).x;
 #if defined(PPOM_USE_RESOLVE_WINNERS)
-    // (A little behind the hit: a 24-bit buffer rounds it, perhaps in front of the winner's hull.)
+    // (A little behind the hit: a hit at the hull's own surface, computed from the ray, can lie a
+    // rounding in front of the rasterized hull depth, which the shading pass's LEQUAL then rejects.)
     return hit < before ? min(hit + 1.0f / 1048576.0f, 1.0f) : 0.0f;
 #else
     return min(hit, before);
