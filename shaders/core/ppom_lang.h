@@ -40,6 +40,9 @@
 //   PPOM_TEXEL_FETCH(tex, p)          texel p (an ivec2) of level 0, unfiltered (shaders only)
 //   PPOM_DDX(v), PPOM_DDY(v)          screen-space derivatives of a fragment value (0 in C++: one
 //                                     point has no neighbours, so C++ samples level 0)
+//   PPOM_HELPER_INVOCATION            true in a fragment that runs only for its quad's derivatives
+//                                     (GLSL 4.50, HLSL shader model 6.6); false where the language
+//                                     cannot tell (C++, GLSL ES 3.00, glslang's HLSL)
 //
 // In C++ the resources are thread_local variables that the caller points at its data (see
 // ppom_cpu.h): the CPU tracer then runs exactly the fetch, decode and trace code the GPU runs.
@@ -104,6 +107,7 @@ using uint = unsigned int;
 #define PPOM_SAMPLE_GRAD(tex, uv, dx, dy) cpuSampleGrad((tex), (uv), (dx), (dy))
 #define PPOM_DDX(v) ((v) * 0.0f)
 #define PPOM_DDY(v) ((v) * 0.0f)
+#define PPOM_HELPER_INVOCATION false
 #elif defined(PPOM_HLSL)
 #define vec2 float2
 #define vec3 float3
@@ -170,6 +174,11 @@ using uint = unsigned int;
 #define PPOM_TEXEL_FETCH(tex, p) tex.Load(int3((p), 0))
 #define PPOM_DDX(v) ddx(v)
 #define PPOM_DDY(v) ddy(v)
+#if defined(__SHADER_TARGET_MAJOR) && (__SHADER_TARGET_MAJOR > 6 || (__SHADER_TARGET_MAJOR == 6 && __SHADER_TARGET_MINOR >= 6))
+#define PPOM_HELPER_INVOCATION IsHelperLane()
+#else
+#define PPOM_HELPER_INVOCATION false
+#endif
 #elif defined(PPOM_GLSL_ES)
 // GLSL ES 3.00 (WebGL 2), taken only where the build defines PPOM_GLSL_ES (scripts/flatten-gles.mjs
 // flattens the GLSL entry points into one ES source per variant and stage). ES 3.00 has no storage
@@ -276,6 +285,7 @@ PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
 #define PPOM_TEXEL_FETCH(tex, p) texelFetch(tex, (p), 0)
 #define PPOM_DDX(v) dFdx(v)
 #define PPOM_DDY(v) dFdy(v)
+#define PPOM_HELPER_INVOCATION false
 #else  // GLSL
 #define PPOM_CORE_BEGIN
 #define PPOM_CORE_END
@@ -315,6 +325,7 @@ PPOM_INLINE vec4 ppomHeightCentres(highp sampler2D map, vec2 uv)
 #define PPOM_TEXEL_FETCH(tex, p) texelFetch(tex, (p), 0)
 #define PPOM_DDX(v) dFdx(v)
 #define PPOM_DDY(v) dFdy(v)
+#define PPOM_HELPER_INVOCATION gl_HelperInvocation
 #endif
 
 #endif

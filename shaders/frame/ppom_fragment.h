@@ -167,6 +167,17 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
     return ppomTraceEntering(prism, o, d, ppomNoHop(), false, m, steps);
 }
 
+// The k-th of the rasterized prism's edge neighbours that is a prism (links n, in edge order), or
+// PPOM_NEIGHBOR_NONE past the last: the walk's retries (ppomTraceFromHull), with the neighbours loaded
+// once before its loop.
+PPOM_INLINE uint ppomRetryNeighbor(uint n0, uint n1, uint n2, int k)
+{
+    bool v0 = n0 < PPOM_NEIGHBOR_SENTINELS, v1 = n1 < PPOM_NEIGHBOR_SENTINELS;
+    if (k == 0) return v0 ? n0 : (v1 ? n1 : n2);
+    if (k == 1) return v0 ? (v1 ? n1 : n2) : (v1 ? n2 : PPOM_NEIGHBOR_NONE);
+    return k == 2 && v0 && v1 ? n2 : PPOM_NEIGHBOR_NONE;
+}
+
 // The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
 // The rasterizer and the exact ray test round differently at shared edges (most at grazing
 // angles): a ray that misses its own prism entirely belongs to a neighbour, tried in turn. Then
@@ -180,6 +191,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
 {
     uint current = hullPrism;
     int retries = 0;      // neighbours of the rasterized prism tried after it missed
+    uint retry0 = ppomNeighbor(hullPrism, 0), retry1 = ppomNeighbor(hullPrism, 1), retry2 = ppomNeighbor(hullPrism, 2);
     int hops = 0;
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
     bool underneath = false;  // the ray entered the shell below the surface and is below it still
@@ -194,14 +206,19 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         // corner (the rasterizer put the pixel on this side of the edge, the exact test puts the
         // ray on the other), without a hit and leaving through a top, a bottom or a boundary. It
         // belongs to a neighbour, tried as if this prism had been missed. (Leaving through a
-        // shared slab, the hop goes on: chains of such segments pass a vertex.)
-        bool grazed = !crossed && r.inside && r.s < 0.0f && r.exit.t - r.entry.t <= 1e-5f * r.exit.t &&
+        // shared slab, the hop goes on: chains of such segments pass a vertex.) A short segment from
+        // the bottom to the top, or back, crosses a prism of zero thickness (constant heights), as a
+        // ray through an open shell's inner side does: a crossing, not a graze (retried, such
+        // fragments cost the open cylinder-thin 40 % of its frame).
+        bool throughSheet = r.entry.face >= 0 && r.entry.face + r.exit.face == 1;
+        bool grazed = !crossed && r.inside && r.s < 0.0f && r.exit.t - r.entry.t <= 1e-5f * r.exit.t && !throughSheet &&
                       (r.exit.face < 2 || ppomNeighbor(current, max(r.exit.face - 2, 0)) >= PPOM_NEIGHBOR_SENTINELS);
         crossed = crossed || (r.inside && !grazed);
         underneath = underneath && !grazed;
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
-            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
+            next = ppomRetryNeighbor(retry0, retry1, retry2, retries);
+            retries += 1;
         } else if (r.inside && r.s < 0.0f && hops < ppomHopCap() && r.exit.face >= 2) {
             next = ppomNeighbor(current, r.exit.face - 2);
             // Leaving below the neighbour's range, the ray is under the neighbour's surface: it
@@ -235,7 +252,8 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         // pixel to the lower top, and the first neighbour tried may be another one: the ray
         // crosses it first and leaves the shell above the rasterized prism.)
         if (next >= PPOM_NEIGHBOR_SENTINELS && retries > 0 && crossed && !(r.inside && r.s >= 0.0f)) {
-            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
+            next = ppomRetryNeighbor(retry0, retry1, retry2, retries);
+            retries += 1;
             crossed = false;
             underneath = false;
             hop = ppomNoHop();
@@ -375,6 +393,11 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     PpomFragment f = ppomDiscard();
     // Texture footprints from the rasterized hull (smooth), in uniform control flow.
     vec3 dPdx = PPOM_DDX(hullObj), dPdy = PPOM_DDY(hullObj);
+    // A helper invocation (a pixel of the quad outside the hull triangle, run for the derivatives
+    // above) writes nothing: it stops here. Traced, its ray, extrapolated off the triangle, mostly
+    // misses the prism and tries the neighbours, and its lanes keep their block in the walk's loop
+    // (llvmpipe: 1.35x the sphere's frame, 1.6x the 18,000-triangle cylinder's).
+    if (PPOM_HELPER_INVOCATION) return f;
 #if defined(PPOM_USE_CULL_BEHIND)
     // What the nearest fragments drew (ppomCulled kept this fragment: its hull lies in front of it).
     float cullLimit = PPOM_TEXEL_FETCH(uFirstPassDepth, ivec2(PPOM_XY(fragCoord))).x;
@@ -472,6 +495,7 @@ PPOM_INLINE PpomFragment ppomBaseFragment(vec3 pointObj, uint tri, vec3 bary, ve
 {
     PPOM_COUNT(PPOM_COUNTER_FRAGMENT_INVOCATIONS, 1u);
     vec3 dPdx = PPOM_DDX(pointObj), dPdy = PPOM_DDY(pointObj);
+    if (PPOM_HELPER_INVOCATION) return ppomDiscard();  // only for the derivatives (as in ppomPrismFragment)
     PpomPrism p = ppomLoadBaseTriangle(tri);
     PpomMarchParams m = ppomMarchParams(ppomFade(pointObj));
     vec2 uv = ppomPrismUv(p, bary);

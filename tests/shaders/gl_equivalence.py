@@ -251,7 +251,7 @@ class Scene:
         camera_obj = [eye[0] - 0.1, eye[1] + 0.05, eye[2], 1]
         floats = (model + matmul(proj, view) + camera_obj + normalize([0.4, 0.8, 0.45]) + [0] + [0.8, 0.7, 0.6, 1] +
                   [0.15, 0.0, 64, 64] + [0.1, 0.05, 0.3, 0] + [1.0, 1.0, 0, 0])
-        ints = [8, 64, 5, levels, 1, 1, 4, 1]  # steps: min, max, refine, levels; switches: shadows, AO, dirs, skip
+        ints = [8, 64, 5, levels, 1, 1, 4, H]  # steps: min, max, refine, levels; switches: shadows, AO, dirs, target height
         tuning = [1.0, 0.0, 0.1, 6.0]
         return struct.pack("<56f8i4f4i", *(floats + ints + tuning + [0, 2, W, 0]))  # wrap: repeat, mirror; target width
 
@@ -318,6 +318,10 @@ def main(argv):
             colour = sum(1 for k in range(0, W * H * 4, 4) if a[0][k:k + 4] != b[0][k:k + 4])
             depth = sum(1 for k in range(0, W * H * 4, 4) if a[1][k:k + 4] != b[1][k:k + 4])
             same = ni == hi and a == b
+            if program == "resolve":  # it writes depth only: the colour of a fragment it keeps is undefined
+                covered = sum(1 for k in range(0, W * H * 4, 4) if a[1][k:k + 4] != b"\0\0\x80\x3f")
+                colour = 0
+                same = ni == hi and a[1:] == b[1:]
             failed += not same
             print("%s %s: interface %s (%d sampler uniforms in HLSL's), %d px covered, %d colour / %d depth px "
                   "differ, counters native %s hlsl %s" % ("PASS" if same else "FAIL", label,
