@@ -191,7 +191,6 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
 {
     uint current = hullPrism;
     int retries = 0;      // neighbours of the rasterized prism tried after it missed
-    uint retry0 = ppomNeighbor(hullPrism, 0), retry1 = ppomNeighbor(hullPrism, 1), retry2 = ppomNeighbor(hullPrism, 2);
     int hops = 0;
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
     bool underneath = false;  // the ray entered the shell below the surface and is below it still
@@ -217,8 +216,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         underneath = underneath && !grazed;
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
-            next = ppomRetryNeighbor(retry0, retry1, retry2, retries);
-            retries += 1;
+            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
         } else if (r.inside && r.s < 0.0f && hops < ppomHopCap() && r.exit.face >= 2) {
             next = ppomNeighbor(current, r.exit.face - 2);
             // Leaving below the neighbour's range, the ray is under the neighbour's surface: it
@@ -252,8 +250,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         // pixel to the lower top, and the first neighbour tried may be another one: the ray
         // crosses it first and leaves the shell above the rasterized prism.)
         if (next >= PPOM_NEIGHBOR_SENTINELS && retries > 0 && crossed && !(r.inside && r.s >= 0.0f)) {
-            next = ppomRetryNeighbor(retry0, retry1, retry2, retries);
-            retries += 1;
+            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
             crossed = false;
             underneath = false;
             hop = ppomNoHop();
