@@ -167,17 +167,6 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
     return ppomTraceEntering(prism, o, d, ppomNoHop(), false, m, steps);
 }
 
-// The k-th of the rasterized prism's edge neighbours that is a prism (links n, in edge order), or
-// PPOM_NEIGHBOR_NONE past the last: the walk's retries (ppomTraceFromHull), with the neighbours loaded
-// once before its loop.
-PPOM_INLINE uint ppomRetryNeighbor(uint n0, uint n1, uint n2, int k)
-{
-    bool v0 = n0 < PPOM_NEIGHBOR_SENTINELS, v1 = n1 < PPOM_NEIGHBOR_SENTINELS;
-    if (k == 0) return v0 ? n0 : (v1 ? n1 : n2);
-    if (k == 1) return v0 ? (v1 ? n1 : n2) : (v1 ? n2 : PPOM_NEIGHBOR_NONE);
-    return k == 2 && v0 && v1 ? n2 : PPOM_NEIGHBOR_NONE;
-}
-
 // The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
 // The rasterizer and the exact ray test round differently at shared edges (most at grazing
 // angles): a ray that misses its own prism entirely belongs to a neighbour, tried in turn. Then
@@ -208,7 +197,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         // shared slab, the hop goes on: chains of such segments pass a vertex.) A short segment from
         // the bottom to the top, or back, crosses a prism of zero thickness (constant heights), as a
         // ray through an open shell's inner side does: a crossing, not a graze (retried, such
-        // fragments cost the open cylinder-thin 40 % of its frame).
+        // fragments made the open cylinder-thin's frame 1.19x as long on llvmpipe).
         bool throughSheet = r.entry.face >= 0 && r.entry.face + r.exit.face == 1;
         bool grazed = !crossed && r.inside && r.s < 0.0f && r.exit.t - r.entry.t <= 1e-5f * r.exit.t && !throughSheet &&
                       (r.exit.face < 2 || ppomNeighbor(current, max(r.exit.face - 2, 0)) >= PPOM_NEIGHBOR_SENTINELS);
@@ -393,7 +382,8 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
     // A helper invocation (a pixel of the quad outside the hull triangle, run for the derivatives
     // above) writes nothing: it stops here. Traced, its ray, extrapolated off the triangle, mostly
     // misses the prism and tries the neighbours, and its lanes keep their block in the walk's loop
-    // (llvmpipe: 1.35x the sphere's frame, 1.6x the 18,000-triangle cylinder's).
+    // (llvmpipe: 1.34x the bricks sphere's frame, 1.64x the 18,000-triangle cylinder's). Helper
+    // lanes' atomics and outputs do nothing, so the counters never saw this work.
     if (PPOM_HELPER_INVOCATION) return f;
 #if defined(PPOM_USE_CULL_BEHIND)
     // What the nearest fragments drew (ppomCulled kept this fragment: its hull lies in front of it).
