@@ -164,14 +164,12 @@ Pinholes interiorPinholes(const test::Image& image, const CookedScene& scene, co
 // every prism's hull. It counts the interior pinholes where the surface is (the CPU's trace of every
 // prism hits there) and prints them per configuration; each bound is what llvmpipe measures plus one
 // (the counts move by one between builds: the sanitizer build's CPU code rounds the camera a little
-// differently), so a change that opens more holes fails here. The target, 0 in every view, is not
-// reached: 1 on the sphere and 1 on the wall (4 and 3 before the hull was split along vertex lines
+// differently), so a change that opens more holes fails here. The target, 0 in every view, is
+// reached on the wall, not on the sphere: 1 (4 and 3 before the hull was split along vertex lines
 // and the walk went on to the rasterized prism's other neighbours; 39 and 14 before a graze was
-// handed to the neighbours). The sphere's is not rasterized at all: a sliver strip whose facing
-// llvmpipe decides before it snaps the vertices (tests/test_watertight.cpp reproduces it pixel for
-// pixel). The wall's lies 0.0007 px from a vertex line where the strips of two prisms that share only
-// that vertex meet; the snap gives it to the one the ray misses, and the walk tries only that prism's
-// edge neighbours, not the one across the vertex line.
+// handed to the neighbours; the wall's last one went with the retries around the vertex line,
+// ppomRetryLink). The sphere's is not rasterized at all: a sliver strip whose facing llvmpipe
+// decides before it snaps the vertices (tests/test_watertight.cpp reproduces it pixel for pixel).
 TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
 {
     struct Case {
@@ -181,11 +179,9 @@ TEST(Render, PinholeSweepOnClosedShellsDoesNotGrow)
         size_t bound;
     };
     const Case cases[] = {
-        // The sphere's one: a sliver strip llvmpipe does not rasterize (Watertight.LlvmpipesHullView...);
-        // the wall's: a ray past a vertex into a prism that shares only the vertex with the
-        // rasterized one (docs/renderer-notes.md).
+        // The sphere's one: a sliver strip llvmpipe does not rasterize (Watertight.LlvmpipesHullView...).
         {"sphere.glb", ShaderLanguage::Glsl, true, 1},   {"sphere.glb", ShaderLanguage::Hlsl, true, 1},
-        {"textured.glb", ShaderLanguage::Glsl, true, 1}, {"textured.glb", ShaderLanguage::Hlsl, true, 1},
+        {"textured.glb", ShaderLanguage::Glsl, true, 0}, {"textured.glb", ShaderLanguage::Hlsl, true, 0},
         {"sphere.glb", ShaderLanguage::Glsl, false, 0},  {"textured.glb", ShaderLanguage::Glsl, false, 1},
     };
     const int size = 512;

@@ -87,7 +87,7 @@ WalkProbe probe(const CookedScene& scene, const Camera& camera, const RenderSett
             for (const Crossing& c : crossed) {
                 if (!drawnEntry(c)) continue;
                 int steps = 0;
-                core::PpomTrace walked = core::ppomTraceFromHull(o, d, c.prism, m, steps);
+                core::PpomTrace walked = core::ppomTraceFromHull(o, d, c.prism, 0.0f, m, steps);
                 if (!walked.inside || walked.s < 0.0f) continue;
                 float tw = hitDistance(walked, o, d);
                 if (!hit || tw < t) t = tw, hit = true;
@@ -225,7 +225,7 @@ TEST(Walk, RaysUnderANeighboursSurfaceAtAPoleFanMeetItsWall)
                 for (const Crossing& c : crossedPrisms(look.eye, d, p.prismCount())) {
                     if (!drawnEntry(c)) continue;
                     int steps = 0;
-                    core::PpomTrace walked = core::ppomTraceFromHull(look.eye, d, c.prism, m, steps);
+                    core::PpomTrace walked = core::ppomTraceFromHull(look.eye, d, c.prism, 0.0f, m, steps);
                     near = near || (walked.inside && walked.s >= 0.0f && hitDistance(walked, look.eye, d) < 1.5f);
                 }
                 ++pixels;

@@ -41,7 +41,7 @@ struct Hit {
 Hit walkFrom(uint32_t prism, glm::vec3 o, glm::vec3 d)
 {
     int steps = 0;
-    core::PpomTrace r = core::ppomTraceFromHull(o, d, prism, core::ppomMarchParams(1.0f), steps);
+    core::PpomTrace r = core::ppomTraceFromHull(o, d, prism, 0.0f, core::ppomMarchParams(1.0f), steps);
     if (!r.inside || r.s < 0.0f) return {};
     glm::vec3 at = core::ppomPrismPoint(r.prism, glm::mix(r.entry.bary, r.exit.bary, r.s), glm::mix(r.entry.w, r.exit.w, r.s));
     return {true, glm::dot(at - o, d)};

@@ -167,7 +167,60 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
     return ppomTraceEntering(prism, o, d, ppomNoHop(), false, m, steps);
 }
 
-// The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit.
+// The retries of a fragment whose ray misses the rasterized prism (ppomTraceFromHull): first its
+// three edge neighbours, then the prisms around its corner whose vertex line the ray passes (corner
+// -1: none near, ppomRingCorner), one way round, up to PPOM_RING_RETRIES of them. A pixel that the
+// rasterizer gave to a strip at a vertex line, where the ray passes a rounding on the other side
+// into a prism that shares only that vertex, belongs to one of those. Consistent winding: the
+// neighbour across edge k runs it the other way, so the rasterized prism's corner k is the
+// neighbour's corner j + 1 (j = link & 3), and the ring goes on across the neighbour's edge j + 1.
+// `ring`: the last link around the corner (NONE: ended).
+#define PPOM_RING_RETRIES 6
+PPOM_INLINE uint ppomRetryLink(uint hullPrism, int retry, int corner, PPOM_INOUT(uint) ring)
+{
+    if (retry < 3) return ppomNeighbor(hullPrism, retry);
+    if (corner < 0) return PPOM_NEIGHBOR_NONE;
+    uint from = retry == 3 ? ppomNeighbor(hullPrism, corner) : ring;
+    ring = PPOM_NEIGHBOR_NONE;
+    if (from >= PPOM_NEIGHBOR_SENTINELS) return PPOM_NEIGHBOR_NONE;
+    uint link = ppomNeighbor(from >> 2, int(((from & 3u) + 1u) % 3u));
+    // Round to the edge neighbour on the corner's other side (tried already), or to the prism itself.
+    uint closing = ppomNeighbor(hullPrism, corner == 0 ? 2 : corner - 1);
+    if (link >= PPOM_NEIGHBOR_SENTINELS || (link >> 2) == hullPrism || (closing < PPOM_NEIGHBOR_SENTINELS && (link >> 2) == (closing >> 2)))
+        return PPOM_NEIGHBOR_NONE;
+    ring = link;
+    return link;
+}
+
+// The corner of prism p whose vertex line (corner + s * its extrusion direction) passes nearest the
+// ray's line, or -1 where none passes within 0.05 pixel (`pixel`: object units a pixel at the hull
+// point; 0 in C++, which has no pixels: then 1 % of the base triangle's longest edge): the ring
+// retries' corner. The bound keeps the ring to rays at a vertex line, where the rasterizer's snap
+// (1/256 pixel) and the exact test can disagree; a helper invocation's ray, off the triangle by up
+// to a pixel, seldom passes that near one (where PPOM_HELPER_INVOCATION cannot stop it: GLSL ES,
+// glslang's HLSL).
+PPOM_INLINE float ppomVertexLineDistance(vec3 v, vec3 n, vec3 o, vec3 d)
+{
+    vec3 c = cross(d, n);
+    float cc = dot(c, c);
+    vec3 ov = v - o;
+    if (cc < 1e-12f * dot(n, n)) return length(cross(ov, d));  // the ray along the vertex line
+    return abs(dot(ov, c)) * inversesqrt(cc);
+}
+
+PPOM_INLINE int ppomRingCorner(PpomPrism p, vec3 o, vec3 d, float pixel)
+{
+    float d0 = ppomVertexLineDistance(p.v[0], p.n[0], o, d);
+    float d1 = ppomVertexLineDistance(p.v[1], p.n[1], o, d);
+    float d2 = ppomVertexLineDistance(p.v[2], p.n[2], o, d);
+    vec3 e0 = p.v[1] - p.v[0], e1 = p.v[2] - p.v[1], e2 = p.v[0] - p.v[2];
+    float edge = sqrt(max(dot(e0, e0), max(dot(e1, e1), dot(e2, e2))));
+    int corner = d0 <= d1 && d0 <= d2 ? 0 : (d1 <= d2 ? 1 : 2);
+    return min(d0, min(d1, d2)) <= (pixel > 0.0f ? 0.05f * pixel : 0.01f * edge) ? corner : -1;
+}
+
+// The ray from the camera through hull point `hullObj` of prism `hullPrism`, traced to its hit
+// (`pixel`: object units a pixel there, 0 in C++; ppomRingCorner).
 // The rasterizer and the exact ray test round differently at shared edges (most at grazing
 // angles): a ray that misses its own prism entirely belongs to a neighbour, tried in turn. Then
 // the walk, front to back: without a hit, follow the ray out through the exit slab into the
@@ -176,10 +229,12 @@ PPOM_INLINE PpomTrace ppomTraceOne(uint prism, vec3 o, vec3 d, PpomMarchParams m
 // neighbour is the exit here: only the new exit is computed (ppomPrismSegmentFrom).
 // One loop with one ppomTraceOne: a software rasterizer runs every copy of a call on every
 // fragment, taken or not (llvmpipe: a separate retry loop cost 25-30 % of the frame).
-PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarchParams m, PPOM_INOUT(int) steps)
+PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, float pixel, PpomMarchParams m, PPOM_INOUT(int) steps)
 {
     uint current = hullPrism;
-    int retries = 0;      // neighbours of the rasterized prism tried after it missed
+    int retries = 0;      // neighbours of the rasterized prism tried after it missed (ppomRetryLink)
+    int ringCorner = 0;
+    uint ring = PPOM_NEIGHBOR_NONE;
     int hops = 0;
     bool crossed = false;  // some prism on the ray was crossed: the walk has begun
     bool underneath = false;  // the ray entered the shell below the surface and is below it still
@@ -187,8 +242,9 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
     // (The trace, the prism's geometry in it, is carried from pass to pass: carrying only the
     // segment and loading the last prism again after the loop was 3 to 8 % slower on llvmpipe.)
     PpomTrace r;
-    for (int i = 0; i <= 3 + ppomHopCap(); ++i) {
+    for (int i = 0; i <= 3 + PPOM_RING_RETRIES + ppomHopCap(); ++i) {
         r = ppomTraceEntering(current, o, d, hop, underneath, m, steps);
+        if (i == 0) ringCorner = ppomRingCorner(r.prism, o, d, pixel);
         underneath = r.behind;  // still behind the surface at the exit: the next prism is entered from behind
         // A ray that only grazes the rasterized prism: a segment of a few ulps at a shared edge or
         // corner (the rasterizer put the pixel on this side of the edge, the exact test puts the
@@ -205,7 +261,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         underneath = underneath && !grazed;
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
-            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
+            for (; retries < 3 + PPOM_RING_RETRIES && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomRetryLink(hullPrism, retries, ringCorner, ring);
         } else if (r.inside && r.s < 0.0f && hops < ppomHopCap() && r.exit.face >= 2) {
             next = ppomNeighbor(current, r.exit.face - 2);
             // Leaving below the neighbour's range, the ray is under the neighbour's surface: it
@@ -239,7 +295,7 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, PpomMarc
         // pixel to the lower top, and the first neighbour tried may be another one: the ray
         // crosses it first and leaves the shell above the rasterized prism.)
         if (next >= PPOM_NEIGHBOR_SENTINELS && retries > 0 && crossed && !(r.inside && r.s >= 0.0f)) {
-            for (; retries < 3 && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomNeighbor(hullPrism, retries);
+            for (; retries < 3 + PPOM_RING_RETRIES && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomRetryLink(hullPrism, retries, ringCorner, ring);
             crossed = false;
             underneath = false;
             hop = ppomNoHop();
@@ -413,7 +469,7 @@ PPOM_INLINE PpomFragment ppomPrismFragment(vec3 hullObj, uint hullPrism, vec4 fr
 #endif
     PpomMarchParams m = ppomMarchParams(ppomFade(hullObj));
     int steps = 0;
-    PpomTrace r = ppomTraceFromHull(o, d, hullPrism, m, steps);
+    PpomTrace r = ppomTraceFromHull(o, d, hullPrism, sqrt(max(dot(dPdx, dPdx), dot(dPdy, dPdy))), m, steps);
     PPOM_COUNT(PPOM_COUNTER_MARCH_STEPS, uint(steps));
 #ifdef PPOM_COST_STOP_AT_TRACE
     f.covered = true;
