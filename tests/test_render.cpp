@@ -162,10 +162,10 @@ Pinholes interiorPinholes(const test::Image& image, const CookedScene& scene, co
 // The orbit sweep of the watertightness work: 10 yaws x 3 pitches at 512x512 on the sample sphere
 // (closed) and the textured wall (from above, its front), in both shader languages, boundary hull and
 // every prism's hull. It counts the interior pinholes where the surface is (the CPU's trace of every
-// prism hits there) and prints them per configuration; each bound is what llvmpipe measures plus one
-// (the counts move by one between builds: the sanitizer build's CPU code rounds the camera a little
-// differently), so a change that opens more holes fails here. The target, 0 in every view, is
-// reached on the wall, not on the sphere: 1 (4 and 3 before the hull was split along vertex lines
+// prism hits there) and prints them per configuration; each bound is what llvmpipe measures (the
+// sanitizer build measured the same counts, 12-18), so a change that opens more holes fails here.
+// The target, 0 in every view, is reached on the wall, not on the sphere: 1 (4 and 3 before the
+// hull was split along vertex lines
 // and the walk went on to the rasterized prism's other neighbours; 39 and 14 before a graze was
 // handed to the neighbours; the wall's last one went with the retries around the vertex line,
 // ppomRetryLink). The sphere's is not rasterized at all: a sliver strip whose facing llvmpipe

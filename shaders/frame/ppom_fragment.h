@@ -244,7 +244,6 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, float pi
     PpomTrace r;
     for (int i = 0; i <= 3 + PPOM_RING_RETRIES + ppomHopCap(); ++i) {
         r = ppomTraceEntering(current, o, d, hop, underneath, m, steps);
-        if (i == 0) ringCorner = ppomRingCorner(r.prism, o, d, pixel);
         underneath = r.behind;  // still behind the surface at the exit: the next prism is entered from behind
         // A ray that only grazes the rasterized prism: a segment of a few ulps at a shared edge or
         // corner (the rasterizer put the pixel on this side of the edge, the exact test puts the
@@ -259,6 +258,8 @@ PPOM_INLINE PpomTrace ppomTraceFromHull(vec3 o, vec3 d, uint hullPrism, float pi
                       (r.exit.face < 2 || ppomNeighbor(current, max(r.exit.face - 2, 0)) >= PPOM_NEIGHBOR_SENTINELS);
         crossed = crossed || (r.inside && !grazed);
         underneath = underneath && !grazed;
+        // Every retry follows a miss of the rasterized prism, whose geometry r holds only now.
+        if (i == 0 && !crossed) ringCorner = ppomRingCorner(r.prism, o, d, pixel);
         uint next = PPOM_NEIGHBOR_NONE;
         if (!crossed) {
             for (; retries < 3 + PPOM_RING_RETRIES && next >= PPOM_NEIGHBOR_SENTINELS; ++retries) next = ppomRetryLink(hullPrism, retries, ringCorner, ring);
